@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.20)
+project(loopscope VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LOOPSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LOOPSCOPE_WERROR "Treat warnings as errors" OFF)
+option(LOOPSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LOOPSCOPE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Warnings on for our own targets only; -ffp-contract=off so fused multiply-adds
+# cannot change results between builds (the determinism contract, docs/model.md).
+add_library(loopscope_options INTERFACE)
+target_compile_options(loopscope_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                   -Wconversion -Wno-sign-conversion
+                                                   -ffp-contract=off)
+if(LOOPSCOPE_WERROR)
+  target_compile_options(loopscope_options INTERFACE -Werror)
+endif()
+if(LOOPSCOPE_SANITIZE)
+  target_compile_options(loopscope_options INTERFACE -fsanitize=address,undefined
+                                                     -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(loopscope_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(Threads REQUIRED)
+
+# Where the shipped assets live; the binary also looks beside itself (see cli/assets.cpp).
+set(LOOPSCOPE_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+add_subdirectory(sim)
+add_subdirectory(cli)
+
+if(LOOPSCOPE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(LOOPSCOPE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

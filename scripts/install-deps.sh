@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs every Debian package loopscope needs to build, test and render.
+# Idempotent: installs only what is missing, so `make paper` / `make test`
+# stay fast on a machine that already has everything.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  nlohmann-json3-dev libcli11-dev libpugixml-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+  libosmesa6-dev libcairo2-dev libfreetype-dev libpng-dev fonts-dejavu-core
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev
+  ffmpeg poppler-utils
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

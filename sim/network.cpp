@@ -1,0 +1,136 @@
+#include "sim/network.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_set>
+#include <utility>
+
+namespace loopscope {
+
+Network::Network(std::string name, std::vector<Node> nodes, std::vector<Arc> arcs)
+    : name_(std::move(name)), nodes_(std::move(nodes)), arcs_(std::move(arcs)) {
+  const int n = node_count();
+  first_out_.assign(n + 1, 0);
+  for (const Arc& a : arcs_) ++first_out_[a.from + 1];
+  for (int u = 0; u < n; ++u) first_out_[u + 1] += first_out_[u];
+  head_.resize(arcs_.size());
+  travel_.resize(arcs_.size());
+  std::vector<int> fill(first_out_.begin(), first_out_.end() - 1);
+  for (const Arc& a : arcs_) {  // stable: input order kept within a tail node
+    const int slot = fill[a.from]++;
+    head_[slot] = a.to;
+    travel_[slot] = a.travel_s;
+  }
+  if (n > 0) {
+    min_x_ = max_x_ = nodes_[0].x;
+    min_y_ = max_y_ = nodes_[0].y;
+    for (const Node& v : nodes_) {
+      min_x_ = std::min(min_x_, v.x);
+      max_x_ = std::max(max_x_, v.x);
+      min_y_ = std::min(min_y_, v.y);
+      max_y_ = std::max(max_y_, v.y);
+    }
+  }
+}
+
+double Network::arc_travel_s(int u, int v) const {
+  double best = -1.0;
+  for (int a = first_out_[u]; a < first_out_[u + 1]; ++a) {
+    if (head_[a] == v && (best < 0 || travel_[a] < best)) best = travel_[a];
+  }
+  return best;
+}
+
+double Network::distance_m(int u, int v) const {
+  return std::hypot(nodes_[u].x - nodes_[v].x, nodes_[u].y - nodes_[v].y);
+}
+
+int Network::two_way_segment_count() const {
+  std::unordered_set<uint64_t> directed;
+  for (const Arc& a : arcs_) {
+    directed.insert((static_cast<uint64_t>(a.from) << 32) | static_cast<uint32_t>(a.to));
+  }
+  int count = 0;
+  for (uint64_t key : directed) {
+    const uint32_t from = static_cast<uint32_t>(key >> 32);
+    const uint32_t to = static_cast<uint32_t>(key);
+    if (from < to && directed.count((static_cast<uint64_t>(to) << 32) | from)) ++count;
+  }
+  return count;
+}
+
+Status check_network(const std::vector<Node>& nodes, const std::vector<Arc>& arcs,
+                     const std::string& where) {
+  const std::string prefix = where.empty() ? "" : where + ": ";
+  if (nodes.empty()) return Status::Error(prefix + "empty graph: no nodes");
+  std::unordered_set<std::string> ids;
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    const Node& v = nodes[i];
+    if (!ids.insert(v.id).second) {
+      return Status::Error(prefix + "duplicate node id '" + v.id + "' (node " +
+                           std::to_string(i) + ")");
+    }
+    if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
+      return Status::Error(prefix + "node '" + v.id + "': coordinate x/y is not a finite number");
+    }
+  }
+  const int n = static_cast<int>(nodes.size());
+  for (size_t i = 0; i < arcs.size(); ++i) {
+    const Arc& a = arcs[i];
+    const std::string name = "arc " + std::to_string(i);
+    if (a.from < 0 || a.from >= n || a.to < 0 || a.to >= n) {
+      return Status::Error(prefix + name + ": endpoint out of range (" + std::to_string(a.from) +
+                           " -> " + std::to_string(a.to) + ", " + std::to_string(n) + " nodes)");
+    }
+    if (!std::isfinite(a.travel_s) || !(a.travel_s > 0)) {
+      return Status::Error(prefix + name + " (" + nodes[a.from].id + " -> " + nodes[a.to].id +
+                           "): travel time must be a finite number > 0");
+    }
+  }
+  return Status::Ok();
+}
+
+namespace {
+std::vector<char> reach_from(const Network& g, int from, bool reverse) {
+  const int n = g.node_count();
+  std::vector<std::vector<int>> rev;
+  if (reverse) {
+    rev.resize(n);
+    for (const Arc& a : g.arcs()) rev[a.to].push_back(a.from);
+  }
+  std::vector<char> seen(n, 0);
+  std::vector<int> stack{from};
+  seen[from] = 1;
+  while (!stack.empty()) {
+    const int u = stack.back();
+    stack.pop_back();
+    auto visit = [&](int v) {
+      if (!seen[v]) {
+        seen[v] = 1;
+        stack.push_back(v);
+      }
+    };
+    if (reverse) {
+      for (int v : rev[u]) visit(v);
+    } else {
+      for (int a = g.first_out(u); a < g.first_out(u + 1); ++a) visit(g.head(a));
+    }
+  }
+  return seen;
+}
+}  // namespace
+
+bool reachable(const Network& network, int from, int to) {
+  return reach_from(network, from, false)[to] != 0;
+}
+
+bool strongly_connected(const Network& network) {
+  if (network.node_count() == 0) return false;
+  auto fwd = reach_from(network, 0, false);
+  auto bwd = reach_from(network, 0, true);
+  return std::all_of(fwd.begin(), fwd.end(), [](char c) { return c; }) &&
+         std::all_of(bwd.begin(), bwd.end(), [](char c) { return c; });
+}
+
+}  // namespace loopscope

@@ -1,0 +1,24 @@
+# One GoogleTest binary per library. Tests find fixtures through LOOPSCOPE_TEST_DATA.
+file(GLOB LOOPSCOPE_SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cpp)
+add_executable(sim_tests ${LOOPSCOPE_SIM_TESTS})
+target_link_libraries(sim_tests PRIVATE loopscope_sim GTest::gtest GTest::gtest_main
+                                        loopscope_options)
+target_compile_definitions(sim_tests PRIVATE
+  LOOPSCOPE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
+include(GoogleTest)
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
+
+# The command line, tested as a user runs it (exit codes, messages, files).
+file(GLOB LOOPSCOPE_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+if(LOOPSCOPE_CLI_TESTS)
+  add_executable(cli_tests ${LOOPSCOPE_CLI_TESTS})
+  target_link_libraries(cli_tests PRIVATE loopscope_sim GTest::gtest GTest::gtest_main
+                                          loopscope_options)
+  target_compile_definitions(cli_tests PRIVATE
+    LOOPSCOPE_BIN="$<TARGET_FILE:loopscope>"
+    LOOPSCOPE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
+  add_dependencies(cli_tests loopscope)
+  gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+endif()
