@@ -20,6 +20,10 @@ add_library(loopscope_options INTERFACE)
 target_compile_options(loopscope_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                    -Wconversion -Wno-sign-conversion
                                                    -ffp-contract=off)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12's -Wrestrict misfires inside libstdc++'s string concatenation at -O2/-O3.
+  target_compile_options(loopscope_options INTERFACE -Wno-restrict)
+endif()
 if(LOOPSCOPE_WERROR)
   target_compile_options(loopscope_options INTERFACE -Werror)
 endif()
@@ -38,6 +42,11 @@ find_package(Threads REQUIRED)
 set(LOOPSCOPE_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(sim)
+foreach(lib replay render)  # later layers, each only when its folder exists
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
+    add_subdirectory(${lib})
+  endif()
+endforeach()
 add_subdirectory(cli)
 
 if(LOOPSCOPE_BUILD_TESTS)

@@ -2,4 +2,9 @@ file(GLOB LOOPSCOPE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_executable(loopscope ${LOOPSCOPE_CLI_SOURCES})
 target_link_libraries(loopscope PRIVATE loopscope_sim CLI11::CLI11 Threads::Threads
                                         loopscope_options)
+foreach(lib replay render)
+  if(TARGET loopscope_${lib})
+    target_link_libraries(loopscope PRIVATE loopscope_${lib})
+  endif()
+endforeach()
 target_compile_definitions(loopscope PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")

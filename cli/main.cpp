@@ -1,2 +1,37 @@
-#include <cstdio>
-int main() { std::puts("loopscope"); return 0; }
+// loopscope: one binary, one subcommand per job. Each subcommand lives in its own
+// cli/<name>_command.{h,cpp}; this file only wires them to CLI11.
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/network_command.h"
+#include "cli/run_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"loopscope: routing loops in multi-agent vehicle rerouting"};
+  app.set_version_flag("--version", std::string("loopscope ") + LOOPSCOPE_VERSION);
+  app.require_subcommand(1);
+
+  loopscope::RunCommandOptions run_options;
+  CLI::App* run = loopscope::add_run_command(app, &run_options);
+  loopscope::NetworkCommandOptions network_options;
+  const loopscope::NetworkCommand network = loopscope::add_network_command(app, &network_options);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the usage message
+    return 2;     // every usage error exits 2
+  }
+  if (run->parsed()) return loopscope::run_command(run_options);
+  if (network.generate->parsed()) return loopscope::network_generate_command(network_options);
+  if (network.info->parsed()) return loopscope::network_info_command(network_options);
+  return 2;
+}

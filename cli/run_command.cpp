@@ -1,0 +1,151 @@
+#include "cli/run_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/assets.h"
+#include "sim/engine.h"
+#include "sim/network_io.h"
+#include "sim/trace_writer.h"
+
+namespace loopscope {
+
+CLI::App* add_run_command(CLI::App& app, RunCommandOptions* o) {
+  CLI::App* cmd = app.add_subcommand("run", "Simulate one scenario under one or all configurations");
+  cmd->add_option("--network", o->network, "Network file (GraphML or JSON); default: shipped paper86");
+  cmd->add_option("--vehicles", o->vehicles, "Number of vehicles")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--obstacles", o->obstacles, "Number of obstacle nodes")
+      ->check(CLI::Range(0, 1000000));
+  cmd->add_option("--pattern", o->pattern, "Trip pattern")
+      ->check(CLI::IsMember({"left-right", "random"}));
+  cmd->add_option("--config", o->config, "Configuration 1..6, or all")
+      ->check(CLI::IsMember({"1", "2", "3", "4", "5", "6", "all"}));
+  cmd->add_option("--seed", o->seed, "Master seed");
+  cmd->add_option("--trial", o->trial, "Trial index of the cell")->check(CLI::Range(0, 1000000000));
+  cmd->add_option("--trace", o->trace,
+                  "Write the event trace (JSON Lines); with --config all, one file per "
+                  "configuration named <stem>.c<N><ext>");
+  cmd->add_flag("--no-receive-events", o->no_receive_events, "Leave receive events out of traces");
+  cmd->add_flag("--json", o->json, "Print a machine-readable summary");
+  return cmd;
+}
+
+namespace {
+
+std::string trace_path_for(const std::string& path, int config_id, bool several) {
+  if (!several) return path;
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  const std::string suffix = ".c" + std::to_string(config_id);
+  return has_ext ? path.substr(0, dot) + suffix + path.substr(dot) : path + suffix;
+}
+
+nlohmann::ordered_json run_json(const Config& c, const RunMetrics& m) {
+  nlohmann::ordered_json j = trace_summary(m);
+  j.erase("type");
+  j.erase("t");
+  nlohmann::ordered_json out;
+  out["config"] = c.id;
+  out["name"] = c.name;
+  out["end_s"] = m.end_s;
+  for (auto& [key, value] : j.items()) out[key] = value;
+  return out;
+}
+
+void print_table(const std::vector<Config>& configs, const std::vector<RunMetrics>& runs) {
+  std::printf("%-6s %-18s %9s %8s %8s %10s %8s %10s %8s %8s\n", "config", "name", "travel_s",
+              "wait_s", "recalc", "encounters", "repeats", "backtracks", "success", "messages");
+  for (size_t k = 0; k < configs.size(); ++k) {
+    const RunMetrics& m = runs[k];
+    std::printf("%-6d %-18s %9.2f %8.2f %8.2f %10.2f %8.2f %10.2f %7.1f%% %8d\n", configs[k].id,
+                configs[k].name.c_str(), m.mean_travel_s, m.mean_wait_s, m.mean_recalculations,
+                m.mean_encounters, m.mean_repeat_encounters, m.mean_backtracks,
+                100.0 * m.success_rate, m.messages);
+  }
+}
+
+}  // namespace
+
+int run_command(const RunCommandOptions& o) {
+  const std::string network_path = o.network.empty() ? default_network_path() : o.network;
+  Network network;
+  if (Status s = load_network(network_path, &network); !s.ok()) {
+    std::cerr << "loopscope run: " << s.message() << "\n";
+    return 1;
+  }
+  ScenarioSpec spec;
+  spec.vehicles = o.vehicles;
+  spec.obstacles = o.obstacles;
+  if (!parse_pattern(o.pattern, &spec.pattern)) {
+    std::cerr << "loopscope run: --pattern must be left-right or random\n";
+    return 2;
+  }
+  const uint64_t seed = cell_seed(o.seed, spec, o.trial);
+  Scenario scenario;
+  if (Status s = generate_scenario(network, spec, seed, &scenario); !s.ok()) {
+    std::cerr << "loopscope run: " << network_path << ": " << s.message() << "\n";
+    return 2;
+  }
+
+  std::vector<Config> configs;
+  if (o.config == "all") {
+    for (int id = 1; id <= kConfigCount; ++id) configs.push_back(config_by_id(id));
+  } else {
+    configs.push_back(config_by_id(std::stoi(o.config)));
+  }
+
+  nlohmann::ordered_json spec_json = {{"vehicles", spec.vehicles},
+                                      {"obstacles", spec.obstacles},
+                                      {"pattern", pattern_name(spec.pattern)},
+                                      {"trial", o.trial},
+                                      {"cell_seed", seed}};
+  Engine engine(network);
+  std::vector<RunMetrics> runs;
+  for (const Config& c : configs) {
+    if (o.trace.empty()) {
+      runs.push_back(engine.run(scenario, c));
+      continue;
+    }
+    TraceWriterOptions wopts;
+    wopts.receive_events = !o.no_receive_events;
+    TraceWriter writer(trace_path_for(o.trace, c.id, configs.size() > 1), wopts);
+    TraceHeaderInfo info;
+    info.seed = o.seed;
+    info.scenario_spec = spec_json;
+    Status s = writer.begin(network, scenario, c, info);
+    if (s.ok()) {
+      runs.push_back(engine.run(scenario, c, &writer));
+      s = writer.commit(runs.back());
+    }
+    if (!s.ok()) {
+      std::cerr << "loopscope run: " << s.message() << "\n";
+      return 1;
+    }
+  }
+
+  if (o.json) {
+    nlohmann::ordered_json out;
+    out["network"] = {{"path", network_path},
+                      {"name", network.name()},
+                      {"nodes", network.node_count()},
+                      {"arcs", network.arc_count()}};
+    out["seed"] = o.seed;
+    out["scenario"] = spec_json;
+    out["runs"] = nlohmann::ordered_json::array();
+    for (size_t k = 0; k < configs.size(); ++k) out["runs"].push_back(run_json(configs[k], runs[k]));
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::printf("network %s (%d nodes, %d arcs), %d vehicles, %d obstacles, %s, seed %llu, trial %d\n\n",
+                network.name().c_str(), network.node_count(), network.arc_count(), spec.vehicles,
+                spec.obstacles, pattern_name(spec.pattern),
+                static_cast<unsigned long long>(o.seed), o.trial);
+    print_table(configs, runs);
+  }
+  return 0;
+}
+
+}  // namespace loopscope

@@ -1,0 +1,29 @@
+#pragma once
+// `loopscope run`: one scenario under one or all six configurations.
+
+#include <cstdint>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace loopscope {
+
+struct RunCommandOptions {
+  std::string network;  // empty: the shipped default network
+  int vehicles = 55;
+  int obstacles = 20;
+  std::string pattern = "left-right";
+  std::string config = "all";  // 1..6 or all
+  uint64_t seed = 1;
+  int trial = 0;
+  std::string trace;  // empty: no trace
+  bool no_receive_events = false;
+  bool json = false;
+};
+
+// Registers the subcommand; `options` must outlive the parse.
+CLI::App* add_run_command(CLI::App& app, RunCommandOptions* options);
+// Runs it: 0 on success, 1 on a runtime error (bad file, unwritable trace), 2 on a usage error.
+int run_command(const RunCommandOptions& options);
+
+}  // namespace loopscope

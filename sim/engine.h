@@ -1,0 +1,61 @@
+#pragma once
+// The event-driven simulator: MODEL.md's rules, exactly, in continuous time.
+// An Engine owns a Router and its queue and vehicle buffers; reuse one per thread to
+// run many scenarios without allocating. Runs are pure functions of their inputs.
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "sim/config.h"
+#include "sim/event.h"
+#include "sim/metrics.h"
+#include "sim/network.h"
+#include "sim/scenario.h"
+
+namespace loopscope {
+
+// A vehicle as the engine holds it at one moment: what replay's state-at-t must match.
+struct VehicleSnapshot {
+  enum class Phase { kNotDeparted, kMoving, kBlocked, kFinished };
+  Phase phase = Phase::kNotDeparted;
+  bool backtracking = false;  // moving back to p_prev after a self trigger
+  int node = -1;              // kBlocked: the obstacle node; kFinished: the destination
+  int from = -1, to = -1;     // kMoving: the current arc (or backtrack)
+  double t0 = 0.0, t1 = 0.0;  // kMoving: when it left `from` and reaches `to`
+  double x = 0.0, y = 0.0;    // position, linear along the current arc
+  std::vector<int> route;     // planned route from the decision node on
+  std::vector<int> memory;    // O_i, ascending (empty without memory)
+};
+
+// Called at each requested sample time t, after every event with time <= t.
+using StateSampler = std::function<void(double t, std::span<const VehicleSnapshot> vehicles)>;
+
+class Engine {
+ public:
+  // "network" must outlive the Engine.
+  explicit Engine(const Network& network);
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  // Plays `scenario` under `config` and reports every event to `sink` (may be null).
+  // REQUIRES: the scenario's nodes index into the network, and each destination is
+  // reachable from its source (generate_scenario guarantees both).
+  RunMetrics run(const Scenario& scenario, const Config& config, EventSink* sink = nullptr);
+  // The same run, also reporting the vehicles' state at each of `sample_times`
+  // (ascending; times past the end of the run see the final state).
+  RunMetrics run(const Scenario& scenario, const Config& config, EventSink* sink,
+                 std::span<const double> sample_times, const StateSampler& sampler);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Convenience for one run.
+RunMetrics simulate(const Network& network, const Scenario& scenario, const Config& config,
+                    EventSink* sink = nullptr);
+
+}  // namespace loopscope

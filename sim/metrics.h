@@ -1,0 +1,40 @@
+#pragma once
+// Per-vehicle and per-run results (MODEL.md "Metrics").
+
+#include <vector>
+
+namespace loopscope {
+
+struct VehicleMetrics {
+  double travel_s = 0.0;  // finish - depart; horizon - depart when not finished
+  double wait_s = 0.0;    // total time blocked
+  int recalculations = 0; // Dijkstra runs after the first plan, found or not
+  int encounters = 0;     // arrivals blocked at an active obstacle
+  int repeat_encounters = 0;  // ... at an obstacle node it was already blocked at
+  int backtracks = 0;
+  double distance_m = 0.0;
+  bool finished = false;
+};
+
+struct RunMetrics {
+  std::vector<VehicleMetrics> vehicles;
+  double end_s = 0.0;  // the last event's time, or the horizon if a vehicle was unfinished
+  double mean_travel_s = 0.0;
+  double mean_wait_s = 0.0;
+  double mean_recalculations = 0.0;
+  double mean_encounters = 0.0;
+  double mean_repeat_encounters = 0.0;
+  double mean_backtracks = 0.0;
+  double mean_distance_m = 0.0;
+  double success_rate = 0.0;  // fraction of vehicles finished, in [0, 1]
+  int messages = 0;           // broadcasts sent (one per broadcast, not per receiver)
+  int message_bytes = 0;      // kMessageBytes per message
+};
+
+constexpr int kMessageBytes = 16;
+
+// Fills the means and the success rate from `vehicles` (summed in index order, so the
+// result does not depend on how the runs were scheduled).
+void compute_run_means(RunMetrics* run);
+
+}  // namespace loopscope

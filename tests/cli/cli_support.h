@@ -1,0 +1,48 @@
+#pragma once
+// Runs the built loopscope binary as a user would and captures what it says.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace loopscope::testing {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+inline std::string slurp(const std::string& path) {
+  std::string text;
+  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) text.append(buf.data(), n);
+    std::fclose(f);
+  }
+  return text;
+}
+
+// `args` is appended to the binary's path as shell words.
+inline CommandResult run_loopscope(const std::string& args) {
+  static int counter = 0;
+  const std::string err_path = "/tmp/loopscope_cli_test_" + std::to_string(::getpid()) + "_" +
+                               std::to_string(counter++) + ".err";
+  const std::string cmd = std::string(LOOPSCOPE_BIN) + " " + args + " 2>" + err_path;
+  CommandResult r;
+  std::FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = slurp(err_path);
+  std::remove(err_path.c_str());
+  return r;
+}
+
+}  // namespace loopscope::testing
