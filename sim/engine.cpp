@@ -11,6 +11,7 @@
 #include <queue>
 #include <vector>
 
+#include "sim/route_cache.h"
 #include "sim/router.h"
 
 namespace loopscope {
@@ -66,10 +67,11 @@ struct Vehicle {
 }  // namespace
 
 struct Engine::Impl {
-  explicit Impl(const Network& g) : network(g), router(g) {}
+  explicit Impl(const Network& g) : network(g), router(g), routes(&router) {}
 
   const Network& network;
   Router router;
+  RouteCache routes;  // exact: same answers as `router`, sooner
   // Per run:
   const Config* config = nullptr;
   const Scenario* scenario = nullptr;
@@ -283,8 +285,8 @@ void Engine::Impl::depart(int i, double t) {
       if (o != v.source && o != v.destination) excluded.push_back(o);
     }
   }
-  bool found = router.shortest_path(v.source, v.destination, excluded, &path);
-  if (!found && !excluded.empty()) found = router.shortest_path(v.source, v.destination, {}, &path);
+  bool found = routes.shortest_path(v.source, v.destination, excluded, &path);
+  if (!found && !excluded.empty()) found = routes.shortest_path(v.source, v.destination, {}, &path);
   assert(found && "a vehicle's destination must be reachable from its source");
   v.route = path;
   v.next = 0;
@@ -429,7 +431,7 @@ bool Engine::Impl::recalculate(int i, int start, int cause, RerouteReason reason
   } else if (cause != start && cause != v.destination) {
     excluded.push_back(cause);
   }
-  const bool found = router.shortest_path(start, v.destination, excluded, &path);
+  const bool found = routes.shortest_path(start, v.destination, excluded, &path);
   ++v.metrics.recalculations;
   Event e = event(EventType::kReroute, t, i, start);
   e.reroute_reason = reason;
