@@ -92,6 +92,22 @@ TEST(RunCommand, BadNetworkFileNamesTheFileAndLeavesNoTrace) {
   EXPECT_NE(missing.err.find("/no/such/file.graphml"), std::string::npos) << missing.err;
 }
 
+TEST(RunCommand, EveryMalformedNetworkFixtureIsRefusedWithItsLineAndNoOutput) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(LOOPSCOPE_TEST_DATA) / "networks/bad")) {
+    const fs::path trace = scratch("bad_" + entry.path().stem().string() + ".jsonl");
+    const auto r = run_loopscope("run --network " + entry.path().string() + " --trace " +
+                                 trace.string() + " --json");
+    EXPECT_EQ(r.exit_code, 1) << entry.path();
+    EXPECT_NE(r.err.find(entry.path().filename().string() + ":"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << entry.path();
+    EXPECT_FALSE(fs::exists(trace)) << entry.path();
+    EXPECT_FALSE(fs::exists(trace.string() + ".tmp")) << entry.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+}
+
 TEST(RunCommand, UnwritableTraceIsAnError) {
   const auto r = run_loopscope("run --config 2 --trace /no/such/dir/t.jsonl");
   EXPECT_EQ(r.exit_code, 1);
