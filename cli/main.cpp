@@ -7,6 +7,8 @@
 
 #include "cli/network_command.h"
 #include "cli/run_command.h"
+#include "cli/sweep_command.h"
+#include "cli/merge_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"loopscope: routing loops in multi-agent vehicle rerouting"};
@@ -15,6 +17,10 @@ int main(int argc, char** argv) {
 
   loopscope::RunCommandOptions run_options;
   CLI::App* run = loopscope::add_run_command(app, &run_options);
+  loopscope::SweepCommandOptions sweep_options;
+  CLI::App* sweep = loopscope::add_sweep_command(app, &sweep_options);
+  loopscope::MergeCommandOptions merge_options;
+  CLI::App* merge = loopscope::add_merge_command(app, &merge_options);
   loopscope::NetworkCommandOptions network_options;
   const loopscope::NetworkCommand network = loopscope::add_network_command(app, &network_options);
 
@@ -31,6 +37,8 @@ int main(int argc, char** argv) {
     return 2;     // every usage error exits 2
   }
   if (run->parsed()) return loopscope::run_command(run_options);
+  if (sweep->parsed()) return loopscope::sweep_command(sweep_options);
+  if (merge->parsed()) return loopscope::merge_command(merge_options);
   if (network.generate->parsed()) return loopscope::network_generate_command(network_options);
   if (network.info->parsed()) return loopscope::network_info_command(network_options);
   return 2;

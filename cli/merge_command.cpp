@@ -1,0 +1,40 @@
+#include "cli/merge_command.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "cli/assets.h"
+#include "sim/sweep_merge.h"
+
+namespace loopscope {
+
+CLI::App* add_merge_command(CLI::App& app, MergeCommandOptions* o) {
+  CLI::App* cmd = app.add_subcommand(
+      "merge", "Combine the shard directories of one sweep into the unsharded sweep's files");
+  cmd->add_option("shards", o->shards, "Shard output directories (from sweep --shard K/N)")
+      ->required();
+  cmd->add_option("--out", o->out, "Output directory")->required();
+  cmd->add_flag("--quiet", o->quiet, "Print nothing on success");
+  return cmd;
+}
+
+int merge_command(const MergeCommandOptions& o) {
+  PaperData paper;
+  if (Status s = load_paper_data(asset_dir() + "/paper", &paper); !s.ok()) {
+    std::cerr << "loopscope merge: " << s.message() << "\n";
+    return 1;
+  }
+  SweepTables tables;
+  if (Status s = merge_sweep(o.shards, paper, o.out, &tables); !s.ok()) {
+    std::cerr << "loopscope merge: " << s.message() << "\n";
+    return 1;
+  }
+  if (!o.quiet) {
+    std::printf("merged %zu shard%s (%lld runs) into %s/\n\n%s", o.shards.size(),
+                o.shards.size() == 1 ? "" : "s", static_cast<long long>(tables.grid.run_count()),
+                o.out.c_str(), summary_md(tables).c_str());
+  }
+  return 0;
+}
+
+}  // namespace loopscope

@@ -1,0 +1,219 @@
+#include "cli/sweep_command.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "cli/assets.h"
+#include "sim/network_io.h"
+#include "sim/sweep_output.h"
+
+namespace loopscope {
+
+CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions* o) {
+  CLI::App* cmd = app.add_subcommand(
+      "sweep",
+      "Run a factorial grid of scenarios x configurations x trials (the paper's experiment)");
+  cmd->add_option("--network", o->network,
+                  "Network file (GraphML or JSON); default: shipped paper86");
+  cmd->add_option("--grid", o->grid, "Grid JSON file (docs/sweep.md); flags below override it");
+  cmd->add_option("--vehicles", o->vehicles, "Vehicle counts, e.g. 15,35,55");
+  cmd->add_option("--obstacles", o->obstacles, "Obstacle counts, e.g. 6,20");
+  cmd->add_option("--patterns", o->patterns, "Trip patterns: left-right,random");
+  cmd->add_option("--configs", o->configs, "Configurations, e.g. 1,2,3,4,5,6 or all");
+  cmd->add_option("--trials", o->trials, "Trials per cell (default 3)");
+  cmd->add_option("--seed", o->seed, "Master seed (default 1)");
+  cmd->add_option("--threads", o->threads, "Worker threads; 0: one per core")
+      ->check(CLI::Range(0, 4096));
+  cmd->add_option("--shard", o->shard, "Run only the K-th of N disjoint slices: K/N");
+  cmd->add_option("--out", o->out, "Output directory (default outputs/sweep)");
+  cmd->add_flag("--quiet", o->quiet, "No progress line and no summary on stdout");
+  return cmd;
+}
+
+namespace {
+
+// Applies the command line's grid flags over `grid`.
+Status apply_flags(const SweepCommandOptions& o, SweepGrid* grid) {
+  if (!o.vehicles.empty()) {
+    if (Status s = parse_int_list(o.vehicles, "--vehicles", &grid->vehicles); !s.ok()) return s;
+  }
+  if (!o.obstacles.empty()) {
+    if (Status s = parse_int_list(o.obstacles, "--obstacles", &grid->obstacles); !s.ok()) return s;
+  }
+  if (!o.patterns.empty()) {
+    if (Status s = parse_pattern_list(o.patterns, &grid->patterns); !s.ok()) return s;
+  }
+  if (!o.configs.empty()) {
+    if (Status s = parse_config_list(o.configs, &grid->configs); !s.ok()) return s;
+  }
+  if (!o.trials.empty()) {
+    int v = 0;
+    const auto [end, ec] = std::from_chars(o.trials.data(), o.trials.data() + o.trials.size(), v);
+    if (ec != std::errc() || end != o.trials.data() + o.trials.size()) {
+      return Status::Error("--trials: '" + o.trials + "' is not an integer");
+    }
+    grid->trials = v;
+  }
+  return Status::Ok();
+}
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), s < 10 ? "%.2f s" : "%.0f s", s);
+  return buf;
+}
+
+// A progress line on stderr ("\r"-rewritten), only when stderr is a terminal.
+class ProgressLine {
+ public:
+  ProgressLine(const std::atomic<int64_t>& done, int64_t total, bool enabled)
+      : done_(done), total_(total) {
+    if (!enabled || !::isatty(2)) return;
+    start_ = std::chrono::steady_clock::now();
+    thread_ = std::jthread([this](std::stop_token stop) {
+      std::unique_lock lock(mutex_);
+      while (!stop.stop_requested()) {
+        print();
+        wake_.wait_for(lock, stop, std::chrono::milliseconds(200), [] { return false; });
+      }
+    });
+  }
+  ~ProgressLine() { finish(); }
+
+  void finish() {
+    if (!thread_.joinable()) return;
+    thread_.request_stop();
+    thread_.join();
+    print();
+    std::fputc('\n', stderr);
+  }
+
+ private:
+  void print() const {
+    const int64_t done = done_.load(std::memory_order_relaxed);
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
+    std::string eta = "-";
+    if (rate > 0) eta = seconds_text(static_cast<double>(total_ - done) / rate);
+    std::fprintf(stderr, "\rsweep: %lld/%lld runs (%.0f%%), %.0f runs/s, ETA %s   ",
+                 static_cast<long long>(done), static_cast<long long>(total_),
+                 total_ ? 100.0 * static_cast<double>(done) / static_cast<double>(total_) : 100.0,
+                 rate, eta.c_str());
+    std::fflush(stderr);
+  }
+
+  const std::atomic<int64_t>& done_;
+  int64_t total_;
+  std::chrono::steady_clock::time_point start_;
+  std::mutex mutex_;
+  std::condition_variable_any wake_;
+  std::jthread thread_;
+};
+
+}  // namespace
+
+int sweep_command(const SweepCommandOptions& o) {
+  const char* me = "loopscope sweep: ";
+  SweepGrid grid;  // the paper's
+  if (!o.grid.empty()) {
+    std::ifstream in(o.grid, std::ios::binary);
+    if (!in) {
+      std::cerr << me << o.grid << ": cannot open the grid file\n";
+      return 1;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (Status s = parse_grid_json(text.str(), o.grid, &grid); !s.ok()) {
+      std::cerr << me << s.message() << "\n";
+      return 2;
+    }
+  }
+  if (Status s = apply_flags(o, &grid); !s.ok()) {
+    std::cerr << me << s.message() << "\n";
+    return 2;
+  }
+  if (Status s = check_grid(grid); !s.ok()) {
+    std::cerr << me << "impossible grid: " << s.message() << "\n";
+    return 2;
+  }
+  SweepRunOptions run;
+  run.seed = o.seed;
+  run.threads = o.threads;
+  if (!o.shard.empty()) {
+    if (Status s = parse_shard(o.shard, &run.shard); !s.ok()) {
+      std::cerr << me << s.message() << "\n";
+      return 2;
+    }
+  }
+
+  const std::string network_path = o.network.empty() ? default_network_path() : o.network;
+  Network network;
+  if (Status s = load_network(network_path, &network); !s.ok()) {
+    std::cerr << me << s.message() << "\n";
+    return 1;
+  }
+  // Every cell of the grid is drawn before anything runs, so an impossible grid is refused
+  // up front, and the same way by every shard.
+  if (Status s = check_sweep_cells(network, grid, o.seed); !s.ok()) {
+    std::cerr << me << "impossible grid on " << network_path << ": " << s.message() << "\n";
+    return 2;
+  }
+  PaperData paper;
+  if (Status s = load_paper_data(asset_dir() + "/paper", &paper); !s.ok()) {
+    std::cerr << me << s.message() << "\n";
+    return 1;
+  }
+
+  const int64_t runs =
+      run.shard.cells_in(grid.cell_count()) * static_cast<int64_t>(grid.configs.size());
+  const int threads = sweep_thread_count(o.threads, run.shard.cells_in(grid.cell_count()));
+  std::atomic<int64_t> done{0};
+  run.runs_done = &done;
+  SweepTables tables;
+  const auto start = std::chrono::steady_clock::now();
+  Status s;
+  {
+    ProgressLine progress(done, runs, !o.quiet);
+    s = write_sweep(network, grid, run, paper, o.out, &tables);
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!s.ok()) {
+    std::cerr << me << s.message() << "\n";
+    return 1;
+  }
+  if (!o.quiet) {
+    std::printf(
+        "sweep: %lld runs (%s%lld cells x %zu configurations) on %d thread%s in %s (%.0f runs/s)\n",
+        static_cast<long long>(runs),
+        run.shard.whole() ? "" : ("shard " + run.shard.str() + ": ").c_str(),
+        static_cast<long long>(run.shard.cells_in(grid.cell_count())), grid.configs.size(), threads,
+        threads == 1 ? "" : "s", seconds_text(seconds).c_str(),
+        seconds > 0 ? static_cast<double>(runs) / seconds : 0.0);
+    if (run.shard.whole()) {
+      std::printf(
+          "wrote %s/: runs.csv vehicles.csv summary.csv summary.md table1.csv table1.md "
+          "table1.tex paper-comparison.md manifest.json\n\n%s",
+          o.out.c_str(), summary_md(tables).c_str());
+    } else {
+      std::printf(
+          "wrote %s/: runs.csv vehicles.csv manifest.json (combine the shards with "
+          "loopscope merge)\n",
+          o.out.c_str());
+    }
+  }
+  return 0;
+}
+
+}  // namespace loopscope

@@ -1,0 +1,60 @@
+#pragma once
+// Runs the cells of a sweep (or of one shard of it) on a pool of threads, one Engine each.
+// Each cell's scenario is drawn once from cell_seed(master, spec, trial) and every
+// configuration of the grid runs on that one draw (common random numbers). Results reach the
+// sink in grid order whatever the thread count or timing, so outputs are byte-identical on
+// any number of threads.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/metrics.h"
+#include "sim/network.h"
+#include "sim/status.h"
+#include "sim/sweep_grid.h"
+#include "sim/sweep_shard.h"
+
+namespace loopscope {
+
+struct CellResult {
+  SweepCell cell;
+  uint64_t seed = 0;             // cell_seed(master, spec, trial)
+  std::vector<RunMetrics> runs;  // one per grid.configs entry, in that order
+  // Whatever SweepRunOptions::prepare makes of the cell for the sink (e.g. formatted rows).
+  std::vector<std::string> prepared;
+};
+
+// Called in the worker thread that ran the cell, concurrently with other cells, before the
+// cell waits for its turn at the sink: for work that needs no order (formatting rows), so it
+// runs in parallel, and for dropping what the sink will not need.
+using CellPrepare = std::function<void(CellResult&)>;
+
+struct SweepRunOptions {
+  uint64_t seed = 1;  // the master seed
+  int threads = 0;    // 0: one per core
+  ShardSpec shard;
+  // Progress: incremented once per finished run (read by a progress display).
+  std::atomic<int64_t>* runs_done = nullptr;
+  CellPrepare prepare;  // may be empty
+};
+
+// Called once per cell of the shard, in grid order, never concurrently. A non-ok status stops
+// the sweep and is returned by run_sweep.
+using CellSink = std::function<Status(CellResult&&)>;
+
+// Draws every cell of the whole grid (not just one shard's, so every shard refuses the same
+// grids) and refuses the first that cannot be drawn, naming it: "cell (55 vehicles,
+// 85 obstacles, random, trial 0): 85 obstacles cannot be placed ...". Runs nothing.
+Status check_sweep_cells(const Network& network, const SweepGrid& grid, uint64_t seed);
+
+// REQUIRES: check_grid(grid) is ok.
+Status run_sweep(const Network& network, const SweepGrid& grid, const SweepRunOptions& options,
+                 const CellSink& sink);
+
+// The thread count run_sweep uses for `options` and `cells` cells of work.
+int sweep_thread_count(int requested, int64_t cells);
+
+}  // namespace loopscope

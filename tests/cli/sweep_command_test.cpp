@@ -1,0 +1,140 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tests/cli/cli_support.h"
+
+namespace loopscope {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_loopscope;
+using testing::slurp;
+
+fs::path scratch_root() {
+  return fs::temp_directory_path() / ("loopscope_cli_sweep_" + std::to_string(::getpid()));
+}
+
+// Removes this file's scratch directories when the test program exits.
+struct ScratchCleanup {
+  ~ScratchCleanup() {
+    std::error_code ec;
+    fs::remove_all(scratch_root(), ec);
+  }
+} scratch_cleanup;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = scratch_root() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir.parent_path());
+  return dir;
+}
+
+size_t lines(const fs::path& p) {
+  const std::string text = slurp(p.string());
+  return static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+const char* kSmall = "--vehicles 5,12 --obstacles 4 --trials 2";
+
+TEST(SweepCommand, SmallGridWritesEveryFile) {
+  const fs::path out = scratch("small");
+  const auto r = run_loopscope(std::string("sweep ") + kSmall + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // no progress line when stderr is not a terminal
+  EXPECT_NE(r.out.find("48 runs (8 cells x 6 configurations)"), std::string::npos) << r.out;
+  for (const char* f : {"runs.csv", "vehicles.csv", "summary.csv", "summary.md", "table1.csv",
+                        "table1.md", "table1.tex", "paper-comparison.md", "manifest.json"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+    EXPECT_FALSE(fs::exists(out / (std::string(f) + ".tmp"))) << f;
+  }
+  EXPECT_EQ(lines(out / "runs.csv"), 1u + 48u);
+  EXPECT_EQ(lines(out / "vehicles.csv"), 1u + (5 + 12) * 2 * 2 * 6);
+}
+
+TEST(SweepCommand, GridFileAndFlagsOverrideIt) {
+  const fs::path dir = scratch("grid");
+  fs::create_directories(dir);
+  std::ofstream(dir / "grid.json")
+      << R"({"vehicles":[5],"obstacles":[3],"trials":2,"configs":[2,4,6]})";
+  const auto r = run_loopscope("sweep --grid " + (dir / "grid.json").string() +
+                               " --trials 3 --patterns random --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(lines(dir / "out" / "runs.csv"),
+            1u + 1 * 3 * 3);  // 1 cell condition x 3 trials x 3 configs
+  EXPECT_NE(slurp((dir / "out" / "runs.csv").string()).find(",random,"), std::string::npos);
+}
+
+TEST(SweepCommand, ThreadCountDoesNotChangeAnyByte) {
+  const fs::path one = scratch("one"), two = scratch("two");
+  ASSERT_EQ(run_loopscope(std::string("sweep ") + kSmall + " --threads 1 --out " + one.string())
+                .exit_code,
+            0);
+  ASSERT_EQ(run_loopscope(std::string("sweep ") + kSmall + " --threads 2 --out " + two.string())
+                .exit_code,
+            0);
+  for (const auto& e : fs::directory_iterator(one)) {
+    EXPECT_EQ(slurp(e.path().string()), slurp((two / e.path().filename()).string()))
+        << e.path().filename();
+  }
+}
+
+TEST(SweepCommand, BadFlagsAreUsageErrors) {
+  for (const char* args : {"--trials 0", "--trials x", "--vehicles 15,abc", "--vehicles 0",
+                           "--configs 7", "--configs 1,1", "--patterns diagonal", "--shard 0/3",
+                           "--shard 4/3", "--shard 2", "--threads -1", "--bogus"}) {
+    const fs::path out = scratch("bad");
+    const auto r = run_loopscope(std::string("sweep ") + args + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_FALSE(r.err.empty()) << args;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  const auto r = run_loopscope("sweep --trials 0");
+  EXPECT_NE(r.err.find("trials: must be at least 1 (got 0)"), std::string::npos) << r.err;
+}
+
+TEST(SweepCommand, ImpossibleGridIsRefusedUpFrontAndWritesNothing) {
+  const fs::path out = scratch("impossible");
+  auto r = run_loopscope("sweep --obstacles 6,85 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cell (15 vehicles, 85 obstacles, left-right, trial 0)"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // More vehicles than the network's nodes can host beside 20 obstacles.
+  r = run_loopscope("sweep --vehicles 400 --patterns random --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("too few free nodes"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // A shard refuses the grid too, even when the impossible cell is another shard's.
+  r = run_loopscope("sweep --obstacles 6,85 --shard 2/2 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(SweepCommand, BadGridFileNamesFileAndField) {
+  const fs::path dir = scratch("badgrid");
+  fs::create_directories(dir);
+  std::ofstream(dir / "g.json") << R"({"vehicles":[15,"many"]})";
+  auto r =
+      run_loopscope("sweep --grid " + (dir / "g.json").string() + " --out " + (dir / "o").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("g.json: field 'vehicles[1]': must be an integer"), std::string::npos)
+      << r.err;
+  r = run_loopscope("sweep --grid " + (dir / "missing.json").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("missing.json: cannot open"), std::string::npos) << r.err;
+}
+
+TEST(SweepCommand, UnwritableOutputIsARuntimeError) {
+  const fs::path dir = scratch("ro");
+  fs::create_directories(dir);
+  std::ofstream(dir / "file") << "x";  // a file where the output directory should go
+  const auto r =
+      run_loopscope(std::string("sweep ") + kSmall + " --out " + (dir / "file").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("file: cannot create the directory"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace loopscope
