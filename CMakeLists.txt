@@ -13,6 +13,7 @@ option(LOOPSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(LOOPSCOPE_WERROR "Treat warnings as errors" OFF)
 option(LOOPSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LOOPSCOPE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(LOOPSCOPE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 # Warnings on for our own targets only; -ffp-contract=off so fused multiply-adds
 # cannot change results between builds (the determinism contract, docs/model.md).
@@ -54,6 +55,7 @@ if(LOOPSCOPE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)
 if(LOOPSCOPE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/network_command.h"
+#include "cli/replay_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "cli/merge_command.h"
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
 
   loopscope::RunCommandOptions run_options;
   CLI::App* run = loopscope::add_run_command(app, &run_options);
+  loopscope::ReplayCommandOptions replay_options;
+  CLI::App* replay = loopscope::add_replay_command(app, &replay_options);
   loopscope::SweepCommandOptions sweep_options;
   CLI::App* sweep = loopscope::add_sweep_command(app, &sweep_options);
   loopscope::MergeCommandOptions merge_options;
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
     return 2;     // every usage error exits 2
   }
   if (run->parsed()) return loopscope::run_command(run_options);
+  if (replay->parsed()) return loopscope::replay_command(replay_options);
   if (sweep->parsed()) return loopscope::sweep_command(sweep_options);
   if (merge->parsed()) return loopscope::merge_command(merge_options);
   if (network.generate->parsed()) return loopscope::network_generate_command(network_options);

@@ -1,0 +1,422 @@
+#include "cli/replay_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "replay/clip.h"
+#include "replay/loop_finder.h"
+#include "replay/state.h"
+#include "replay/timeline.h"
+#include "replay/trace_reader.h"
+#include "replay/verify.h"
+
+namespace loopscope {
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+constexpr const char* kClipHelp =
+    "The clip is the run stopped at --to: every event with t <= to, and the header's\n"
+    "horizon_s set to --to. It holds the --vehicles given or, by default, every vehicle on\n"
+    "the road at some time in [--from, --to]; their earlier events stay, as they make the\n"
+    "state at --from. The header keeps all vehicles (indices stay valid) and says which ones\n"
+    "the clip holds (\"clip\"); every obstacle and broadcast line stays. The summary is\n"
+    "recomputed for the vehicles held, and `loopscope replay verify` passes on the clip.\n";
+
+CLI::App* subcommand(CLI::App* replay, const char* name, const char* help,
+                     ReplayCommandOptions* o) {
+  CLI::App* sub = replay->add_subcommand(name, help);
+  sub->add_option("trace", o->trace, "Trace file (JSON Lines)")->required();
+  sub->add_flag("--json", o->json, "Machine-readable output");
+  return sub;
+}
+
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::cerr << "loopscope replay: warning: " << w << "\n";
+}
+
+int runtime_error(const std::string& message) {
+  std::cerr << "loopscope replay: " << message << "\n";
+  return 1;
+}
+
+std::string nodes_text(const std::vector<int>& nodes) {
+  if (nodes.empty()) return "-";
+  std::string s;
+  for (int n : nodes) s += (s.empty() ? "" : " ") + std::to_string(n);
+  return s;
+}
+
+std::string describe(const Event& e) {
+  const std::string v = "v" + std::to_string(e.vehicle);
+  char buf[64];
+  switch (e.type) {
+    case EventType::kDepart:
+      return v + " departs from " + std::to_string(e.node) + ", route " +
+             nodes_text({e.route.begin(), e.route.end()});
+    case EventType::kMove:
+    case EventType::kBacktrack:
+      std::snprintf(buf, sizeof buf, ", arrives %.3f", e.arrive_s);
+      return v + (e.type == EventType::kMove ? " moves " : " backtracks ") +
+             std::to_string(e.from) + " -> " + std::to_string(e.to) + buf;
+    case EventType::kArrive:
+      return v + " arrives at " + std::to_string(e.node);
+    case EventType::kBlocked:
+      return v + " is blocked at " + std::to_string(e.node);
+    case EventType::kBroadcast:
+      return v + " broadcasts obstacle " + std::to_string(e.node);
+    case EventType::kReceive:
+      return v + " receives obstacle " + std::to_string(e.node) + " from v" +
+             std::to_string(e.sender);
+    case EventType::kReroute:
+      return v + " reroutes (" + reroute_reason_name(e.reroute_reason) + ") from " +
+             std::to_string(e.node) + " avoiding " +
+             nodes_text({e.excluded.begin(), e.excluded.end()}) + ": " +
+             (e.route_found ? nodes_text({e.route.begin(), e.route.end()}) : "no route");
+    case EventType::kUnblocked:
+      return v + " is unblocked at " + std::to_string(e.node) + " (" +
+             unblock_reason_name(e.unblock_reason) + ")";
+    case EventType::kFinish:
+      return v + " finishes at " + std::to_string(e.node);
+    case EventType::kObstacleOn:
+      return "obstacle at " + std::to_string(e.node) + " appears";
+    case EventType::kObstacleOff:
+      return "obstacle at " + std::to_string(e.node) + " clears";
+  }
+  return "?";
+}
+
+int info(const ReplayCommandOptions& o) {
+  TraceReader reader;
+  if (Status s = reader.open(o.trace); !s.ok()) return runtime_error(s.message());
+  std::map<std::string, int64_t> types;
+  TraceEventLine e;
+  while (reader.next(&e)) ++types[event_type_name(e.event.type)];
+  if (!reader.status().ok()) return runtime_error(reader.status().message());
+  print_warnings(reader.warnings());
+  const TraceHeader& h = reader.header();
+  const double end = reader.complete() ? reader.summary().t : reader.last_t();
+  if (o.json) {
+    ojson j;
+    j["trace"] = o.trace;
+    j["complete"] = reader.complete();
+    j["warnings"] = reader.warnings();
+    j["generator"] = h.generator;
+    j["seed"] = h.seed;
+    j["config"] = h.json["config"];
+    j["network"] = {{"name", h.network.name()},
+                    {"nodes", h.network.node_count()},
+                    {"arcs", h.network.arc_count()}};
+    j["vehicles"] = h.vehicle_count();
+    j["obstacles"] = h.scenario.obstacles.size();
+    j["receive_events"] = h.receive_events;
+    j["clip"] = h.json.contains("clip") ? h.json["clip"] : ojson(nullptr);
+    j["events"] = reader.event_count();
+    j["event_types"] = types;
+    j["end_s"] = end;
+    j["summary"] = reader.complete() ? reader.summary().json : ojson(nullptr);
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  const Config& c = h.config;
+  std::printf("trace     %s (%s)\n", o.trace.c_str(), reader.complete() ? "complete" : "cut short");
+  std::printf("generator %s, seed %llu\n", h.generator.c_str(),
+              static_cast<unsigned long long>(h.seed));
+  std::printf("config    %d %s: comm %s, memory %s, self_reroute %s; horizon %g s\n", c.id,
+              c.name.c_str(), c.comm ? "on" : "off", c.memory ? "on" : "off",
+              c.self_reroute ? "on" : "off", c.horizon_s);
+  std::printf("network   %s: %d nodes, %d arcs\n", h.network.name().c_str(), h.network.node_count(),
+              h.network.arc_count());
+  std::printf("vehicles  %d, obstacles %zu, receive events %s\n", h.vehicle_count(),
+              h.scenario.obstacles.size(), h.receive_events ? "yes" : "no");
+  if (h.clip.present) {
+    std::printf("clip      of %s, [%g, %g] s, vehicles %s\n", h.clip.source.c_str(), h.clip.from_s,
+                h.clip.to_s, nodes_text(h.clip.vehicles).c_str());
+  }
+  std::printf("events    %lld, ending at t = %g s\n", static_cast<long long>(reader.event_count()),
+              end);
+  for (const auto& [type, count] : types) {
+    std::printf("  %-12s %lld\n", type.c_str(), static_cast<long long>(count));
+  }
+  if (reader.complete()) {
+    const RunMetrics& m = reader.summary().metrics;
+    std::printf(
+        "summary   mean travel %.2f s, wait %.2f s, recalculations %.2f; success %.1f%%; "
+        "%d messages\n",
+        m.mean_travel_s, m.mean_wait_s, m.mean_recalculations, 100.0 * m.success_rate, m.messages);
+  }
+  return 0;
+}
+
+int state(const ReplayCommandOptions& o) {
+  Timeline timeline;
+  if (Status s = Timeline::load(o.trace, &timeline); !s.ok()) return runtime_error(s.message());
+  print_warnings(timeline.warnings());
+  TraceState st;
+  state_at(timeline, o.at, &st);
+  if (o.json) {
+    ojson j;
+    j["t"] = st.t;
+    j["active_obstacles"] = st.active_obstacles;
+    const TimelineCounters& c = st.counters;
+    j["counters"] = {{"departed", c.departed},     {"finished", c.finished},
+                     {"blocked", c.blocked},       {"recalculations", c.recalculations},
+                     {"encounters", c.encounters}, {"repeat_encounters", c.repeat_encounters},
+                     {"backtracks", c.backtracks}, {"messages", c.messages}};
+    ojson vehicles = ojson::array();
+    for (size_t i = 0; i < st.vehicles.size(); ++i) {
+      const VehicleState& v = st.vehicles[i];
+      ojson jv = {{"id", i}, {"status", vehicle_status_name(v.status)}};
+      jv["x"] = v.x;
+      jv["y"] = v.y;
+      jv["heading"] = v.heading;
+      if (v.node >= 0) jv["node"] = v.node;
+      if (v.from >= 0) {
+        jv["from"] = v.from;
+        jv["to"] = v.to;
+        jv["t0"] = v.t0;
+        jv["t1"] = v.t1;
+      }
+      jv["route"] = v.route;
+      jv["memory"] = v.memory;
+      jv["recalculations"] = v.recalculations;
+      jv["encounters"] = v.encounters;
+      vehicles.push_back(std::move(jv));
+    }
+    j["vehicles"] = std::move(vehicles);
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  const TimelineCounters& c = st.counters;
+  std::printf(
+      "t = %g s: %d departed, %d finished, %d blocked; %d recalculations, %d encounters "
+      "(%d repeats), %d messages so far\n",
+      st.t, c.departed, c.finished, c.blocked, c.recalculations, c.encounters, c.repeat_encounters,
+      c.messages);
+  std::printf("active obstacles: %s\n\n", nodes_text(st.active_obstacles).c_str());
+  std::printf("%-7s %-13s %10s %10s %8s %-22s %s | memory\n", "vehicle", "status", "x", "y",
+              "heading", "where", "route");
+  for (size_t i = 0; i < st.vehicles.size(); ++i) {
+    const VehicleState& v = st.vehicles[i];
+    if (v.status == VehicleStatus::kNotInTrace) continue;
+    char where[64];
+    if (v.from >= 0) {
+      std::snprintf(where, sizeof where, "%d->%d [%.2f, %.2f]", v.from, v.to, v.t0, v.t1);
+    } else {
+      std::snprintf(where, sizeof where, "node %d", v.node);
+    }
+    std::printf("%-7zu %-13s %10.2f %10.2f %8.3f %-22s %s | %s\n", i, vehicle_status_name(v.status),
+                v.x, v.y, v.heading, where, nodes_text(v.route).c_str(),
+                nodes_text(v.memory).c_str());
+  }
+  return 0;
+}
+
+int events(const ReplayCommandOptions& o) {
+  TraceReader reader;
+  if (Status s = reader.open(o.trace); !s.ok()) return runtime_error(s.message());
+  if (o.vehicle >= reader.header().vehicle_count()) {
+    std::cerr << "loopscope replay events: --vehicle " << o.vehicle << " out of range ("
+              << reader.header().vehicle_count() << " vehicles)\n";
+    return 2;
+  }
+  TraceEventLine e;
+  while (reader.next(&e)) {
+    if (e.event.t > o.to) break;  // t never decreases: nothing later can match
+    if (e.event.t < o.from || (o.vehicle >= 0 && e.event.vehicle != o.vehicle)) continue;
+    if (o.json) {
+      std::fwrite(e.text.data(), 1, e.text.size(), stdout);
+      std::fputc('\n', stdout);
+    } else {
+      std::printf("%10.3f  line %-7lld %s\n", e.event.t, static_cast<long long>(e.line),
+                  describe(e.event).c_str());
+    }
+  }
+  if (!reader.status().ok()) return runtime_error(reader.status().message());
+  print_warnings(reader.warnings());
+  return 0;
+}
+
+int loops(const ReplayCommandOptions& o) {
+  Timeline timeline;
+  if (Status s = Timeline::load(o.trace, &timeline); !s.ok()) return runtime_error(s.message());
+  print_warnings(timeline.warnings());
+  const std::vector<LoopEpisode> found = find_loops(timeline);
+  if (o.json) {
+    ojson list = ojson::array();
+    for (const LoopEpisode& l : found) {
+      list.push_back({{"vehicle", l.vehicle},
+                      {"kind", l.oscillation() ? "oscillation" : "repeat"},
+                      {"obstacles", l.obstacles},
+                      {"start_s", l.start_s},
+                      {"end_s", l.end_s},
+                      {"cycles", l.cycles},
+                      {"encounters", l.encounters},
+                      {"repeat_encounters", l.repeat_encounters}});
+    }
+    std::cout << ojson{{"trace", o.trace}, {"loops", std::move(list)}}.dump(2) << "\n";
+    return 0;
+  }
+  if (found.empty()) std::printf("no routing loops in %s\n", o.trace.c_str());
+  for (const LoopEpisode& l : found) {
+    std::printf(
+        "vehicle %d: %s %s from %.2f s to %.2f s, %d cycle(s), %d encounters (%d repeats)\n",
+        l.vehicle, l.oscillation() ? "oscillates between obstacles" : "blocked again at",
+        nodes_text(l.obstacles).c_str(), l.start_s, l.end_s, l.cycles, l.encounters,
+        l.repeat_encounters);
+  }
+  return 0;
+}
+
+int verify(const ReplayCommandOptions& o) {
+  VerifyOptions options;
+  options.rerun = !o.no_rerun;
+  VerifyReport r;
+  if (Status s = verify_trace(o.trace, options, &r); !s.ok()) return runtime_error(s.message());
+  print_warnings(r.warnings);
+  if (o.json) {
+    ojson divergence = nullptr;
+    if (r.divergence_line > 0) {
+      divergence = {{"line", r.divergence_line}, {"trace", r.trace_text}, {"rerun", r.rerun_text}};
+    }
+    ojson j = {{"trace", o.trace},
+               {"ok", r.ok()},
+               {"complete", r.complete},
+               {"events", r.events},
+               {"metrics",
+                {{"checked", r.metrics_checked},
+                 {"ok", r.metrics_ok()},
+                 {"mismatch_count", r.metric_mismatch_count},
+                 {"mismatches", r.metric_mismatches}}},
+               {"rerun",
+                {{"requested", r.rerun_requested},
+                 {"done", r.rerun_done},
+                 {"ok", r.rerun_ok()},
+                 {"note", r.rerun_note},
+                 {"divergence", divergence},
+                 {"summary_mismatch_count", r.rerun_summary_mismatch_count},
+                 {"summary_mismatches", r.rerun_summary_mismatches}}},
+               {"warnings", r.warnings}};
+    std::cout << j.dump(2) << "\n";
+    return r.ok() ? 0 : 1;
+  }
+  std::printf("trace %s: %lld events, %s\n", o.trace.c_str(), static_cast<long long>(r.events),
+              r.complete ? "complete" : "cut short (no summary line)");
+  if (r.metrics_checked) {
+    std::printf("metrics: %s\n",
+                r.metrics_ok() ? "ok, every summary number matches the events" : "MISMATCH");
+    for (const std::string& m : r.metric_mismatches) std::printf("  %s\n", m.c_str());
+    if (r.metric_mismatch_count > static_cast<int>(r.metric_mismatches.size())) {
+      std::printf("  ... %d in all\n", r.metric_mismatch_count);
+    }
+  } else {
+    std::printf("metrics: not checked (no summary line)\n");
+  }
+  if (r.rerun_requested) {
+    if (r.divergence_line > 0) {
+      std::printf("re-run: diverges at line %lld\n  trace:  %s\n  re-run: %s\n",
+                  static_cast<long long>(r.divergence_line),
+                  r.trace_text.empty() ? "(its events end here)" : r.trace_text.c_str(),
+                  r.rerun_text.empty() ? "(its events end here)" : r.rerun_text.c_str());
+    }
+    if (!r.rerun_done) {
+      std::printf("re-run: not done: %s\n", r.rerun_note.c_str());
+    } else if (r.rerun_ok()) {
+      std::printf("re-run: ok, the header plays back to exactly these events and summary\n");
+    } else {
+      for (const std::string& m : r.rerun_summary_mismatches) std::printf("  %s\n", m.c_str());
+    }
+  }
+  std::printf("verify: %s\n", r.ok() ? "OK" : "FAILED");
+  return r.ok() ? 0 : 1;
+}
+
+int clip(const ReplayCommandOptions& o) {
+  ClipOptions options;
+  options.from_s = o.from;
+  options.to_s = o.to;
+  options.vehicles = o.vehicles;
+  ClipResult result;
+  if (Status s = clip_trace(o.trace, o.output, options, &result); !s.ok()) {
+    return runtime_error(s.message());
+  }
+  if (o.json) {
+    std::cout << ojson{{"output", o.output},
+                       {"events", result.events},
+                       {"vehicles", result.vehicles},
+                       {"from", o.from},
+                       {"to", result.to_s}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::printf("wrote %s: %lld events, vehicles %s, up to t = %g s\n", o.output.c_str(),
+                static_cast<long long>(result.events), nodes_text(result.vehicles).c_str(),
+                result.to_s);
+  }
+  return 0;
+}
+
+}  // namespace
+
+CLI::App* add_replay_command(CLI::App& app, ReplayCommandOptions* o) {
+  CLI::App* replay =
+      app.add_subcommand("replay", "Read a trace back: state at t, loops, verify, clip");
+  replay->require_subcommand(1);
+  o->info = subcommand(replay, "info", "What the trace holds: header, event counts, summary", o);
+  o->state = subcommand(replay, "state",
+                        "Every vehicle's position, status, route and memory at --at T", o);
+  o->state->add_option("--at", o->at, "Time in seconds (the state after every event <= T)")
+      ->required();
+  o->events = subcommand(replay, "events",
+                         "The events in [--from, --to], of one --vehicle or all (--json: the "
+                         "trace lines as written)",
+                         o);
+  o->events->add_option("--vehicle", o->vehicle, "Vehicle index")->check(CLI::NonNegativeNumber);
+  o->events->add_option("--from", o->from, "From t (seconds)");
+  o->events->add_option("--to", o->to, "To t (seconds)");
+  o->loops = subcommand(replay, "loops",
+                        "Routing loops: blocked again at the same obstacle, or oscillating "
+                        "between obstacles",
+                        o);
+  o->verify = subcommand(replay, "verify",
+                         "Recompute the summary from the events and run the simulation again "
+                         "from the header; exit 1 unless both match",
+                         o);
+  o->verify->add_flag("--no-rerun", o->no_rerun, "Only recompute the summary's metrics");
+  o->clip = subcommand(replay, "clip",
+                       "Write a smaller valid trace for a time window and/or some vehicles", o);
+  o->clip->footer(kClipHelp);
+  o->clip->add_option("-o,--output", o->output, "The clip's path")->required();
+  o->clip->add_option("--from", o->from, "Window start (seconds)");
+  o->clip->add_option("--to", o->to, "Window end (seconds): the clip's horizon");
+  o->clip->add_option("--vehicles", o->vehicles, "Vehicle indices to keep, e.g. 0,3,7")
+      ->delimiter(',');
+  return replay;
+}
+
+int replay_command(const ReplayCommandOptions& o) {
+  const bool window_ok =
+      std::isfinite(o.from) && o.from >= 0 && !std::isnan(o.to) && o.to >= o.from;
+  if (o.state && o.state->parsed() && !std::isfinite(o.at)) {
+    std::cerr << "loopscope replay state: --at must be a finite time\n";
+    return 2;
+  }
+  if (((o.events && o.events->parsed()) || (o.clip && o.clip->parsed())) && !window_ok) {
+    std::cerr << "loopscope replay: --from and --to must give a window 0 <= from <= to\n";
+    return 2;
+  }
+  if (o.info->parsed()) return info(o);
+  if (o.state->parsed()) return state(o);
+  if (o.events->parsed()) return events(o);
+  if (o.loops->parsed()) return loops(o);
+  if (o.verify->parsed()) return verify(o);
+  if (o.clip->parsed()) return clip(o);
+  return 2;
+}
+
+}  // namespace loopscope

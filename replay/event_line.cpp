@@ -1,0 +1,581 @@
+#include "replay/event_line.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+namespace loopscope {
+
+namespace {
+
+// The fields TRACE.md gives event lines. Other keys are allowed and ignored.
+enum Key : uint8_t {
+  kType,
+  kT,
+  kVehicle,
+  kNode,
+  kFrom,
+  kTo,
+  kArriveS,
+  kSender,
+  kAt,
+  kReason,
+  kExcluded,
+  kRoute,
+  kKeyCount,
+  kOtherKey = kKeyCount,
+};
+
+constexpr const char* kKeyNames[kKeyCount] = {"type", "t",      "vehicle",  "node",
+                                              "from", "to",     "arrive_s", "sender",
+                                              "at",   "reason", "excluded", "route"};
+
+Key key_of(std::string_view k) {
+  switch (k.size()) {
+    case 1:
+      if (k == "t") return kT;
+      break;
+    case 2:
+      if (k == "to") return kTo;
+      if (k == "at") return kAt;
+      break;
+    case 4:
+      if (k == "type") return kType;
+      if (k == "node") return kNode;
+      if (k == "from") return kFrom;
+      break;
+    case 5:
+      if (k == "route") return kRoute;
+      break;
+    case 6:
+      if (k == "sender") return kSender;
+      if (k == "reason") return kReason;
+      break;
+    case 7:
+      if (k == "vehicle") return kVehicle;
+      break;
+    case 8:
+      if (k == "arrive_s") return kArriveS;
+      if (k == "excluded") return kExcluded;
+      break;
+    default:
+      break;
+  }
+  return kOtherKey;
+}
+
+enum class Kind : uint8_t { kAbsent, kNumber, kString, kNull, kBool, kIntArray, kOther };
+
+struct Value {
+  Kind kind = Kind::kAbsent;
+  bool integral = false;      // a number written without fraction or exponent
+  bool int_overflow = false;  // ... too large for 64 bits
+  long long integer = 0;
+  double number = 0.0;
+  std::string_view text;  // the token as written (strings: their content)
+  int bad_element = -1;   // arrays: the first element that is no integer (fallback only)
+};
+
+// Made afresh for every line, so kept cheap: the fallback's strings are only allocated
+// when it runs.
+struct Fields {
+  Value v[kKeyCount];
+  std::vector<int> scratch;              // integer arrays under other keys
+  std::unique_ptr<std::string[]> owned;  // fallback: storage behind each Value's text
+};
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// The hand-written scanner for flat objects: string, number, true/false/null and integer
+// array values. Returns false on anything else, and the caller asks nlohmann instead.
+class FastScanner {
+ public:
+  FastScanner(std::string_view text, EventLineBuffers* buffers, Fields* fields)
+      : p_(text.data()), end_(text.data() + text.size()), buffers_(buffers), fields_(fields) {}
+
+  bool scan() {
+    ws();
+    if (p_ == end_ || *p_ != '{') return false;
+    ++p_;
+    ws();
+    if (p_ < end_ && *p_ == '}') {
+      ++p_;
+      return at_end();
+    }
+    for (;;) {
+      std::string_view key;
+      if (p_ == end_ || *p_ != '"' || !string(&key)) return false;
+      ws();
+      if (p_ == end_ || *p_ != ':') return false;
+      ++p_;
+      ws();
+      const Key k = key_of(key);
+      if (!value(k)) return false;
+      ws();
+      if (p_ == end_) return false;
+      if (*p_ == ',') {
+        ++p_;
+        ws();
+        continue;
+      }
+      if (*p_ != '}') return false;
+      ++p_;
+      return at_end();
+    }
+  }
+
+ private:
+  void ws() {
+    while (p_ < end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\r' || *p_ == '\n')) ++p_;
+  }
+  bool at_end() {
+    ws();
+    return p_ == end_;
+  }
+  bool string(std::string_view* out) {
+    const char* start = ++p_;
+    while (p_ < end_) {
+      const char c = *p_;
+      if (c == '"') {
+        *out = std::string_view(start, static_cast<size_t>(p_ - start));
+        ++p_;
+        return true;
+      }
+      if (c == '\\' || static_cast<unsigned char>(c) < 0x20) return false;
+      ++p_;
+    }
+    return false;
+  }
+  bool literal(std::string_view word) {
+    if (static_cast<size_t>(end_ - p_) < word.size() || std::string_view(p_, word.size()) != word) {
+      return false;
+    }
+    p_ += word.size();
+    return true;
+  }
+  // JSON's number grammar, exactly (nlohmann refuses what it refuses).
+  bool number(Value* v) {
+    const char* start = p_;
+    if (p_ < end_ && *p_ == '-') ++p_;
+    if (p_ == end_) return false;
+    if (*p_ == '0') {
+      ++p_;
+    } else if (is_digit(*p_)) {
+      while (p_ < end_ && is_digit(*p_)) ++p_;
+    } else {
+      return false;
+    }
+    bool integral = true;
+    if (p_ < end_ && *p_ == '.') {
+      integral = false;
+      ++p_;
+      if (p_ == end_ || !is_digit(*p_)) return false;
+      while (p_ < end_ && is_digit(*p_)) ++p_;
+    }
+    if (p_ < end_ && (*p_ == 'e' || *p_ == 'E')) {
+      integral = false;
+      ++p_;
+      if (p_ < end_ && (*p_ == '+' || *p_ == '-')) ++p_;
+      if (p_ == end_ || !is_digit(*p_)) return false;
+      while (p_ < end_ && is_digit(*p_)) ++p_;
+    }
+    v->kind = Kind::kNumber;
+    v->integral = integral;
+    v->int_overflow = false;
+    v->text = std::string_view(start, static_cast<size_t>(p_ - start));
+    if (integral) {
+      // Indices and counts: a digit loop is quicker than from_chars and exact up to 18
+      // digits; longer ones take from_chars, which also reports overflow.
+      const char* d = start + (*start == '-');
+      if (p_ - d <= 18) {
+        long long x = 0;
+        for (; d < p_; ++d) x = x * 10 + (*d - '0');
+        v->integer = *start == '-' ? -x : x;
+        v->number = static_cast<double>(v->integer);
+        return true;
+      }
+      auto r = std::from_chars(start, p_, v->integer);
+      if (r.ec == std::errc()) {
+        v->number = static_cast<double>(v->integer);
+        return true;
+      }
+      v->int_overflow = true;
+    }
+    auto r = std::from_chars(start, p_, v->number);
+    return r.ec == std::errc();  // out of double range: let nlohmann decide
+  }
+  bool int_array(std::vector<int>* out) {
+    out->clear();
+    ++p_;
+    ws();
+    if (p_ < end_ && *p_ == ']') {
+      ++p_;
+      return true;
+    }
+    for (;;) {
+      Value e;
+      if (!number(&e) || !e.integral || e.int_overflow ||
+          e.integer < std::numeric_limits<int>::min() ||
+          e.integer > std::numeric_limits<int>::max()) {
+        return false;
+      }
+      out->push_back(static_cast<int>(e.integer));
+      ws();
+      if (p_ == end_) return false;
+      if (*p_ == ',') {
+        ++p_;
+        ws();
+        continue;
+      }
+      if (*p_ != ']') return false;
+      ++p_;
+      return true;
+    }
+  }
+  bool value(Key k) {
+    Value scratch_value;
+    Value& v = k == kOtherKey ? scratch_value : fields_->v[k];
+    if (p_ == end_) return false;
+    switch (*p_) {
+      case '"':
+        v.kind = Kind::kString;
+        return string(&v.text);
+      case 'n':
+        v.kind = Kind::kNull;
+        v.text = "null";
+        return literal("null");
+      case 't':
+        v.kind = Kind::kBool;
+        v.text = "true";
+        return literal("true");
+      case 'f':
+        v.kind = Kind::kBool;
+        v.text = "false";
+        return literal("false");
+      case '[': {
+        v.kind = Kind::kIntArray;
+        v.bad_element = -1;
+        std::vector<int>* target = k == kRoute      ? &buffers_->route
+                                   : k == kExcluded ? &buffers_->excluded
+                                                    : &fields_->scratch;
+        return int_array(target);
+      }
+      default:
+        return number(&v);
+    }
+  }
+
+  const char* p_;
+  const char* end_;
+  EventLineBuffers* buffers_;
+  Fields* fields_;
+};
+
+// The fallback: nlohmann parses the line, and its values are put in the same slots.
+Status fallback(std::string_view text, EventLineBuffers* buffers, Fields* fields) {
+  using json = nlohmann::json;
+  for (Value& v : fields->v) v = Value{};
+  fields->owned = std::make_unique<std::string[]>(kKeyCount);
+  json j;
+  try {
+    j = json::parse(text.begin(), text.end());
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
+    return Status::Error(std::string("not valid JSON (") + e.what() + ")");
+  }
+  if (!j.is_object()) return Status::Error("an event line must be a JSON object");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const Key k = key_of(it.key());
+    if (k == kOtherKey) continue;
+    const json& x = it.value();
+    Value& v = fields->v[k];
+    std::string& owned = fields->owned[k];
+    owned = x.dump();
+    v.text = owned;
+    if (x.is_number()) {
+      v.kind = Kind::kNumber;
+      v.integral = x.is_number_integer();
+      v.number = x.get<double>();
+      if (x.is_number_unsigned()) {
+        v.int_overflow = x.get<uint64_t>() > uint64_t{std::numeric_limits<long long>::max()};
+        v.integer = v.int_overflow ? 0 : static_cast<long long>(x.get<uint64_t>());
+      } else if (v.integral) {
+        v.integer = x.get<long long>();
+      }
+    } else if (x.is_string()) {
+      v.kind = Kind::kString;
+      owned = x.get<std::string>();
+      v.text = owned;
+    } else if (x.is_null()) {
+      v.kind = Kind::kNull;
+    } else if (x.is_boolean()) {
+      v.kind = Kind::kBool;
+    } else if (x.is_array()) {
+      v.kind = Kind::kIntArray;
+      std::vector<int>* target = k == kRoute      ? &buffers->route
+                                 : k == kExcluded ? &buffers->excluded
+                                                  : &fields->scratch;
+      target->clear();
+      for (size_t e = 0; e < x.size(); ++e) {
+        const json& el = x[e];
+        if (!el.is_number_integer() ||
+            (el.is_number_unsigned() && el.get<uint64_t>() > 0x7fffffffu) ||
+            el.get<long long>() < std::numeric_limits<int>::min() ||
+            el.get<long long>() > std::numeric_limits<int>::max()) {
+          v.bad_element = static_cast<int>(e);
+          owned = el.dump();
+          v.text = owned;
+          break;
+        }
+        target->push_back(el.get<int>());
+      }
+    } else {
+      v.kind = Kind::kOther;
+    }
+  }
+  return Status::Ok();
+}
+
+std::string shown(const Value& v) {
+  switch (v.kind) {
+    case Kind::kString:
+      return "\"" + std::string(v.text) + "\"";
+    case Kind::kIntArray:
+      return "an array";
+    case Kind::kOther:
+      return v.text.size() > 40 ? std::string(v.text.substr(0, 37)) + "..." : std::string(v.text);
+    default:
+      return std::string(v.text);
+  }
+}
+
+struct TypeName {
+  const char* name;
+  EventType type;
+};
+constexpr TypeName kTypes[] = {
+    {"depart", EventType::kDepart},          {"move", EventType::kMove},
+    {"arrive", EventType::kArrive},          {"blocked", EventType::kBlocked},
+    {"broadcast", EventType::kBroadcast},    {"receive", EventType::kReceive},
+    {"reroute", EventType::kReroute},        {"backtrack", EventType::kBacktrack},
+    {"unblocked", EventType::kUnblocked},    {"finish", EventType::kFinish},
+    {"obstacle_on", EventType::kObstacleOn}, {"obstacle_off", EventType::kObstacleOff},
+};
+
+// Typed field access with TRACE.md's names in every message.
+class Extractor {
+ public:
+  Extractor(const char* type, const Fields& f, const EventLineLimits& limits)
+      : type_(type), f_(f), limits_(limits) {}
+
+  Status error(Key k, const std::string& what) const {
+    return Status::Error(std::string(type_) + "." + kKeyNames[k] + ": " + what);
+  }
+  bool present(Key k) const { return f_.v[k].kind != Kind::kAbsent; }
+
+  Status integer(Key k, int* out) const {
+    const Value& v = f_.v[k];
+    if (v.kind == Kind::kAbsent) return error(k, "missing");
+    if (v.kind != Kind::kNumber || !v.integral)
+      return error(k, "expected an integer, got " + shown(v));
+    if (v.int_overflow || v.integer < std::numeric_limits<int>::min() ||
+        v.integer > std::numeric_limits<int>::max()) {
+      return error(k, std::string(v.text) + " is out of range");
+    }
+    *out = static_cast<int>(v.integer);
+    return Status::Ok();
+  }
+  Status node(Key k, int* out) const {
+    if (Status s = integer(k, out); !s.ok()) return s;
+    if (*out < 0 || *out >= limits_.node_count) {
+      return error(k, "node " + std::to_string(*out) + " out of range (" +
+                          std::to_string(limits_.node_count) + " nodes)");
+    }
+    return Status::Ok();
+  }
+  Status vehicle(Key k, int* out) const {
+    if (Status s = integer(k, out); !s.ok()) return s;
+    if (*out < 0 || *out >= limits_.vehicle_count) {
+      return error(k, "vehicle " + std::to_string(*out) + " out of range (" +
+                          std::to_string(limits_.vehicle_count) + " vehicles)");
+    }
+    return Status::Ok();
+  }
+  Status number(Key k, double* out) const {
+    const Value& v = f_.v[k];
+    if (v.kind == Kind::kAbsent) return error(k, "missing");
+    if (v.kind != Kind::kNumber) return error(k, "expected a number, got " + shown(v));
+    if (!std::isfinite(v.number)) return error(k, std::string(v.text) + " is not finite");
+    *out = v.number;
+    return Status::Ok();
+  }
+  Status time(Key k, double* out) const {
+    if (Status s = number(k, out); !s.ok()) return s;
+    if (*out < 0) return error(k, std::string(f_.v[k].text) + " is negative");
+    return Status::Ok();
+  }
+  // A node list; `null_ok`: null is allowed and sets *is_null.
+  Status nodes(Key k, const std::vector<int>& list, bool null_ok, bool* is_null) const {
+    const Value& v = f_.v[k];
+    if (v.kind == Kind::kAbsent) return error(k, "missing");
+    if (is_null) *is_null = false;
+    if (v.kind == Kind::kNull && null_ok) {
+      *is_null = true;
+      return Status::Ok();
+    }
+    if (v.kind != Kind::kIntArray) {
+      return error(k, std::string("expected an array of node indices") +
+                          (null_ok ? " or null" : "") + ", got " + shown(v));
+    }
+    const std::string name = std::string(type_) + "." + kKeyNames[k];
+    if (v.bad_element >= 0) {
+      return Status::Error(name + "[" + std::to_string(v.bad_element) +
+                           "]: expected a node index (an integer), got " + std::string(v.text));
+    }
+    for (size_t e = 0; e < list.size(); ++e) {
+      if (list[e] < 0 || list[e] >= limits_.node_count) {
+        return Status::Error(name + "[" + std::to_string(e) + "]: node " + std::to_string(list[e]) +
+                             " out of range (" + std::to_string(limits_.node_count) + " nodes)");
+      }
+    }
+    return Status::Ok();
+  }
+  // One of `names`; *out is its position.
+  Status choice(Key k, std::initializer_list<const char*> names, int* out) const {
+    const Value& v = f_.v[k];
+    if (v.kind == Kind::kAbsent) return error(k, "missing");
+    if (v.kind == Kind::kString) {
+      int index = 0;
+      for (const char* n : names) {
+        if (v.text == n) {
+          *out = index;
+          return Status::Ok();
+        }
+        ++index;
+      }
+    }
+    std::string allowed;
+    for (const char* n : names) allowed += (allowed.empty() ? "" : ", ") + std::string(n);
+    return error(k, shown(v) + " is not one of " + allowed);
+  }
+
+ private:
+  const char* type_;
+  const Fields& f_;
+  const EventLineLimits& limits_;
+};
+
+Status build(const Fields& f, const EventLineLimits& limits, EventLineBuffers* buffers, Event* e,
+             LineType* line_type) {
+  const Value& type = f.v[kType];
+  if (type.kind == Kind::kAbsent) return Status::Error("type: missing");
+  if (type.kind != Kind::kString)
+    return Status::Error("type: expected a string, got " + shown(type));
+  const TypeName* found = nullptr;
+  for (const TypeName& t : kTypes) {
+    if (type.text == t.name) found = &t;
+  }
+  if (!found) {
+    buffers->type.assign(type.text);
+    *line_type = type.text == "summary"  ? LineType::kSummary
+                 : type.text == "header" ? LineType::kHeader
+                                         : LineType::kUnknownEvent;
+    return Status::Ok();
+  }
+  *line_type = LineType::kEvent;
+  const Extractor x(found->name, f, limits);
+  *e = Event{};
+  e->type = found->type;
+  Status s = x.time(kT, &e->t);
+  if (!s.ok()) return s;
+  const bool has_vehicle = e->type != EventType::kObstacleOn && e->type != EventType::kObstacleOff;
+  if (has_vehicle && !(s = x.vehicle(kVehicle, &e->vehicle)).ok()) return s;
+  switch (e->type) {
+    case EventType::kMove:
+    case EventType::kBacktrack:
+      if (!(s = x.node(kFrom, &e->from)).ok() || !(s = x.node(kTo, &e->to)).ok() ||
+          !(s = x.time(kArriveS, &e->arrive_s)).ok()) {
+        return s;
+      }
+      if (e->arrive_s < e->t) return x.error(kArriveS, "is before t");
+      break;
+    case EventType::kDepart:
+      if (!(s = x.node(kNode, &e->node)).ok() ||
+          !(s = x.nodes(kRoute, buffers->route, false, nullptr)).ok()) {
+        return s;
+      }
+      if (buffers->route.empty()) return x.error(kRoute, "is empty");
+      e->route = buffers->route;
+      break;
+    case EventType::kReceive:
+      if (!(s = x.node(kNode, &e->node)).ok() || !(s = x.vehicle(kSender, &e->sender)).ok()) {
+        return s;
+      }
+      break;
+    case EventType::kReroute: {
+      int reason = 0;
+      bool no_route = false;
+      if (!(s = x.node(kAt, &e->node)).ok() ||
+          !(s = x.choice(kReason, {"message", "self"}, &reason)).ok() ||
+          !(s = x.nodes(kExcluded, buffers->excluded, false, nullptr)).ok() ||
+          !(s = x.nodes(kRoute, buffers->route, true, &no_route)).ok()) {
+        return s;
+      }
+      e->reroute_reason = reason == 0 ? RerouteReason::kMessage : RerouteReason::kSelf;
+      e->excluded = buffers->excluded;
+      e->route_found = !no_route;
+      if (no_route) {
+        buffers->route.clear();
+      } else if (buffers->route.empty()) {
+        return x.error(kRoute, "is empty (null means no route was found)");
+      }
+      e->route = buffers->route;
+      break;
+    }
+    case EventType::kUnblocked: {
+      int reason = 0;
+      if (!(s = x.node(kNode, &e->node)).ok() ||
+          !(s = x.choice(kReason, {"waited", "cleared", "rerouted"}, &reason)).ok()) {
+        return s;
+      }
+      e->unblock_reason = reason == 0   ? UnblockReason::kWaited
+                          : reason == 1 ? UnblockReason::kCleared
+                                        : UnblockReason::kRerouted;
+      break;
+    }
+    case EventType::kArrive:
+    case EventType::kBlocked:
+    case EventType::kBroadcast:
+    case EventType::kFinish:
+    case EventType::kObstacleOn:
+    case EventType::kObstacleOff:
+      if (!(s = x.node(kNode, &e->node)).ok()) return s;
+      break;
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status parse_event_line(std::string_view text, const EventLineLimits& limits,
+                        EventLineBuffers* buffers, Event* out, LineType* line_type) {
+  Fields fields;
+  FastScanner scanner(text, buffers, &fields);
+  if (!scanner.scan()) {
+    // The summary (and a stray header) hold nested objects the scanner leaves to
+    // nlohmann; their readers parse them anyway, so once "type" says which, stop here.
+    const Value& type = fields.v[kType];
+    if (type.kind == Kind::kString && (type.text == "summary" || type.text == "header")) {
+      buffers->type.assign(type.text);
+      *line_type = type.text == "summary" ? LineType::kSummary : LineType::kHeader;
+      return Status::Ok();
+    }
+    if (Status s = fallback(text, buffers, &fields); !s.ok()) return s;
+  }
+  return build(fields, limits, buffers, out, line_type);
+}
+
+}  // namespace loopscope

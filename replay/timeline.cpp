@@ -1,0 +1,307 @@
+#include "replay/timeline.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "replay/trace_reader.h"
+
+namespace loopscope {
+
+const char* segment_kind_name(SegmentKind kind) {
+  switch (kind) {
+    case SegmentKind::kNotDeparted:
+      return "not_departed";
+    case SegmentKind::kAtNode:
+      return "at_node";
+    case SegmentKind::kMoving:
+      return "moving";
+    case SegmentKind::kBacktracking:
+      return "backtracking";
+    case SegmentKind::kBlocked:
+      return "blocked";
+    case SegmentKind::kFinished:
+      return "finished";
+  }
+  return "?";
+}
+
+namespace {
+// Number of entries of sorted `times` that are <= t.
+size_t count_upto(const std::vector<double>& times, double t) {
+  return static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+}
+}  // namespace
+
+namespace {
+
+// Append-only storage in fixed chunks: it never moves what it holds, so a trace of
+// millions of events is staged without the copies and page touches of a doubling vector.
+template <class T>
+class Staging {
+ public:
+  void push(const T& x, int owner) {
+    if (size_ % kChunk == 0) {
+      items_.push_back(std::make_unique<T[]>(kChunk));
+      owners_.push_back(std::make_unique<int[]>(kChunk));
+    }
+    items_.back()[size_ % kChunk] = x;
+    owners_.back()[size_ % kChunk] = owner;
+    ++size_;
+  }
+  // Moves vehicle i's items to out[begin[i], begin[i + 1]), keeping their order (a
+  // counting sort by owner), and frees the chunks.
+  void group_into(size_t vehicles, std::vector<T>* out, std::vector<size_t>* begin) {
+    begin->assign(vehicles + 1, 0);
+    for_each([&](const T&, int owner) { ++(*begin)[static_cast<size_t>(owner) + 1]; });
+    for (size_t i = 0; i < vehicles; ++i) (*begin)[i + 1] += (*begin)[i];
+    std::vector<size_t> fill(begin->begin(), begin->end() - 1);
+    out->resize(size_);
+    for_each([&](const T& x, int owner) { (*out)[fill[static_cast<size_t>(owner)]++] = x; });
+    items_.clear();
+    owners_.clear();
+    size_ = 0;
+  }
+
+ private:
+  static constexpr size_t kChunk = size_t{1} << 14;
+  template <class F>
+  void for_each(F f) const {
+    for (size_t k = 0; k < size_; ++k)
+      f(items_[k / kChunk][k % kChunk], owners_[k / kChunk][k % kChunk]);
+  }
+  std::vector<std::unique_ptr<T[]>> items_;
+  std::vector<std::unique_ptr<int[]>> owners_;
+  size_t size_ = 0;
+};
+
+}  // namespace
+
+// Turns the checked event stream into the index. Each vehicle's current segment is kept
+// in a small dense array; closed segments, route plans, memory insertions and reroute
+// times are staged in event order and grouped by vehicle at the end. Per vehicle it
+// keeps only what the next event needs: its current segment, the nodes it was blocked
+// at, O_i.
+class TimelineBuilder {
+ public:
+  explicit TimelineBuilder(Timeline* out) : t_(*out) {}
+
+  void begin() {
+    const TraceHeader& h = t_.header_;
+    const size_t n = h.scenario.vehicles.size();
+    blocked_at_.assign(n, {});
+    known_.assign(n, {});
+    finished_.assign(n, 0);
+    open_.resize(n);
+    for (size_t i = 0; i < n; ++i) open_[i].to = h.scenario.vehicles[i].source;
+  }
+
+  void on_event(const Event& e) {
+    const TraceHeader& h = t_.header_;
+    if (e.type == EventType::kBroadcast) {
+      t_.messages_.push_back(e.t);
+      // Every unfinished vehicle but the sender receives it (MODEL.md "Delivery"), with or
+      // without receive lines in the trace: both kinds give the same O_i.
+      if (h.config.memory) {
+        for (int j = 0; j < static_cast<int>(known_.size()); ++j) {
+          if (j != e.vehicle && !finished_[static_cast<size_t>(j)] && h.traces_vehicle(j)) {
+            remember(j, e.node, e.t);
+          }
+        }
+      }
+      return;
+    }
+    if (e.vehicle < 0) return;  // obstacle windows come from the header
+    const int i = e.vehicle;
+    const Segment& last = open_[static_cast<size_t>(i)];
+    switch (e.type) {
+      case EventType::kDepart:
+        t_.departs_.push_back(e.t);
+        push(i, e.t, kInf, -1, e.node, SegmentKind::kAtNode);
+        plan(i, e.t, 0, e.route);
+        break;
+      case EventType::kMove:
+        push(i, e.t, e.arrive_s, e.from, e.to, SegmentKind::kMoving, 1);
+        break;
+      case EventType::kBacktrack:
+        t_.backtracks_.push_back(e.t);
+        push(i, e.t, e.arrive_s, e.from, e.to, SegmentKind::kBacktracking);
+        break;
+      case EventType::kArrive:
+        push(i, e.t, kInf, last.from, e.node, SegmentKind::kAtNode);
+        break;
+      case EventType::kBlocked: {
+        t_.encounters_.push_back(e.t);
+        std::vector<int>& seen = blocked_at_[static_cast<size_t>(i)];
+        auto it = std::lower_bound(seen.begin(), seen.end(), e.node);
+        if (it != seen.end() && *it == e.node) {
+          t_.repeats_.push_back(e.t);
+        } else {
+          seen.insert(it, e.node);
+        }
+        blocked_change(e.t, +1);
+        push(i, e.t, kInf, last.from, e.node, SegmentKind::kBlocked, 0, 1);
+        if (h.config.memory) remember(i, e.node, e.t);
+        break;
+      }
+      case EventType::kUnblocked:
+        blocked_change(e.t, -1);
+        push(i, e.t, kInf, last.from, e.node, SegmentKind::kAtNode);
+        break;
+      case EventType::kFinish:
+        t_.finishes_.push_back(e.t);
+        finished_[static_cast<size_t>(i)] = 1;
+        push(i, e.t, kInf, last.from, e.node, SegmentKind::kFinished);
+        break;
+      case EventType::kReroute:
+        t_.reroutes_.push_back(e.t);
+        reroutes_.push(e.t, i);
+        if (e.route_found) plan(i, e.t, last.moves, e.route);
+        break;
+      case EventType::kReceive:
+        if (h.config.memory) remember(i, e.node, e.t);  // already known from the broadcast
+        break;
+      case EventType::kBroadcast:
+      case EventType::kObstacleOn:
+      case EventType::kObstacleOff:
+        break;
+    }
+  }
+
+  void finish() {
+    const size_t n = open_.size();
+    for (size_t i = 0; i < n; ++i) segments_.push(open_[i], static_cast<int>(i));
+    segments_.group_into(n, &t_.segments_, &t_.segment_begin_);
+    plans_.group_into(n, &t_.plans_, &t_.plan_begin_);
+    memory_.group_into(n, &t_.memory_, &t_.memory_begin_);
+    reroutes_.group_into(n, &t_.vehicle_reroutes_, &t_.vehicle_reroute_begin_);
+  }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  void push(int i, double t0, double t1, int from, int to, SegmentKind kind,
+            uint32_t more_moves = 0, uint32_t more_encounters = 0) {
+    Segment& open = open_[static_cast<size_t>(i)];
+    if (open.kind != SegmentKind::kMoving && open.kind != SegmentKind::kBacktracking) open.t1 = t0;
+    segments_.push(open, i);
+    open.t0 = t0;
+    open.t1 = t1;
+    open.from = from;
+    open.to = to;
+    open.kind = kind;
+    open.moves += more_moves;
+    open.encounters += more_encounters;
+  }
+  void plan(int i, double t, uint32_t moves, std::span<const int> route) {
+    plans_.push({t, moves, static_cast<uint32_t>(t_.route_nodes_.size()),
+                 static_cast<uint32_t>(route.size())},
+                i);
+    t_.route_nodes_.insert(t_.route_nodes_.end(), route.begin(), route.end());
+  }
+  void remember(int i, int node, double t) {
+    std::vector<int>& k = known_[static_cast<size_t>(i)];
+    auto it = std::lower_bound(k.begin(), k.end(), node);
+    if (it != k.end() && *it == node) return;
+    k.insert(it, node);
+    memory_.push({t, node}, i);
+  }
+  void blocked_change(double t, int delta) {
+    const int now = (t_.blocked_n_.empty() ? 0 : t_.blocked_n_.back()) + delta;
+    t_.blocked_t_.push_back(t);
+    t_.blocked_n_.push_back(now);
+  }
+
+  Timeline& t_;
+  std::vector<Segment> open_;  // per vehicle: its current segment
+  Staging<Segment> segments_;  // closed segments
+  Staging<Timeline::RoutePlan> plans_;
+  Staging<Timeline::MemoryInsert> memory_;
+  Staging<double> reroutes_;
+  std::vector<std::vector<int>> blocked_at_;
+  std::vector<std::vector<int>> known_;  // O_i so far
+  std::vector<char> finished_;
+};
+
+Status Timeline::load(const std::string& path, Timeline* out) {
+  TraceReader reader;
+  if (Status s = reader.open(path); !s.ok()) return s;
+  Timeline t;
+  t.path_ = path;
+  t.header_ = reader.header();
+  TimelineBuilder builder(&t);
+  builder.begin();
+  TraceEventLine line;
+  while (reader.next(&line)) builder.on_event(line.event);
+  if (!reader.status().ok()) return reader.status();
+  builder.finish();
+  if (reader.complete()) t.summary_ = reader.summary();
+  t.warnings_ = reader.warnings();
+  t.event_count_ = reader.event_count();
+  t.last_event_t_ = reader.last_t();
+  *out = std::move(t);
+  return Status::Ok();
+}
+
+double Timeline::end_s() const { return summary_ ? summary_->t : last_event_t_; }
+
+size_t Timeline::segment_index_at(int vehicle, double t) const {
+  const std::span<const Segment> s = segments(vehicle);
+  auto it = std::upper_bound(s.begin() + 1, s.end(), t,
+                             [](double x, const Segment& seg) { return x < seg.t0; });
+  return static_cast<size_t>(it - s.begin()) - 1;
+}
+
+std::span<const int> Timeline::route_at(int vehicle, double t) const {
+  const Segment& seg = segment_at(vehicle, t);
+  if (seg.kind == SegmentKind::kNotDeparted || seg.kind == SegmentKind::kFinished) return {};
+  const auto first = plans_.begin() + static_cast<std::ptrdiff_t>(plan_begin_[vehicle]);
+  const auto last = plans_.begin() + static_cast<std::ptrdiff_t>(plan_begin_[vehicle + 1]);
+  auto it = std::upper_bound(first, last, t, [](double x, const RoutePlan& p) { return x < p.t; });
+  if (it == first) return {};
+  const RoutePlan& p = *(it - 1);
+  const uint32_t offset = std::min(seg.moves - p.moves_at, p.size);
+  return std::span<const int>(route_nodes_).subspan(p.begin + offset, p.size - offset);
+}
+
+void Timeline::memory_at(int vehicle, double t, std::vector<int>* out) const {
+  const auto first = memory_.begin() + static_cast<std::ptrdiff_t>(memory_begin_[vehicle]);
+  const auto last = memory_.begin() + static_cast<std::ptrdiff_t>(memory_begin_[vehicle + 1]);
+  auto end =
+      std::upper_bound(first, last, t, [](double x, const MemoryInsert& a) { return x < a.t; });
+  out->clear();
+  for (auto it = first; it != end; ++it) out->push_back(it->node);
+  std::sort(out->begin(), out->end());
+}
+
+int Timeline::recalculations_at(int vehicle, double t) const {
+  const auto first =
+      vehicle_reroutes_.begin() + static_cast<std::ptrdiff_t>(vehicle_reroute_begin_[vehicle]);
+  const auto last =
+      vehicle_reroutes_.begin() + static_cast<std::ptrdiff_t>(vehicle_reroute_begin_[vehicle + 1]);
+  return static_cast<int>(std::upper_bound(first, last, t) - first);
+}
+
+void Timeline::active_obstacles_at(double t, std::vector<int>* out) const {
+  out->clear();
+  for (const ObstacleSpec& o : header_.scenario.obstacles) {
+    if (o.appear_s <= t && t < o.clear_s) out->push_back(o.node);
+  }
+  std::sort(out->begin(), out->end());
+  out->erase(std::unique(out->begin(), out->end()), out->end());
+}
+
+TimelineCounters Timeline::counters_at(double t) const {
+  TimelineCounters c;
+  c.departed = static_cast<int>(count_upto(departs_, t));
+  c.finished = static_cast<int>(count_upto(finishes_, t));
+  c.recalculations = static_cast<int>(count_upto(reroutes_, t));
+  c.encounters = static_cast<int>(count_upto(encounters_, t));
+  c.repeat_encounters = static_cast<int>(count_upto(repeats_, t));
+  c.backtracks = static_cast<int>(count_upto(backtracks_, t));
+  c.messages = static_cast<int>(count_upto(messages_, t));
+  const size_t k = count_upto(blocked_t_, t);
+  c.blocked = k == 0 ? 0 : blocked_n_[k - 1];
+  return c;
+}
+
+}  // namespace loopscope

@@ -1,0 +1,126 @@
+#pragma once
+// A trace indexed over time: each vehicle's trip as time segments, its planned routes and
+// known-obstacle set as they change, and the run's counters, so that any moment is a
+// handful of binary searches away (replay/state.h puts them together).
+//
+// Built in one streaming pass over the trace; memory grows with the vehicles, segments,
+// route changes and memory insertions, never with the text.
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "replay/trace_header.h"
+#include "replay/trace_summary.h"
+#include "sim/status.h"
+
+namespace loopscope {
+
+enum class SegmentKind : uint8_t {
+  kNotDeparted,   // at its source, before departure
+  kAtNode,        // at a node between two steps (only lasts when a trace is cut short)
+  kMoving,        // along arc from->to
+  kBacktracking,  // back from the obstacle to p_prev (from->to, arc or not)
+  kBlocked,       // at an obstacle node
+  kFinished,      // at its destination
+};
+const char* segment_kind_name(SegmentKind kind);
+
+// One stretch of a trip over which the position follows one rule. A segment holds from its
+// t0 until the next segment's t0 (several may start at the same t: the last one counts).
+struct Segment {
+  double t0 = -std::numeric_limits<double>::infinity();
+  double t1 = std::numeric_limits<double>::infinity();  // moving: arrival; else its end
+  int from = -1;  // moving: the arc's tail; at a node: where it came from (-1: nowhere yet)
+  int to = -1;    // moving: the arc's head; at a node: the node
+  SegmentKind kind = SegmentKind::kNotDeparted;
+  uint32_t moves = 0;       // forward moves started so far, this one included
+  uint32_t encounters = 0;  // blocked events so far, this one included
+};
+
+// Monotone run counters at one moment.
+struct TimelineCounters {
+  int departed = 0;
+  int finished = 0;
+  int blocked = 0;  // blocked right now
+  int recalculations = 0;
+  int encounters = 0;
+  int repeat_encounters = 0;
+  int backtracks = 0;
+  int messages = 0;
+};
+
+class Timeline {
+ public:
+  // Reads and indexes the trace at `path`. A trace cut short loads with a warning.
+  static Status load(const std::string& path, Timeline* out);
+
+  const TraceHeader& header() const { return header_; }
+  const std::string& path() const { return path_; }
+  bool complete() const { return summary_.has_value(); }
+  const std::optional<TraceSummary>& summary() const { return summary_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  int64_t event_count() const { return event_count_; }
+  // When the run ended: the summary's t, or the last event's t for a trace cut short.
+  double end_s() const;
+  double last_event_t() const { return last_event_t_; }
+  int vehicle_count() const { return header_.vehicle_count(); }
+
+  std::span<const Segment> segments(int vehicle) const {
+    return std::span<const Segment>(segments_).subspan(
+        segment_begin_[vehicle], segment_begin_[vehicle + 1] - segment_begin_[vehicle]);
+  }
+  // The segment vehicle i is in at t, after every event with time <= t (binary search).
+  size_t segment_index_at(int vehicle, double t) const;
+  const Segment& segment_at(int vehicle, double t) const {
+    return segments_[segment_begin_[vehicle] + segment_index_at(vehicle, t)];
+  }
+  // Its planned route at t from the decision node on (empty before departure and after
+  // finishing).
+  std::span<const int> route_at(int vehicle, double t) const;
+  // O_i at t, ascending (empty without memory).
+  void memory_at(int vehicle, double t, std::vector<int>* out) const;
+  int recalculations_at(int vehicle, double t) const;
+  // Nodes with an open obstacle window at t ([appear_s, clear_s) from the header, which
+  // the trace's obstacle_on/off lines were checked against), ascending and distinct.
+  void active_obstacles_at(double t, std::vector<int>* out) const;
+  TimelineCounters counters_at(double t) const;
+
+ private:
+  friend class TimelineBuilder;
+  struct RoutePlan {
+    double t;
+    uint32_t moves_at;     // the vehicle's moves when it was planned: route_at's offset
+    uint32_t begin, size;  // into route_nodes_
+  };
+  struct MemoryInsert {
+    double t;
+    int node;
+  };
+  std::string path_;
+  TraceHeader header_;
+  std::optional<TraceSummary> summary_;
+  std::vector<std::string> warnings_;
+  int64_t event_count_ = 0;
+  double last_event_t_ = 0.0;
+  // Per vehicle, flat (RoutingKit style): vehicle i's entries of each array are
+  // [begin[i], begin[i + 1]), in time order.
+  std::vector<Segment> segments_;
+  std::vector<size_t> segment_begin_;
+  std::vector<RoutePlan> plans_;
+  std::vector<size_t> plan_begin_;
+  std::vector<MemoryInsert> memory_;  // only new nodes
+  std::vector<size_t> memory_begin_;
+  std::vector<double> vehicle_reroutes_;  // t of each recalculation
+  std::vector<size_t> vehicle_reroute_begin_;
+  std::vector<int> route_nodes_;
+  // Times of each counter's steps (events are in time order, so these are sorted).
+  std::vector<double> departs_, finishes_, reroutes_, encounters_, repeats_, backtracks_, messages_;
+  std::vector<double> blocked_t_;  // t of each change of the blocked count ...
+  std::vector<int> blocked_n_;     // ... and the count after it
+};
+
+}  // namespace loopscope

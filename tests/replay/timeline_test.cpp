@@ -1,0 +1,103 @@
+#include "replay/timeline.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/replay/replay_test_support.h"
+
+namespace loopscope {
+namespace {
+
+using testing::kLoopA;
+using testing::kLoopB;
+using testing::kLoopC;
+using testing::kLoopD;
+using testing::kLoopP;
+using testing::kLoopS;
+
+class TimelineOnLoopC6 : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const Status s = Timeline::load(testing::fixture("loop_c6.jsonl"), &timeline_);
+    ASSERT_TRUE(s.ok()) << s.message();
+  }
+  Timeline timeline_;
+};
+
+TEST_F(TimelineOnLoopC6, SegmentsFollowTheTripInOrder) {
+  // Config 6 (tests/sim/engine_test.cpp): S->P->A, blocked 8 s, back to P, P->B, blocked,
+  // back to P, P->C->D; 40 s in all.
+  std::vector<SegmentKind> kinds;
+  std::vector<int> where;
+  for (const Segment& s : timeline_.segments(0)) {
+    if (s.kind == SegmentKind::kAtNode) continue;  // instants between steps
+    kinds.push_back(s.kind);
+    where.push_back(s.to);
+  }
+  using K = SegmentKind;
+  EXPECT_EQ(kinds, (std::vector<K>{K::kNotDeparted, K::kMoving, K::kMoving, K::kBlocked,
+                                   K::kBacktracking, K::kMoving, K::kBlocked, K::kBacktracking,
+                                   K::kMoving, K::kMoving, K::kFinished}));
+  EXPECT_EQ(where, (std::vector<int>{kLoopS, kLoopP, kLoopA, kLoopA, kLoopP, kLoopB, kLoopB, kLoopP,
+                                     kLoopC, kLoopD, kLoopD}));
+  const Segment& blocked = timeline_.segment_at(0, 5.0);
+  EXPECT_EQ(blocked.kind, SegmentKind::kBlocked);
+  EXPECT_EQ(blocked.t0, 4.0);
+  EXPECT_EQ(blocked.t1, 12.0);  // the self trigger, 8 s later
+  EXPECT_EQ(blocked.encounters, 1u);
+  EXPECT_EQ(timeline_.segment_at(0, 12.0).kind, SegmentKind::kBacktracking);
+  EXPECT_EQ(timeline_.segment_at(0, 40.0).kind, SegmentKind::kFinished);
+  EXPECT_EQ(timeline_.segment_at(0, -3.0).kind, SegmentKind::kNotDeparted);
+}
+
+TEST_F(TimelineOnLoopC6, RoutesMemoryAndCountersChangeWhenTheEventsSay) {
+  auto route = [&](double t) {
+    const auto r = timeline_.route_at(0, t);
+    return std::vector<int>(r.begin(), r.end());
+  };
+  EXPECT_TRUE(route(-1).empty());
+  EXPECT_EQ(route(1.0), (std::vector<int>{kLoopP, kLoopA, kLoopD}));   // from the arc's head
+  EXPECT_EQ(route(5.0), (std::vector<int>{kLoopA, kLoopD}));           // blocked at A
+  EXPECT_EQ(route(13.0), (std::vector<int>{kLoopP, kLoopB, kLoopD}));  // backtracking to P
+  EXPECT_EQ(route(15.0), (std::vector<int>{kLoopB, kLoopD}));
+  EXPECT_EQ(route(30.0), (std::vector<int>{kLoopC, kLoopD}));
+  EXPECT_TRUE(route(41.0).empty());
+
+  std::vector<int> memory;
+  timeline_.memory_at(0, 3.9, &memory);
+  EXPECT_TRUE(memory.empty());
+  timeline_.memory_at(0, 4.0, &memory);
+  EXPECT_EQ(memory, (std::vector<int>{kLoopA}));
+  timeline_.memory_at(0, 17.0, &memory);
+  EXPECT_EQ(memory, (std::vector<int>{kLoopA, kLoopB}));
+
+  EXPECT_EQ(timeline_.recalculations_at(0, 11.9), 0);
+  EXPECT_EQ(timeline_.recalculations_at(0, 12.0), 1);
+  EXPECT_EQ(timeline_.recalculations_at(0, 99.0), 2);
+  const TimelineCounters c = timeline_.counters_at(20.0);
+  EXPECT_EQ(c.departed, 1);
+  EXPECT_EQ(c.finished, 0);
+  EXPECT_EQ(c.blocked, 1);
+  EXPECT_EQ(c.encounters, 2);
+  EXPECT_EQ(c.repeat_encounters, 0);
+  EXPECT_EQ(c.backtracks, 1);
+  EXPECT_EQ(c.messages, 2);
+  EXPECT_EQ(timeline_.counters_at(40.0).finished, 1);
+  EXPECT_TRUE(timeline_.complete());
+  EXPECT_EQ(timeline_.end_s(), 40.0);
+}
+
+TEST(Timeline, AVehicleWithoutMemoryKnowsNothingAndLoadErrorsPassThrough) {
+  Timeline t;
+  ASSERT_TRUE(Timeline::load(testing::fixture("loop_c4.jsonl"), &t).ok());
+  std::vector<int> memory{1};
+  t.memory_at(0, 299.0, &memory);
+  EXPECT_TRUE(memory.empty());
+  EXPECT_GE(t.counters_at(300.0).repeat_encounters, 2);
+  const Status bad = Timeline::load(testing::fixture("bad/move_no_arc.jsonl"), &t);
+  EXPECT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("move_no_arc.jsonl:9: move: no arc 1->3"), std::string::npos)
+      << bad.message();
+}
+
+}  // namespace
+}  // namespace loopscope
