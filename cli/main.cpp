@@ -10,6 +10,8 @@
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "cli/merge_command.h"
+#include "cli/plot_command.h"
+#include "cli/render_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"loopscope: routing loops in multi-agent vehicle rerouting"};
@@ -24,6 +26,12 @@ int main(int argc, char** argv) {
   CLI::App* sweep = loopscope::add_sweep_command(app, &sweep_options);
   loopscope::MergeCommandOptions merge_options;
   CLI::App* merge = loopscope::add_merge_command(app, &merge_options);
+  loopscope::PlotCommandOptions plot_options;
+  const loopscope::PlotCommand plot = loopscope::add_plot_command(app, &plot_options);
+  loopscope::RenderFramesOptions render_frames_options;
+  loopscope::RenderFigureOptions render_figure_options;
+  const loopscope::RenderCommand render =
+      loopscope::add_render_command(app, &render_frames_options, &render_figure_options);
   loopscope::NetworkCommandOptions network_options;
   const loopscope::NetworkCommand network = loopscope::add_network_command(app, &network_options);
 
@@ -43,6 +51,10 @@ int main(int argc, char** argv) {
   if (replay->parsed()) return loopscope::replay_command(replay_options);
   if (sweep->parsed()) return loopscope::sweep_command(sweep_options);
   if (merge->parsed()) return loopscope::merge_command(merge_options);
+  if (plot.boxplot->parsed()) return loopscope::plot_boxplot_command(plot_options);
+  if (plot.lines->parsed()) return loopscope::plot_lines_command(plot_options);
+  if (render.frames->parsed()) return loopscope::render_frames_command(render_frames_options);
+  if (render.figure->parsed()) return loopscope::render_figure_command(render_figure_options);
   if (network.generate->parsed()) return loopscope::network_generate_command(network_options);
   if (network.info->parsed()) return loopscope::network_info_command(network_options);
   return 2;

@@ -16,3 +16,24 @@ echo "wrote $out/comparison.txt, $out/comparison.json and $out/traces/" >&2
 # with its tables and the comparison with the paper: runs.csv, vehicles.csv, summary.*,
 # table1.*, paper-comparison.md, manifest.json.
 "$bin" sweep --seed 1 --out "$out"
+# The paper's Figures 5-8 (issue 7, docs/charts.md) from that sweep, as PNG (200 dpi) and PDF:
+# per-vehicle travel time boxplots (Figure 5: 15 vehicles, 6 obstacles; Figure 6: 55 vehicles,
+# 20 obstacles) and mean travel time per configuration, one line per vehicle count, with 95%
+# CI bands (Figures 7 and 8: 6 and 20 obstacles, the paper's configuration order); all
+# left-right, as in the paper.
+mkdir -p "$out/figures"
+for ext in png pdf; do
+  "$bin" plot boxplot --runs "$out" --vehicles 15 --obstacles 6 -o "$out/figures/fig5_boxplot_15v_6obs.$ext"
+  "$bin" plot boxplot --runs "$out" --vehicles 55 --obstacles 20 -o "$out/figures/fig6_boxplot_55v_20obs.$ext"
+  "$bin" plot lines --runs "$out" --obstacles 6 --paper-order -o "$out/figures/fig7_lines_6obs.$ext"
+  "$bin" plot lines --runs "$out" --obstacles 20 --paper-order -o "$out/figures/fig8_lines_20obs.$ext"
+done
+# The paper's Figures 2 and 4 (issue 5, docs/rendering.md) from a Config 4 run of the default
+# scenario: the network with its obstacle nodes and example trajectories, and the routing loop
+# in six panels around the loop episode replay's loop finder picks; as PNG, PDF and SVG.
+"$bin" run --config 4 --seed 1 --trace "$out/traces/config4.jsonl" > /dev/null
+for fig in 2:fig2_network 4:fig4_routing_loop; do
+  name=${fig#*:}
+  "$bin" render figure "$out/traces/config4.jsonl" --figure "${fig%%:*}" \
+    -o "$out/figures/$name.png" -o "$out/figures/$name.pdf" -o "$out/figures/$name.svg"
+done

@@ -1,0 +1,229 @@
+// One boxplot PNG, ours against matplotlib drawing the same data in the same run.
+//
+//   charts_bench [N] [--no-matplotlib]
+//
+// Draws a six-box boxplot (6 x 165 per-vehicle travel times: 55 vehicles x 3 trials) at
+// 8 x 5 in and 200 dpi (1600 x 1000 pixels) N times (default 20) -- statistics, draw list,
+// Cairo rasterization and the PNG file -- then has /usr/bin/python3 draw the same data N
+// times with matplotlib (Agg, savefig to PNG) timed inside Python, so neither side counts
+// process start or imports. Prints the median milliseconds of each and the ratio.
+//
+// Compiled into nothing unless LOOPSCOPE_CHARTS_BENCH is defined: bench/CMakeLists.txt
+// globs every *_bench.cpp into sim_bench, which does not link the render library.
+#ifdef LOOPSCOPE_CHARTS_BENCH
+
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "render/boxplot_chart.h"
+#include "render/cairo_canvas.h"
+#include "render/palette.h"
+#include "render/sweep_chart_data.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using loopscope::BoxplotSpec;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// CPU time of the whole process (every thread), in ms: less disturbed than wall time when
+// other work shares the machine.
+double process_cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// Skewed, deterministic per-vehicle travel times shaped like the paper's Figure 6.
+BoxplotSpec bench_spec() {
+  BoxplotSpec spec;
+  spec.title = "Travel time per vehicle: 55 vehicles, 20 obstacles, left-right (3 trials)";
+  spec.y_label = "Travel time (s)";
+  const double base[6] = {18, 35, 33, 40, 30, 29};
+  const double spread[6] = {10, 30, 28, 250, 22, 20};
+  const int n = 165;
+  for (int c = 0; c < 6; ++c) {
+    loopscope::BoxSeries box;
+    box.label = loopscope::config_tick_label(c + 1);
+    box.color = loopscope::config_color(c + 1);
+    for (int k = 0; k < n; ++k) {
+      const double u = static_cast<double>((k * 37) % n) / (n - 1);
+      box.values.push_back(base[c] + spread[c] * u * u);
+    }
+    if (c != 0 && c != 3) {
+      for (int k = 0; k < 4; ++k) box.values.push_back(base[c] + spread[c] * (2.6 + 0.3 * k));
+    }
+    spec.boxes.push_back(std::move(box));
+  }
+  return spec;
+}
+
+// The same boxplot in matplotlib: showmeans, 1.5 IQR whiskers, labels, title, y grid.
+const char* kMatplotlibScript = R"PY(
+import json, sys, time, statistics
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+spec = json.load(open(sys.argv[1]))
+n = int(sys.argv[2])
+out = sys.argv[3]
+times = []
+cpu = []
+for i in range(n + 1):
+    t0 = time.perf_counter()
+    c0 = time.process_time()
+    fig, ax = plt.subplots(figsize=(8, 5), dpi=200)
+    ax.boxplot(spec["values"], labels=spec["labels"], showmeans=True, whis=1.5)
+    ax.set_title(spec["title"])
+    ax.set_ylabel(spec["y_label"])
+    ax.set_xlabel("Configuration")
+    ax.grid(axis="y")
+    fig.savefig(out, dpi=200)
+    plt.close(fig)
+    if i > 0:  # the first figure warms matplotlib's caches, as our first one does ours
+        times.append((time.perf_counter() - t0) * 1000.0)
+        cpu.append((time.process_time() - c0) * 1000.0)
+print("%.3f %.3f %.3f" % (statistics.median(times), min(times), statistics.median(cpu)))
+)PY";
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return out + "\"";
+}
+
+bool write_matplotlib_input(const BoxplotSpec& spec, const std::string& path) {
+  std::ofstream out(path);
+  out << "{\"title\":" << json_string(spec.title) << ",\"y_label\":" << json_string(spec.y_label)
+      << ",\"labels\":[";
+  for (size_t i = 0; i < spec.boxes.size(); ++i) {
+    out << (i ? "," : "") << json_string(spec.boxes[i].label);
+  }
+  out << "],\"values\":[";
+  char buf[32];
+  for (size_t i = 0; i < spec.boxes.size(); ++i) {
+    out << (i ? "," : "") << "[";
+    for (size_t k = 0; k < spec.boxes[i].values.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%.17g", spec.boxes[i].values[k]);
+      out << (k ? "," : "") << buf;
+    }
+    out << "]";
+  }
+  out << "]}\n";
+  return static_cast<bool>(out);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int n = 20;
+  bool matplotlib = true;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--no-matplotlib") == 0) {
+      matplotlib = false;
+    } else {
+      n = std::max(1, std::atoi(argv[i]));
+    }
+  }
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("loopscope_charts_bench_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string ours_png = (dir / "ours.png").string();
+
+  const BoxplotSpec spec = bench_spec();
+  const auto cold_start = Clock::now();
+  loopscope::FontSet fonts;
+  if (auto s = loopscope::load_font_set(std::string(LOOPSCOPE_ASSET_DIR) + "/fonts", &fonts);
+      !s.ok()) {
+    std::fprintf(stderr, "charts_bench: %s\n", s.message().c_str());
+    return 1;
+  }
+  loopscope::CairoCanvas canvas(fonts);
+  const double dpi = 200.0;
+  std::vector<double> total, build, raster, png, cpu;
+  for (int i = 0; i <= n; ++i) {  // run 0 warms the glyph cache and is not counted
+    const auto t0 = Clock::now();
+    const double c0 = process_cpu_ms();
+    const loopscope::DrawList list = loopscope::build_boxplot(spec, fonts);
+    const auto t1 = Clock::now();
+    canvas.rasterize(list, loopscope::scale_for_dpi(dpi));
+    const auto t2 = Clock::now();
+    if (auto s = canvas.write_png(ours_png); !s.ok()) {
+      std::fprintf(stderr, "charts_bench: %s\n", s.message().c_str());
+      return 1;
+    }
+    const auto t3 = Clock::now();
+    const double c3 = process_cpu_ms();
+    if (i == 0) {
+      std::printf("ours: first figure (fonts loaded, canvas made, glyphs cached) %.2f ms\n",
+                  ms_since(cold_start));
+      continue;
+    }
+    build.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    raster.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+    png.push_back(std::chrono::duration<double, std::milli>(t3 - t2).count());
+    total.push_back(std::chrono::duration<double, std::milli>(t3 - t0).count());
+    cpu.push_back(c3 - c0);
+  }
+  const double ours = median(total);
+  std::printf(
+      "ours: %d boxplot PNGs of %dx%d, median %.2f ms each (min %.2f): stats + draw list "
+      "%.2f, Cairo %.2f, PNG write %.2f; file %ju bytes\n",
+      n, canvas.pixels().width, canvas.pixels().height, ours,
+      *std::min_element(total.begin(), total.end()), median(build), median(raster), median(png),
+      static_cast<uintmax_t>(std::filesystem::file_size(ours_png)));
+  std::printf("ours: CPU time (all threads) median %.2f ms a figure\n", median(cpu));
+
+  if (!matplotlib) {
+    std::filesystem::remove_all(dir);
+    return 0;
+  }
+  const std::string script = (dir / "mpl_boxplot.py").string();
+  const std::string input = (dir / "data.json").string();
+  std::ofstream(script) << kMatplotlibScript;
+  if (!write_matplotlib_input(spec, input)) {
+    std::fprintf(stderr, "charts_bench: cannot write %s\n", input.c_str());
+    return 1;
+  }
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + input + "' " + std::to_string(n) +
+                          " '" + (dir / "matplotlib.png").string() + "'";
+  std::FILE* pipe = ::popen(cmd.c_str(), "r");
+  char line[256] = "";
+  const bool got = pipe && std::fgets(line, sizeof line, pipe);
+  const int status = pipe ? ::pclose(pipe) : -1;
+  double mpl = 0.0, mpl_min = 0.0, mpl_cpu = 0.0;
+  if (!got || status != 0 || std::sscanf(line, "%lf %lf %lf", &mpl, &mpl_min, &mpl_cpu) != 3) {
+    std::printf(
+        "matplotlib: not measured (/usr/bin/python3 with python3-matplotlib is needed: "
+        "apt-get install python3-matplotlib)\n");
+    std::filesystem::remove_all(dir);
+    return 0;
+  }
+  std::printf("matplotlib %s: %d boxplot PNGs of 1600x1000, median %.2f ms each (min %.2f)\n",
+              "(Agg, in-process)", n, mpl, mpl_min);
+  std::printf("matplotlib: CPU time median %.2f ms a figure\n", mpl_cpu);
+  std::printf("ratio: ours is %.1fx faster in wall time, %.1fx in CPU time (goal: at least 20x)\n",
+              mpl / ours, mpl_cpu / median(cpu));
+  std::filesystem::remove_all(dir);
+  return 0;
+}
+
+#endif  // LOOPSCOPE_CHARTS_BENCH

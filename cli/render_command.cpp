@@ -1,0 +1,223 @@
+#include "cli/render_command.h"
+
+#include <unistd.h>
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "cli/assets.h"
+#include "render/cairo_canvas.h"
+#include "render/figure_file.h"
+#include "render/font.h"
+#include "render/frame_pngs.h"
+#include "render/paper_figures.h"
+#include "replay/timeline.h"
+
+namespace loopscope {
+
+RenderCommand add_render_command(CLI::App& app, RenderFramesOptions* f, RenderFigureOptions* g) {
+  CLI::App* cmd = app.add_subcommand("render", "Draw frames of a trace, or the paper's figures");
+  cmd->require_subcommand(1);
+  RenderCommand out;
+
+  out.frames = cmd->add_subcommand("frames", "Write frame_00000.png ... of a stretch of a trace");
+  out.frames->add_option("trace", f->trace, "Trace file (.jsonl)")->required();
+  out.frames->add_option("-o,--out", f->out, "Output directory")->required();
+  out.frames->add_option("--fps", f->fps, "Frames a video second (default 30)");
+  out.frames->add_option("--speed", f->speed, "Sim seconds a video second (default 10)");
+  out.frames->add_option("--from", f->from_s, "First frame's sim time, seconds (default 0)");
+  out.frames->add_option("--to", f->to, "Last sim time, seconds (default: the run's end)");
+  out.frames->add_option("--size", f->size, "Frame size WIDTHxHEIGHT (default 1920x1080)");
+  out.frames->add_option("--backend", f->backend, "gl (OpenGL via OSMesa) or cairo")
+      ->check(CLI::IsMember({"gl", "cairo"}));
+  out.frames->add_option("--follow", f->follow, "Keep vehicle V centred (and in focus)")
+      ->check(CLI::Range(0, 100000000));
+  out.frames->add_option("--zoom", f->zoom, "Zoom (default 1; 2.5 when following)");
+  out.frames->add_option("--focus", f->focus, "Vehicles whose route and memory are drawn: 3,8")
+      ->delimiter(',');
+  out.frames->add_option("--trail", f->trail_s, "Trail length, sim seconds (default 10; 0: none)")
+      ->check(CLI::Range(0.0, 1e9));
+  out.frames->add_flag("--labels", f->labels, "Node and vehicle ids");
+  out.frames->add_flag("--no-hud", f->no_hud, "No clock, counters and legend");
+  out.frames->add_option("--threads", f->threads, "Worker threads; 0: one per core")
+      ->check(CLI::Range(0, 256));
+  out.frames->add_flag("--quiet", f->quiet, "No progress line");
+
+  out.figure = cmd->add_subcommand("figure", "Write the paper's Figure 2 or Figure 4");
+  out.figure->add_option("trace", g->trace, "Trace file (.jsonl)")->required();
+  out.figure->add_option("--figure", g->figure, "2 (network) or 4 (routing loop)")
+      ->required()
+      ->check(CLI::IsMember({2, 4}));
+  out.figure->add_option("-o,--out", g->out, "Output file(s): .png, .pdf or .svg; repeatable")
+      ->required();
+  out.figure->add_option("--times", g->times, "Figure 4: the six panels' sim times, t1,...,t6")
+      ->delimiter(',');
+  out.figure
+      ->add_option("--vehicles", g->vehicles,
+                   "Figure 2: trajectories to draw; Figure 4: the one or two highlighted")
+      ->delimiter(',');
+  out.figure->add_option("--dpi", g->dpi, "PNG resolution (default 200)")
+      ->check(CLI::Range(10.0, 2400.0));
+  out.figure->add_flag("--labels", g->labels, "Figure 2: node ids");
+  return out;
+}
+
+bool parse_frame_size(const std::string& text, int* width, int* height) {
+  const size_t x = text.find('x');
+  if (x == std::string::npos) return false;
+  const auto number = [](const char* b, const char* e, int* v) {
+    const auto [end, ec] = std::from_chars(b, e, *v);
+    return ec == std::errc() && end == e && b != e;
+  };
+  return number(text.data(), text.data() + x, width) &&
+         number(text.data() + x + 1, text.data() + text.size(), height);
+}
+
+namespace {
+
+Status load_fonts(FontSet* fonts) { return load_font_set(asset_dir() + "/fonts", fonts); }
+
+Status load_trace(const std::string& path, Timeline* timeline) {
+  Status s = Timeline::load(path, timeline);
+  if (!s.ok()) return s;
+  for (const std::string& w : timeline->warnings()) std::cerr << "warning: " << w << "\n";
+  return Status::Ok();
+}
+
+// "frames 120/900" rewritten in place on stderr, when stderr is a terminal.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled && ::isatty(2)) {}
+  void update(int done, int total) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const double s = std::chrono::duration<double>(now - start_).count();
+    std::fprintf(stderr, "\rframes %d/%d  %.0f frames/s ", done, total, s > 0 ? done / s : 0.0);
+    if (done == total) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_{};
+};
+
+int usage_error(const std::string& message) {
+  std::cerr << "loopscope render: " << message << "\n";
+  return 2;
+}
+
+int runtime_error(const Status& s) {
+  std::cerr << "loopscope render: " << s.message() << "\n";
+  return 1;
+}
+
+}  // namespace
+
+int render_frames_command(const RenderFramesOptions& o) {
+  FrameSequenceOptions options;
+  if (!parse_frame_size(o.size, &options.frame.width, &options.frame.height)) {
+    return usage_error("--size '" + o.size + "': expected WIDTHxHEIGHT, e.g. 1920x1080");
+  }
+  const int w = options.frame.width, h = options.frame.height;
+  if (w < 1 || h < 1 || w > kMaxFrameSide || h > kMaxFrameSide ||
+      static_cast<long>(w) * h > kMaxFramePixels) {
+    return usage_error("--size " + o.size + ": out of range (1 to " +
+                       std::to_string(kMaxFrameSide) + " pixels a side, at most " +
+                       std::to_string(kMaxFramePixels / 1000000) + " million pixels)");
+  }
+  if (!(o.fps > 0) || !std::isfinite(o.fps)) return usage_error("--fps must be a positive number");
+  if (!(o.speed > 0) || !std::isfinite(o.speed)) {
+    return usage_error("--speed must be a positive number (sim seconds a video second)");
+  }
+  if (o.zoom < 0 || !std::isfinite(o.zoom)) return usage_error("--zoom must be a positive number");
+  options.fps = o.fps;
+  options.speed = o.speed;
+  options.from_s = o.from_s;
+  if (!o.to.empty()) {
+    char* end = nullptr;
+    options.to_s = std::strtod(o.to.c_str(), &end);
+    if (end == o.to.c_str() || *end != '\0')
+      return usage_error("--to '" + o.to + "' is not a number");
+    if (options.to_s < options.from_s) {
+      return usage_error("the time window is empty: --to " + o.to + " is before --from " +
+                         std::to_string(o.from_s));
+    }
+  }
+  parse_frame_backend(o.backend, &options.backend);
+  options.frame.follow = o.follow;
+  options.frame.zoom = o.zoom > 0 ? o.zoom : (o.follow >= 0 ? 2.5 : 1.0);
+  options.frame.hud = !o.no_hud;
+  options.frame.scene.trail_s = o.trail_s;
+  options.frame.scene.focus = o.focus;
+  options.frame.scene.node_labels = o.labels;
+  options.frame.scene.vehicle_labels = o.labels;
+  if (Status s = gl_context_kind_from_environment(&options.gl); !s.ok()) return runtime_error(s);
+
+  Timeline timeline;
+  if (Status s = load_trace(o.trace, &timeline); !s.ok()) return runtime_error(s);
+  FramePlan plan;
+  if (Status s = plan_frame_sequence(timeline, options, &plan); !s.ok()) return runtime_error(s);
+  FontSet fonts;
+  if (Status s = load_fonts(&fonts); !s.ok()) return runtime_error(s);
+  const int workers = o.threads > 0
+                          ? o.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  ProgressLine progress(!o.quiet);
+  const Status s = write_frame_pngs(timeline, fonts, options, plan, workers, o.out,
+                                    [&](int done, int total) { progress.update(done, total); });
+  if (!s.ok()) return runtime_error(s);
+  std::cout << "wrote " << plan.count << " frames (" << options.frame.width << "x"
+            << options.frame.height << ", " << frame_backend_name(options.backend) << ", t "
+            << plan.from_s << " to " << plan.time(plan.count - 1) << " s) to " << o.out << "\n";
+  return 0;
+}
+
+int render_figure_command(const RenderFigureOptions& o) {
+  for (const std::string& path : o.out) {
+    FigureFormat format;
+    if (Status s = figure_format_for_path(path, &format); !s.ok()) return usage_error(s.message());
+  }
+  if (o.figure == 2 && !o.times.empty()) return usage_error("--times is for Figure 4 only");
+  Timeline timeline;
+  if (Status s = load_trace(o.trace, &timeline); !s.ok()) return runtime_error(s);
+  FontSet fonts;
+  if (Status s = load_fonts(&fonts); !s.ok()) return runtime_error(s);
+  DrawList list;
+  if (o.figure == 2) {
+    Figure2Options options;
+    options.vehicles = o.vehicles;
+    options.node_labels = o.labels;
+    if (Status s = figure2(timeline, fonts, options, &list); !s.ok()) return runtime_error(s);
+  } else {
+    Figure4Options options;
+    options.times = o.times;
+    options.vehicles = o.vehicles;
+    Figure4Plan plan;
+    if (Status s = plan_figure4(timeline, options, &plan); !s.ok()) return runtime_error(s);
+    if (Status s = figure4(timeline, fonts, plan, options, &list); !s.ok()) return runtime_error(s);
+    std::cout << "Figure 4: vehicle";
+    for (int v : plan.vehicles) std::cout << " " << v;
+    std::cout << " at t =";
+    for (double t : plan.times) std::cout << " " << t;
+    std::cout << " s\n";
+  }
+  CairoCanvas canvas(fonts);
+  FigureFileOptions file_options;
+  file_options.dpi = o.dpi;
+  for (const std::string& path : o.out) {
+    if (Status s = write_figure_file(canvas, list, path, file_options); !s.ok())
+      return runtime_error(s);
+    std::cout << "wrote " << path << "\n";
+  }
+  return 0;
+}
+
+}  // namespace loopscope

@@ -1,0 +1,58 @@
+#pragma once
+// `loopscope render frames TRACE -o DIR`: any stretch of a trace as numbered PNG frames,
+// drawn with OpenGL (OSMesa, no display) or Cairo. `loopscope render figure TRACE`: the
+// paper's Figure 2 (network, obstacles, trajectories) and Figure 4 (the routing loop in
+// six panels) as PNG, PDF or SVG. docs/rendering.md has the details.
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace loopscope {
+
+struct RenderFramesOptions {
+  std::string trace;
+  std::string out;
+  double fps = 30.0;
+  double speed = 10.0;  // sim seconds a video second
+  double from_s = 0.0;
+  std::string to;  // empty: the run's end
+  std::string size = "1920x1080";
+  std::string backend = "gl";
+  int follow = -1;
+  double zoom = 0.0;  // 0: 1, or 2.5 when following
+  std::vector<int> focus;
+  double trail_s = 10.0;
+  bool labels = false;
+  bool no_hud = false;
+  int threads = 0;  // 0: one per core
+  bool quiet = false;
+};
+
+struct RenderFigureOptions {
+  std::string trace;
+  int figure = 0;                // 2 or 4
+  std::vector<std::string> out;  // one or more of .png, .pdf, .svg
+  std::vector<double> times;     // Figure 4: six times
+  std::vector<int> vehicles;     // Figure 2: trajectories; Figure 4: one or two highlighted
+  double dpi = 200.0;
+  bool labels = false;
+};
+
+struct RenderCommand {
+  CLI::App* frames = nullptr;
+  CLI::App* figure = nullptr;
+};
+
+RenderCommand add_render_command(CLI::App& app, RenderFramesOptions* frames,
+                                 RenderFigureOptions* figure);
+// 0 on success, 1 on a runtime error (bad trace, no GL, unwritable output), 2 on a usage
+// error (a bad option value).
+int render_frames_command(const RenderFramesOptions& options);
+int render_figure_command(const RenderFigureOptions& options);
+
+// "1920x1080" -> 1920, 1080. False on anything else.
+bool parse_frame_size(const std::string& text, int* width, int* height);
+
+}  // namespace loopscope
