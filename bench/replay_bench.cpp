@@ -12,27 +12,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/bench_network.h"
 #include "replay/line_reader.h"
 #include "replay/state.h"
 #include "replay/timeline.h"
 #include "replay/trace_reader.h"
 #include "sim/engine.h"
-#include "sim/network_generator.h"
-#include "sim/network_io.h"
 #include "sim/trace_writer.h"
 
 namespace loopscope {
 namespace {
-
-const Network& default_network() {
-  static const Network network = [] {
-    Network g;
-    const std::string path = std::string(LOOPSCOPE_ASSET_DIR) + "/networks/paper86.graphml";
-    if (!load_network(path, &g).ok()) g = generate_network();
-    return g;
-  }();
-  return network;
-}
 
 std::string temp_trace(const std::string& name) {
   return (std::filesystem::temp_directory_path() / name).string();
@@ -43,11 +32,11 @@ int64_t write_trace(int vehicles, const std::string& path) {
   ScenarioSpec spec;
   spec.vehicles = vehicles;
   Scenario s;
-  if (!generate_scenario(default_network(), spec, cell_seed(1, spec, 0), &s).ok()) return 0;
+  if (!generate_scenario(bench_default_network(), spec, cell_seed(1, spec, 0), &s).ok()) return 0;
   const Config c = config_by_id(4);
   TraceWriter writer(path);
-  if (!writer.begin(default_network(), s, c, {}).ok()) return 0;
-  Engine engine(default_network());
+  if (!writer.begin(bench_default_network(), s, c, {}).ok()) return 0;
+  Engine engine(bench_default_network());
   const RunMetrics m = engine.run(s, c, &writer);
   if (!writer.commit(m).ok()) return 0;
   TraceReader reader;

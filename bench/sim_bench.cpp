@@ -8,36 +8,25 @@
 #include <filesystem>
 #include <string>
 
+#include "bench/bench_network.h"
 #include "sim/engine.h"
-#include "sim/network_generator.h"
-#include "sim/network_io.h"
 #include "sim/router.h"
 #include "sim/trace_writer.h"
 
 namespace loopscope {
 namespace {
 
-const Network& default_network() {
-  static const Network network = [] {
-    Network g;
-    const std::string path = std::string(LOOPSCOPE_ASSET_DIR) + "/networks/paper86.graphml";
-    if (!load_network(path, &g).ok()) g = generate_network();
-    return g;
-  }();
-  return network;
-}
-
 Scenario paper_scenario(uint64_t trial) {
   ScenarioSpec spec;  // 55 vehicles, 20 obstacles, left-right
   Scenario s;
-  generate_scenario(default_network(), spec, cell_seed(1, spec, static_cast<int>(trial)), &s);
+  generate_scenario(bench_default_network(), spec, cell_seed(1, spec, static_cast<int>(trial)), &s);
   return s;
 }
 
 void BM_RunNoTrace(benchmark::State& state) {
   const Config config = config_by_id(static_cast<int>(state.range(0)));
   const Scenario scenario = paper_scenario(0);
-  Engine engine(default_network());
+  Engine engine(bench_default_network());
   double recalcs = 0;
   for (auto _ : state) {
     RunMetrics m = engine.run(scenario, config);
@@ -52,13 +41,13 @@ BENCHMARK(BM_RunNoTrace)->DenseRange(1, 6)->Unit(benchmark::kMicrosecond);
 void BM_RunWithTrace(benchmark::State& state) {
   const Config config = config_by_id(static_cast<int>(state.range(0)));
   const Scenario scenario = paper_scenario(0);
-  Engine engine(default_network());
+  Engine engine(bench_default_network());
   const std::string path =
       (std::filesystem::temp_directory_path() / "loopscope_bench_trace.jsonl").string();
   int64_t bytes = 0;
   for (auto _ : state) {
     TraceWriter writer(path);
-    writer.begin(default_network(), scenario, config, {});
+    writer.begin(bench_default_network(), scenario, config, {});
     RunMetrics m = engine.run(scenario, config, &writer);
     writer.commit(m);
     bytes = static_cast<int64_t>(std::filesystem::file_size(path));
@@ -70,7 +59,7 @@ void BM_RunWithTrace(benchmark::State& state) {
 BENCHMARK(BM_RunWithTrace)->DenseRange(1, 6)->Unit(benchmark::kMicrosecond);
 
 void BM_Dijkstra(benchmark::State& state) {
-  const Network& g = default_network();
+  const Network& g = bench_default_network();
   Router router(g);
   std::vector<int> path;
   int s = 0;

@@ -8,23 +8,12 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/network_generator.h"
-#include "sim/network_io.h"
+#include "bench/bench_network.h"
 #include "sim/sweep_output.h"
 #include "sim/sweep_runner.h"
 
 namespace loopscope {
 namespace {
-
-const Network& sweep_network() {
-  static const Network network = [] {
-    Network g;
-    const std::string path = std::string(LOOPSCOPE_ASSET_DIR) + "/networks/paper86.graphml";
-    if (!load_network(path, &g).ok()) g = generate_network();
-    return g;
-  }();
-  return network;
-}
 
 void BM_PaperSweepCompute(benchmark::State& state) {
   const SweepGrid grid;  // the paper's
@@ -33,7 +22,7 @@ void BM_PaperSweepCompute(benchmark::State& state) {
   double travel = 0;
   for (auto _ : state) {
     travel = 0;
-    const Status s = run_sweep(sweep_network(), grid, options, [&](CellResult&& cell) {
+    const Status s = run_sweep(bench_default_network(), grid, options, [&](CellResult&& cell) {
       for (const RunMetrics& m : cell.runs) travel += m.mean_travel_s;
       return Status::Ok();
     });
@@ -57,7 +46,7 @@ void BM_PaperSweepWithOutputs(benchmark::State& state) {
   const std::string dir =
       (std::filesystem::temp_directory_path() / "loopscope_sweep_bench").string();
   for (auto _ : state) {
-    const Status s = write_sweep(sweep_network(), grid, options, paper, dir, nullptr);
+    const Status s = write_sweep(bench_default_network(), grid, options, paper, dir, nullptr);
     if (!s.ok()) state.SkipWithError(s.message().c_str());
   }
   state.counters["runs_per_s"] = benchmark::Counter(
