@@ -1,0 +1,95 @@
+// A trace's frames as an MP4 decode back to the PNG frames of the same times.
+#include "render/frame_video.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "render/font.h"
+#include "render/frame_pngs.h"
+#include "render/png_io.h"
+#include "render/video_decoder.h"
+
+namespace loopscope {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("loopscope_frame_video_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+TEST(FrameVideo, DecodedFramesMatchThePngFramesOfTheSameTimes) {
+  Timeline timeline;
+  ASSERT_TRUE(Timeline::load(std::string(LOOPSCOPE_TEST_DATA) + "/traces/render_loop.jsonl",
+                             &timeline).ok());
+  FontSet fonts;
+  ASSERT_TRUE(load_font_set(std::string(LOOPSCOPE_ASSET_DIR) + "/fonts", &fonts).ok());
+  FrameSequenceOptions options;
+  options.frame.width = 480;
+  options.frame.height = 270;
+  options.fps = 10;
+  options.speed = 5;
+  options.from_s = 0;
+  options.to_s = 6;
+  options.backend = FrameBackend::kCairo;
+  FramePlan plan;
+  ASSERT_TRUE(plan_frame_sequence(timeline, options, &plan).ok());
+  ASSERT_GE(plan.count, 10);
+
+  const fs::path video = scratch("loop.mp4");
+  const fs::path pngs = scratch("pngs");
+  VideoOptions v;
+  v.crf = 18;
+  FrameVideoResult result;
+  Status s = write_frame_video(timeline, fonts, options, plan, 2, v, video.string(), {}, &result);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(result.frames, plan.count);
+  ASSERT_TRUE(write_frame_pngs(timeline, fonts, options, plan, 2, pngs.string()).ok());
+
+  VideoInfo info;
+  std::vector<double> psnr;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(pngs)) names.push_back(e.path().string());
+  std::sort(names.begin(), names.end());
+  ASSERT_EQ(static_cast<int>(names.size()), plan.count);
+  s = decode_video(video.string(), &info, [&](int i, const RgbaImage& frame) {
+    RgbaImage png;
+    ASSERT_TRUE(read_png(names[static_cast<size_t>(i)], &png).ok());
+    psnr.push_back(psnr_rgb(frame, png));
+  });
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(info.frames, plan.count);
+  EXPECT_EQ(info.width, 480);
+  EXPECT_EQ(info.height, 270);
+  EXPECT_NEAR(info.duration_s, plan.count / 10.0, 1e-6);
+  ASSERT_EQ(static_cast<int>(psnr.size()), plan.count);
+  for (size_t i = 0; i < psnr.size(); ++i) EXPECT_GE(psnr[i], 35.0) << "frame " << i;
+}
+
+TEST(FrameVideo, OddSizeIsRefusedAndLeavesNothing) {
+  Timeline timeline;
+  ASSERT_TRUE(Timeline::load(std::string(LOOPSCOPE_TEST_DATA) + "/traces/render_loop.jsonl",
+                             &timeline).ok());
+  FontSet fonts;
+  ASSERT_TRUE(load_font_set(std::string(LOOPSCOPE_ASSET_DIR) + "/fonts", &fonts).ok());
+  FrameSequenceOptions options;
+  options.frame.width = 481;
+  options.frame.height = 270;
+  options.to_s = 2;
+  options.backend = FrameBackend::kCairo;
+  FramePlan plan;
+  ASSERT_TRUE(plan_frame_sequence(timeline, options, &plan).ok());
+  const fs::path video = scratch("odd.mp4");
+  const Status s = write_frame_video(timeline, fonts, options, plan, 1, {}, video.string());
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("even"), std::string::npos) << s.message();
+  EXPECT_FALSE(fs::exists(video));
+}
+
+}  // namespace
+}  // namespace loopscope
