@@ -30,8 +30,9 @@ int main(int argc, char** argv) {
   const loopscope::PlotCommand plot = loopscope::add_plot_command(app, &plot_options);
   loopscope::RenderFramesOptions render_frames_options;
   loopscope::RenderFigureOptions render_figure_options;
-  const loopscope::RenderCommand render =
-      loopscope::add_render_command(app, &render_frames_options, &render_figure_options);
+  loopscope::RenderVideoOptions render_video_options;
+  const loopscope::RenderCommand render = loopscope::add_render_command(
+      app, &render_frames_options, &render_figure_options, &render_video_options);
   loopscope::NetworkCommandOptions network_options;
   const loopscope::NetworkCommand network = loopscope::add_network_command(app, &network_options);
 
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
   if (plot.lines->parsed()) return loopscope::plot_lines_command(plot_options);
   if (render.frames->parsed()) return loopscope::render_frames_command(render_frames_options);
   if (render.figure->parsed()) return loopscope::render_figure_command(render_figure_options);
+  if (render.video && render.video->parsed()) return loopscope::render_video_command(render_video_options);
   if (network.generate->parsed()) return loopscope::network_generate_command(network_options);
   if (network.info->parsed()) return loopscope::network_info_command(network_options);
   return 2;

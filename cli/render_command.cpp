@@ -14,38 +14,60 @@
 #include "render/figure_file.h"
 #include "render/font.h"
 #include "render/frame_pngs.h"
+#include "render/frame_video.h"
 #include "render/paper_figures.h"
 #include "replay/timeline.h"
 
 namespace loopscope {
 
-RenderCommand add_render_command(CLI::App& app, RenderFramesOptions* f, RenderFigureOptions* g) {
+namespace {
+// The options `render frames` and `render video` share: what stretch of the trace, how drawn.
+void add_frame_sequence_options(CLI::App* sub, RenderFramesOptions* f) {
+  sub->add_option("trace", f->trace, "Trace file (.jsonl)")->required();
+  sub->add_option("--fps", f->fps, "Frames a video second (default 30)");
+  sub->add_option("--speed", f->speed, "Sim seconds a video second (default 10)");
+  sub->add_option("--from", f->from_s, "First frame's sim time, seconds (default 0)");
+  sub->add_option("--to", f->to, "Last sim time, seconds (default: the run's end)");
+  sub->add_option("--size", f->size, "Frame size WIDTHxHEIGHT (default 1920x1080)");
+  sub->add_option("--backend", f->backend, "gl (OpenGL via OSMesa) or cairo")
+      ->check(CLI::IsMember({"gl", "cairo"}));
+  sub->add_option("--follow", f->follow, "Keep vehicle V centred (and in focus)")
+      ->check(CLI::Range(0, 100000000));
+  sub->add_option("--zoom", f->zoom, "Zoom (default 1; 2.5 when following)");
+  sub->add_option("--focus", f->focus, "Vehicles whose route and memory are drawn: 3,8")
+      ->delimiter(',');
+  sub->add_option("--trail", f->trail_s, "Trail length, sim seconds (default 10; 0: none)")
+      ->check(CLI::Range(0.0, 1e9));
+  sub->add_flag("--labels", f->labels, "Node and vehicle ids");
+  sub->add_flag("--no-hud", f->no_hud, "No clock, counters and legend");
+  sub->add_option("--threads", f->threads, "Worker threads; 0: one per core")
+      ->check(CLI::Range(0, 256));
+  sub->add_flag("--quiet", f->quiet, "No progress line");
+}
+}  // namespace
+
+RenderCommand add_render_command(CLI::App& app, RenderFramesOptions* f, RenderFigureOptions* g,
+                                 RenderVideoOptions* v) {
   CLI::App* cmd = app.add_subcommand("render", "Draw frames of a trace, or the paper's figures");
   cmd->require_subcommand(1);
   RenderCommand out;
 
   out.frames = cmd->add_subcommand("frames", "Write frame_00000.png ... of a stretch of a trace");
-  out.frames->add_option("trace", f->trace, "Trace file (.jsonl)")->required();
+  add_frame_sequence_options(out.frames, f);
   out.frames->add_option("-o,--out", f->out, "Output directory")->required();
-  out.frames->add_option("--fps", f->fps, "Frames a video second (default 30)");
-  out.frames->add_option("--speed", f->speed, "Sim seconds a video second (default 10)");
-  out.frames->add_option("--from", f->from_s, "First frame's sim time, seconds (default 0)");
-  out.frames->add_option("--to", f->to, "Last sim time, seconds (default: the run's end)");
-  out.frames->add_option("--size", f->size, "Frame size WIDTHxHEIGHT (default 1920x1080)");
-  out.frames->add_option("--backend", f->backend, "gl (OpenGL via OSMesa) or cairo")
-      ->check(CLI::IsMember({"gl", "cairo"}));
-  out.frames->add_option("--follow", f->follow, "Keep vehicle V centred (and in focus)")
-      ->check(CLI::Range(0, 100000000));
-  out.frames->add_option("--zoom", f->zoom, "Zoom (default 1; 2.5 when following)");
-  out.frames->add_option("--focus", f->focus, "Vehicles whose route and memory are drawn: 3,8")
-      ->delimiter(',');
-  out.frames->add_option("--trail", f->trail_s, "Trail length, sim seconds (default 10; 0: none)")
-      ->check(CLI::Range(0.0, 1e9));
-  out.frames->add_flag("--labels", f->labels, "Node and vehicle ids");
-  out.frames->add_flag("--no-hud", f->no_hud, "No clock, counters and legend");
-  out.frames->add_option("--threads", f->threads, "Worker threads; 0: one per core")
-      ->check(CLI::Range(0, 256));
-  out.frames->add_flag("--quiet", f->quiet, "No progress line");
+
+  if (v) {
+    out.video = cmd->add_subcommand("video", "Encode a stretch of a trace as an MP4 (H.264)");
+    add_frame_sequence_options(out.video, &v->frames);
+    out.video->add_option("-o,--out", v->frames.out, "Output file (.mp4)")->required();
+    out.video->add_option("--crf", v->crf, "H.264 quality, 0 (lossless) to 51 (default 20)")
+        ->check(CLI::Range(0, 51));
+    out.video->add_option("--preset", v->preset, "x264 preset (default veryfast)")
+        ->check(CLI::IsMember({"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
+                               "slow", "slower", "veryslow"}));
+    out.video->add_option("--codec", v->codec, "auto (libx264, else mpeg4), libx264 or mpeg4")
+        ->check(CLI::IsMember({"auto", "libx264", "mpeg4"}));
+  }
 
   out.figure = cmd->add_subcommand("figure", "Write the paper's Figure 2 or Figure 4");
   out.figure->add_option("trace", g->trace, "Trace file (.jsonl)")->required();
@@ -121,7 +143,8 @@ int runtime_error(const Status& s) {
 
 }  // namespace
 
-int render_frames_command(const RenderFramesOptions& o) {
+// Turns the shared options into a frame sequence; 0, or the exit code after the message.
+static int frame_sequence_options(const RenderFramesOptions& o, FrameSequenceOptions* out) {
   FrameSequenceOptions options;
   if (!parse_frame_size(o.size, &options.frame.width, &options.frame.height)) {
     return usage_error("--size '" + o.size + "': expected WIDTHxHEIGHT, e.g. 1920x1080");
@@ -160,7 +183,13 @@ int render_frames_command(const RenderFramesOptions& o) {
   options.frame.scene.node_labels = o.labels;
   options.frame.scene.vehicle_labels = o.labels;
   if (Status s = gl_context_kind_from_environment(&options.gl); !s.ok()) return runtime_error(s);
+  *out = options;
+  return 0;
+}
 
+int render_frames_command(const RenderFramesOptions& o) {
+  FrameSequenceOptions options;
+  if (const int rc = frame_sequence_options(o, &options); rc != 0) return rc;
   Timeline timeline;
   if (Status s = load_trace(o.trace, &timeline); !s.ok()) return runtime_error(s);
   FramePlan plan;
@@ -177,6 +206,42 @@ int render_frames_command(const RenderFramesOptions& o) {
   std::cout << "wrote " << plan.count << " frames (" << options.frame.width << "x"
             << options.frame.height << ", " << frame_backend_name(options.backend) << ", t "
             << plan.from_s << " to " << plan.time(plan.count - 1) << " s) to " << o.out << "\n";
+  return 0;
+}
+
+int render_video_command(const RenderVideoOptions& v) {
+  const RenderFramesOptions& o = v.frames;
+  FrameSequenceOptions options;
+  if (const int rc = frame_sequence_options(o, &options); rc != 0) return rc;
+  if (options.frame.width % 2 || options.frame.height % 2) {
+    return usage_error("--size " + o.size + ": H.264 in yuv420p needs an even width and height");
+  }
+  if (options.fps != std::round(options.fps)) {
+    return usage_error("--fps must be a whole number for a video");
+  }
+  Timeline timeline;
+  if (Status s = load_trace(o.trace, &timeline); !s.ok()) return runtime_error(s);
+  FramePlan plan;
+  if (Status s = plan_frame_sequence(timeline, options, &plan); !s.ok()) return runtime_error(s);
+  FontSet fonts;
+  if (Status s = load_fonts(&fonts); !s.ok()) return runtime_error(s);
+  const int workers = o.threads > 0
+                          ? o.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  VideoOptions video;
+  video.crf = v.crf;
+  video.preset = v.preset;
+  video.codec = v.codec;
+  ProgressLine progress(!o.quiet);
+  FrameVideoResult result;
+  const Status s = write_frame_video(
+      timeline, fonts, options, plan, workers, video, o.out,
+      [&](int done, int total) { progress.update(done, total); }, &result);
+  if (!s.ok()) return runtime_error(s);
+  std::cout << "wrote " << o.out << ": " << result.frames << " frames, " << options.frame.width
+            << "x" << options.frame.height << " at " << options.fps << " fps, " << result.codec
+            << " (" << frame_backend_name(options.backend) << ", t " << plan.from_s << " to "
+            << plan.time(plan.count - 1) << " s)\n";
   return 0;
 }
 

@@ -40,17 +40,27 @@ struct RenderFigureOptions {
   bool labels = false;
 };
 
+// `render video`: the frames options plus the encoder's.
+struct RenderVideoOptions {
+  RenderFramesOptions frames;  // frames.out is the .mp4 path
+  int crf = 20;
+  std::string preset = "veryfast";
+  std::string codec = "auto";
+};
+
 struct RenderCommand {
   CLI::App* frames = nullptr;
+  CLI::App* video = nullptr;
   CLI::App* figure = nullptr;
 };
 
 RenderCommand add_render_command(CLI::App& app, RenderFramesOptions* frames,
-                                 RenderFigureOptions* figure);
+                                 RenderFigureOptions* figure, RenderVideoOptions* video = nullptr);
 // 0 on success, 1 on a runtime error (bad trace, no GL, unwritable output), 2 on a usage
 // error (a bad option value).
 int render_frames_command(const RenderFramesOptions& options);
 int render_figure_command(const RenderFigureOptions& options);
+int render_video_command(const RenderVideoOptions& options);
 
 // "1920x1080" -> 1920, 1080. False on anything else.
 bool parse_frame_size(const std::string& text, int* width, int* height);

@@ -26,12 +26,12 @@ inline std::string slurp(const std::string& path) {
   return text;
 }
 
-// `args` is appended to the binary's path as shell words.
-inline CommandResult run_loopscope(const std::string& args) {
+// Runs a shell command line; stdout and stderr are captured apart.
+inline CommandResult run_command(const std::string& command) {
   static int counter = 0;
   const std::string err_path = "/tmp/loopscope_cli_test_" + std::to_string(::getpid()) + "_" +
                                std::to_string(counter++) + ".err";
-  const std::string cmd = std::string(LOOPSCOPE_BIN) + " " + args + " 2>" + err_path;
+  const std::string cmd = command + " 2>" + err_path;
   CommandResult r;
   std::FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -43,6 +43,11 @@ inline CommandResult run_loopscope(const std::string& args) {
   r.err = slurp(err_path);
   std::remove(err_path.c_str());
   return r;
+}
+
+// `args` is appended to the binary's path as shell words.
+inline CommandResult run_loopscope(const std::string& args) {
+  return run_command(std::string(LOOPSCOPE_BIN) + " " + args);
 }
 
 }  // namespace loopscope::testing
