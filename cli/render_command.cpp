@@ -187,18 +187,36 @@ static int frame_sequence_options(const RenderFramesOptions& o, FrameSequenceOpt
   return 0;
 }
 
+// What both commands draw from: the trace, its frame plan, the fonts and the worker count.
+struct SequenceInputs {
+  Timeline timeline;
+  FramePlan plan;
+  FontSet fonts;
+  int workers = 1;
+};
+
+// 0, or the exit code after the message.
+static int load_sequence_inputs(const RenderFramesOptions& o, const FrameSequenceOptions& options,
+                                SequenceInputs* in) {
+  if (Status s = load_trace(o.trace, &in->timeline); !s.ok()) return runtime_error(s);
+  if (Status s = plan_frame_sequence(in->timeline, options, &in->plan); !s.ok()) {
+    return runtime_error(s);
+  }
+  if (Status s = load_fonts(&in->fonts); !s.ok()) return runtime_error(s);
+  in->workers = o.threads > 0 ? o.threads
+                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return 0;
+}
+
 int render_frames_command(const RenderFramesOptions& o) {
   FrameSequenceOptions options;
   if (const int rc = frame_sequence_options(o, &options); rc != 0) return rc;
-  Timeline timeline;
-  if (Status s = load_trace(o.trace, &timeline); !s.ok()) return runtime_error(s);
-  FramePlan plan;
-  if (Status s = plan_frame_sequence(timeline, options, &plan); !s.ok()) return runtime_error(s);
-  FontSet fonts;
-  if (Status s = load_fonts(&fonts); !s.ok()) return runtime_error(s);
-  const int workers = o.threads > 0
-                          ? o.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  SequenceInputs in;
+  if (const int rc = load_sequence_inputs(o, options, &in); rc != 0) return rc;
+  const Timeline& timeline = in.timeline;
+  const FramePlan& plan = in.plan;
+  const FontSet& fonts = in.fonts;
+  const int workers = in.workers;
   ProgressLine progress(!o.quiet);
   const Status s = write_frame_pngs(timeline, fonts, options, plan, workers, o.out,
                                     [&](int done, int total) { progress.update(done, total); });
@@ -219,15 +237,12 @@ int render_video_command(const RenderVideoOptions& v) {
   if (options.fps != std::round(options.fps)) {
     return usage_error("--fps must be a whole number for a video");
   }
-  Timeline timeline;
-  if (Status s = load_trace(o.trace, &timeline); !s.ok()) return runtime_error(s);
-  FramePlan plan;
-  if (Status s = plan_frame_sequence(timeline, options, &plan); !s.ok()) return runtime_error(s);
-  FontSet fonts;
-  if (Status s = load_fonts(&fonts); !s.ok()) return runtime_error(s);
-  const int workers = o.threads > 0
-                          ? o.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  SequenceInputs in;
+  if (const int rc = load_sequence_inputs(o, options, &in); rc != 0) return rc;
+  const Timeline& timeline = in.timeline;
+  const FramePlan& plan = in.plan;
+  const FontSet& fonts = in.fonts;
+  const int workers = in.workers;
   VideoOptions video;
   video.crf = v.crf;
   video.preset = v.preset;
