@@ -103,7 +103,7 @@ TEST(Boxplot, SameSpecSameDrawList) {
               build_boxplot(synthetic_boxplot(), test_fonts()));
 }
 
-TEST(Boxplot, MatchesGoldenImage) {
+TEST(golden_charts, BoxplotMatchesItsGoldenImage) {
   CairoCanvas canvas(test_fonts());
   canvas.rasterize(build_boxplot(synthetic_boxplot(), test_fonts()), scale_for_dpi(100));
   EXPECT_TRUE(testing::matches_golden(canvas.rgba(), "charts/boxplot"));

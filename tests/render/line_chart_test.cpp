@@ -125,7 +125,7 @@ TEST(LineChart, LegendNamesEverySeries) {
   EXPECT_EQ(found, 3);
 }
 
-TEST(LineChart, MatchesGoldenImage) {
+TEST(golden_charts, LineChartMatchesItsGoldenImage) {
   CairoCanvas canvas(test_fonts());
   canvas.rasterize(build_line_chart(synthetic_line_chart(), test_fonts()), scale_for_dpi(100));
   EXPECT_TRUE(testing::matches_golden(canvas.rgba(), "charts/lines"));
