@@ -2,9 +2,11 @@
 // Runs the built loopscope binary as a user would and captures what it says.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace loopscope::testing {
@@ -49,5 +51,27 @@ inline CommandResult run_command(const std::string& command) {
 inline CommandResult run_loopscope(const std::string& args) {
   return run_command(std::string(LOOPSCOPE_BIN) + " " + args);
 }
+
+// A per-process scratch folder under /tmp, removed when the test program exits.
+// fresh(name) empties and returns <root>/name (its parent created, the path itself not).
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& prefix)
+      : root_(std::filesystem::temp_directory_path() / (prefix + std::to_string(::getpid()))) {}
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(root_, ec);
+  }
+  const std::filesystem::path& root() const { return root_; }
+  std::filesystem::path fresh(const std::string& name) const {
+    const std::filesystem::path dir = root_ / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir.parent_path());
+    return dir;
+  }
+
+ private:
+  std::filesystem::path root_;
+};
 
 }  // namespace loopscope::testing

@@ -12,24 +12,9 @@ namespace fs = std::filesystem;
 using testing::run_loopscope;
 using testing::slurp;
 
-fs::path scratch_root() {
-  return fs::temp_directory_path() / ("loopscope_cli_merge_" + std::to_string(::getpid()));
-}
+const testing::ScratchDir scratch_dir("loopscope_cli_merge_");
 
-// Removes this file's scratch directories when the test program exits.
-struct ScratchCleanup {
-  ~ScratchCleanup() {
-    std::error_code ec;
-    fs::remove_all(scratch_root(), ec);
-  }
-} scratch_cleanup;
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = scratch_root() / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir.parent_path());
-  return dir;
-}
+fs::path scratch(const std::string& name) { return scratch_dir.fresh(name); }
 
 const std::string kGrid = "--vehicles 5,12 --obstacles 4 --trials 2 --seed 9";
 

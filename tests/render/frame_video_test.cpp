@@ -23,12 +23,20 @@ fs::path scratch(const std::string& name) {
   return dir / name;
 }
 
-TEST(FrameVideo, DecodedFramesMatchThePngFramesOfTheSameTimes) {
+// The loop fixture trace and the bundled fonts, loaded once for every test.
+class FrameVideo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(
+        Timeline::load(std::string(LOOPSCOPE_TEST_DATA) + "/traces/render_loop.jsonl", &timeline)
+            .ok());
+    ASSERT_TRUE(load_font_set(std::string(LOOPSCOPE_ASSET_DIR) + "/fonts", &fonts).ok());
+  }
   Timeline timeline;
-  ASSERT_TRUE(Timeline::load(std::string(LOOPSCOPE_TEST_DATA) + "/traces/render_loop.jsonl",
-                             &timeline).ok());
   FontSet fonts;
-  ASSERT_TRUE(load_font_set(std::string(LOOPSCOPE_ASSET_DIR) + "/fonts", &fonts).ok());
+};
+
+TEST_F(FrameVideo, DecodedFramesMatchThePngFramesOfTheSameTimes) {
   FrameSequenceOptions options;
   options.frame.width = 480;
   options.frame.height = 270;
@@ -71,12 +79,7 @@ TEST(FrameVideo, DecodedFramesMatchThePngFramesOfTheSameTimes) {
   for (size_t i = 0; i < psnr.size(); ++i) EXPECT_GE(psnr[i], 35.0) << "frame " << i;
 }
 
-TEST(FrameVideo, OddSizeIsRefusedAndLeavesNothing) {
-  Timeline timeline;
-  ASSERT_TRUE(Timeline::load(std::string(LOOPSCOPE_TEST_DATA) + "/traces/render_loop.jsonl",
-                             &timeline).ok());
-  FontSet fonts;
-  ASSERT_TRUE(load_font_set(std::string(LOOPSCOPE_ASSET_DIR) + "/fonts", &fonts).ok());
+TEST_F(FrameVideo, OddSizeIsRefusedAndLeavesNothing) {
   FrameSequenceOptions options;
   options.frame.width = 481;
   options.frame.height = 270;
