@@ -7,10 +7,6 @@
 // Cairo rasterization and the PNG file -- then has /usr/bin/python3 draw the same data N
 // times with matplotlib (Agg, savefig to PNG) timed inside Python, so neither side counts
 // process start or imports. Prints the median milliseconds of each and the ratio.
-//
-// Compiled into nothing unless LOOPSCOPE_CHARTS_BENCH is defined: bench/CMakeLists.txt
-// globs every *_bench.cpp into sim_bench, which does not link the render library.
-#ifdef LOOPSCOPE_CHARTS_BENCH
 
 #include <time.h>
 #include <unistd.h>
@@ -226,4 +222,3 @@ int main(int argc, char** argv) {
   return 0;
 }
 
-#endif  // LOOPSCOPE_CHARTS_BENCH

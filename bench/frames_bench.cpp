@@ -5,9 +5,6 @@
 //
 //   build/render/frames_bench [frames]      (LP_NUM_THREADS is llvmpipe's thread count)
 //
-// Compiled into nothing unless LOOPSCOPE_FRAMES_BENCH is defined (bench/CMakeLists.txt
-// globs it into sim_bench too).
-#ifdef LOOPSCOPE_FRAMES_BENCH
 
 #include <unistd.h>
 #include <chrono>
@@ -145,4 +142,3 @@ int run(int frames) {
 
 int main(int argc, char** argv) { return loopscope::run(argc > 1 ? std::atoi(argv[1]) : 300); }
 
-#endif  // LOOPSCOPE_FRAMES_BENCH

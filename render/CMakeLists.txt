@@ -39,15 +39,13 @@ endif()
 if(LOOPSCOPE_BUILD_BENCHMARKS)
   add_executable(charts_bench ${PROJECT_SOURCE_DIR}/bench/charts_bench.cpp)
   target_link_libraries(charts_bench PRIVATE loopscope_render loopscope_options)
-  target_compile_definitions(charts_bench PRIVATE LOOPSCOPE_CHARTS_BENCH=1
-                                               LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
+  target_compile_definitions(charts_bench PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
 endif()
 
 # ms a 1920x1080 frame of the default network with 55 vehicles, GL and Cairo, with and
-# without PNG (bench/frames_bench.cpp; compiled into nothing in sim_bench's glob).
+# without PNG (bench/frames_bench.cpp).
 if(LOOPSCOPE_BUILD_BENCHMARKS)
   add_executable(frames_bench ${PROJECT_SOURCE_DIR}/bench/frames_bench.cpp)
   target_link_libraries(frames_bench PRIVATE loopscope_render loopscope_options Threads::Threads)
-  target_compile_definitions(frames_bench PRIVATE LOOPSCOPE_FRAMES_BENCH=1
-                                               LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
+  target_compile_definitions(frames_bench PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
 endif()
