@@ -1,11 +1,16 @@
 #pragma once
 // The network every benchmark measures on: the shipped default (assets/networks), or the
-// generator's identical output if the asset cannot be read.
+// generator's identical output if the asset cannot be read; and the trace the rendering
+// benchmarks draw.
 
 #include <string>
 
+#include "sim/config.h"
+#include "sim/engine.h"
 #include "sim/network_generator.h"
 #include "sim/network_io.h"
+#include "sim/scenario.h"
+#include "sim/trace_writer.h"
 
 namespace loopscope {
 
@@ -17,6 +22,24 @@ inline const Network& bench_default_network() {
     return g;
   }();
   return network;
+}
+
+// The default scenario (55 vehicles, 20 obstacles, left-right, seed 1) under Config 4, the
+// looping configuration, written as a trace to `path`.
+inline Status write_bench_trace(const std::string& path) {
+  const Network& network = bench_default_network();
+  ScenarioSpec spec;
+  Scenario scenario;
+  if (Status s = generate_scenario(network, spec, cell_seed(1, spec, 0), &scenario); !s.ok())
+    return s;
+  const Config config = config_by_id(4);
+  TraceWriter writer(path);
+  TraceHeaderInfo info;
+  info.seed = 1;
+  if (Status s = writer.begin(network, scenario, config, info); !s.ok()) return s;
+  Engine engine(network);
+  const RunMetrics m = engine.run(scenario, config, &writer);
+  return writer.commit(m);
 }
 
 }  // namespace loopscope

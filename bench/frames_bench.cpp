@@ -14,13 +14,10 @@
 #include <filesystem>
 #include <string>
 
+#include "bench/bench_network.h"
 #include "render/frame_pngs.h"
 #include "render/frame_sequence.h"
 #include "render/png_io.h"
-#include "sim/engine.h"
-#include "sim/network_io.h"
-#include "sim/scenario.h"
-#include "sim/trace_writer.h"
 
 namespace loopscope {
 namespace {
@@ -39,31 +36,13 @@ double cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
 }
 
-Status write_default_trace(const std::string& path) {
-  Network network;
-  const std::string net = std::string(LOOPSCOPE_ASSET_DIR) + "/networks/paper86.graphml";
-  if (Status s = load_network(net, &network); !s.ok()) return s;
-  ScenarioSpec spec;  // 55 vehicles, 20 obstacles, left-right
-  Scenario scenario;
-  if (Status s = generate_scenario(network, spec, cell_seed(1, spec, 0), &scenario); !s.ok())
-    return s;
-  const Config config = config_by_id(4);
-  TraceWriter writer(path);
-  TraceHeaderInfo info;
-  info.seed = 1;
-  if (Status s = writer.begin(network, scenario, config, info); !s.ok()) return s;
-  Engine engine(network);
-  const RunMetrics m = engine.run(scenario, config, &writer);
-  return writer.commit(m);
-}
-
 int run(int frames) {
   const std::string dir = "/tmp/loopscope_frames_bench_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   const std::string trace = dir + "/default_c4.jsonl";
   Timeline timeline;
   FontSet fonts;
-  Status s = write_default_trace(trace);
+  Status s = write_bench_trace(trace);
   if (s.ok()) s = Timeline::load(trace, &timeline);
   if (s.ok()) s = load_font_set(std::string(LOOPSCOPE_ASSET_DIR) + "/fonts", &fonts);
   if (!s.ok()) {
@@ -141,4 +120,3 @@ int run(int frames) {
 }  // namespace loopscope
 
 int main(int argc, char** argv) { return loopscope::run(argc > 1 ? std::atoi(argv[1]) : 300); }
-

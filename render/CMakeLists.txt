@@ -49,3 +49,13 @@ if(LOOPSCOPE_BUILD_BENCHMARKS)
   target_link_libraries(frames_bench PRIVATE loopscope_render loopscope_options Threads::Threads)
   target_compile_definitions(frames_bench PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
 endif()
+
+# Video encoding in-process against PNG frames + the ffmpeg program, in the same run, and
+# where the time goes (bench/video_bench.cpp; docs/rendering.md, "Speed").
+if(LOOPSCOPE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(video_bench ${PROJECT_SOURCE_DIR}/bench/video_bench.cpp)
+  target_link_libraries(video_bench PRIVATE loopscope_render loopscope_options benchmark::benchmark
+                                            Threads::Threads)
+  target_compile_definitions(video_bench PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
+endif()

@@ -1,14 +1,15 @@
 #include "render/video_encoder.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <thread>
+#include <vector>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 #include "render/atomic_output.h"
@@ -23,9 +24,27 @@ std::string av_error(int code) {
   return buf;
 }
 
-// The source frame wraps the caller's pixels without copying; libswscale wants a
-// refcounted buffer, so it gets one whose free does nothing.
+// libx264 reads a frame only inside the call that encodes it (x264 copies it into its own
+// picture), so the caller's planes are handed over without a copy, in refcounted buffers
+// (an unrefcounted frame would be copied) whose free does nothing.
 void no_free(void*, uint8_t*) {}
+
+// Converts `frame` in `threads` bands of rows at once (disjoint rows: the same bytes on
+// any count).
+void convert_in_bands(const RgbaImage& frame, int threads, Yuv420Image* out) {
+  size_yuv420(frame.width, frame.height, out);
+  const int pairs = frame.height / 2;
+  threads = std::max(1, std::min(threads, pairs / 16));
+  std::vector<std::thread> helpers;
+  for (int band = 1; band < threads; ++band) {
+    helpers.emplace_back([&, band] {
+      rgba_to_yuv420_rows(frame, 2 * (pairs * band / threads), 2 * (pairs * (band + 1) / threads),
+                          out);
+    });
+  }
+  rgba_to_yuv420_rows(frame, 0, 2 * (pairs / threads), out);
+  for (std::thread& t : helpers) t.join();
+}
 
 }  // namespace
 
@@ -36,8 +55,10 @@ struct VideoEncoder::Impl {
   AVFormatContext* format = nullptr;
   AVCodecContext* codec = nullptr;
   AVStream* stream = nullptr;
-  SwsContext* sws = nullptr;
-  AVFrame* yuv = nullptr;
+  int threads = 1;          // x264's frame threads
+  AVFrame* yuv = nullptr;   // an owned copy, for encoders that keep frames (not libx264)
+  AVFrame* wrap = nullptr;  // the caller's planes (libx264)
+  Yuv420Image converted;    // add_frame(RgbaImage)'s conversion
   AVPacket* packet = nullptr;
   int64_t next_pts = 0;
   bool header_written = false;
@@ -48,8 +69,8 @@ struct VideoEncoder::Impl {
     if (format && !(format->oformat->flags & AVFMT_NOFILE) && format->pb) avio_closep(&format->pb);
     avformat_free_context(format);
     avcodec_free_context(&codec);
-    sws_freeContext(sws);
     av_frame_free(&yuv);
+    av_frame_free(&wrap);
     av_packet_free(&packet);
     if (!finished && !temporary.empty()) discard_temporary(temporary);
   }
@@ -89,9 +110,10 @@ int VideoEncoder::frames_written() const { return static_cast<int>(impl_->next_p
 Status VideoEncoder::open(const std::string& path, const VideoOptions& o,
                           std::unique_ptr<VideoEncoder>* out) {
   if (o.width <= 0 || o.height <= 0 || o.width % 2 || o.height % 2) {
-    return Status::Error(path + ": video size must be positive and even (yuv420p halves the "
-                         "chroma planes); got " + std::to_string(o.width) + "x" +
-                         std::to_string(o.height));
+    return Status::Error(path +
+                         ": video size must be positive and even (yuv420p halves the "
+                         "chroma planes); got " +
+                         std::to_string(o.width) + "x" + std::to_string(o.height));
   }
   if (o.width > 8192 || o.height > 8192) {
     return Status::Error(path + ": video size " + std::to_string(o.width) + "x" +
@@ -131,13 +153,23 @@ Status VideoEncoder::open(const std::string& path, const VideoOptions& o,
   c->framerate = AVRational{o.fps, 1};
   c->pix_fmt = AV_PIX_FMT_YUV420P;
   c->gop_size = 2 * o.fps;
-  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+  // A fixed count unless asked: x264's bytes depend on it, so not on the core count.
+  const int threads = o.threads > 0 ? o.threads : kDefaultVideoThreads;
+  impl->threads = threads;
   c->thread_count = threads;
+  // BT.601 limited range, as render/yuv420.h converts: tagged, or players guess (BT.709
+  // for HD, shifting the colours).
+  c->colorspace = AVCOL_SPC_SMPTE170M;
+  c->color_range = AVCOL_RANGE_MPEG;
   if (impl->format->oformat->flags & AVFMT_GLOBALHEADER) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* codec_options = nullptr;
   if (impl->codec_name == "libx264") {
     av_dict_set(&codec_options, "preset", o.preset.c_str(), 0);
     av_dict_set_int(&codec_options, "crf", o.crf, 0);
+    // Frame threads (libavcodec's default for libx264) are deterministic for a thread
+    // count; cpu-independent makes the bytes the same on every CPU too (x264's SIMD is
+    // otherwise allowed approximations, e.g. in mbtree, that differ between processors).
+    av_dict_set(&codec_options, "x264-params", "cpu-independent=1", 0);
   } else {
     // MPEG-4 Part 2 has no CRF: a fixed quantiser that roughly tracks it.
     c->flags |= AV_CODEC_FLAG_QSCALE;
@@ -163,26 +195,18 @@ Status VideoEncoder::open(const std::string& path, const VideoOptions& o,
   if (rc < 0) return impl->fail("cannot write the MP4 header", rc);
   impl->header_written = true;
 
-  // Colour conversion is the bottleneck, not x264; sws_scale_frame honours "threads"
-  // where plain sws_scale does not (FACTS.md).
-  impl->sws = sws_alloc_context();
-  av_opt_set_int(impl->sws, "srcw", o.width, 0);
-  av_opt_set_int(impl->sws, "srch", o.height, 0);
-  av_opt_set_int(impl->sws, "src_format", AV_PIX_FMT_RGBA, 0);
-  av_opt_set_int(impl->sws, "dstw", o.width, 0);
-  av_opt_set_int(impl->sws, "dsth", o.height, 0);
-  av_opt_set_int(impl->sws, "dst_format", AV_PIX_FMT_YUV420P, 0);
-  av_opt_set_int(impl->sws, "sws_flags", SWS_BILINEAR, 0);
-  av_opt_set_int(impl->sws, "threads", threads, 0);
-  rc = sws_init_context(impl->sws, nullptr, nullptr);
-  if (rc < 0) return impl->fail("cannot set up colour conversion", rc);
-
-  impl->yuv = av_frame_alloc();
-  impl->yuv->format = AV_PIX_FMT_YUV420P;
-  impl->yuv->width = o.width;
-  impl->yuv->height = o.height;
-  rc = av_frame_get_buffer(impl->yuv, 0);
-  if (rc < 0) return impl->fail("cannot allocate a frame", rc);
+  if (impl->codec_name == "libx264") {
+    impl->wrap = av_frame_alloc();
+    if (!impl->wrap) return Status::Error(path + ": out of memory");
+  } else {
+    impl->yuv = av_frame_alloc();
+    if (!impl->yuv) return Status::Error(path + ": out of memory");
+    impl->yuv->format = AV_PIX_FMT_YUV420P;
+    impl->yuv->width = o.width;
+    impl->yuv->height = o.height;
+    rc = av_frame_get_buffer(impl->yuv, 0);
+    if (rc < 0) return impl->fail("cannot allocate a frame", rc);
+  }
   impl->packet = av_packet_alloc();
   out->reset(new VideoEncoder(std::move(impl)));
   return Status::Ok();
@@ -190,27 +214,59 @@ Status VideoEncoder::open(const std::string& path, const VideoOptions& o,
 
 Status VideoEncoder::add_frame(const RgbaImage& frame) {
   Impl& m = *impl_;
+  if (frame.width != m.options.width || frame.height != m.options.height) {
+    return Status::Error(m.path + ": frame is " + std::to_string(frame.width) + "x" +
+                         std::to_string(frame.height) + ", the video " +
+                         std::to_string(m.options.width) + "x" + std::to_string(m.options.height));
+  }
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  convert_in_bands(frame, std::min(m.threads, cores), &m.converted);
+  return add_frame(m.converted);
+}
+
+Status VideoEncoder::add_frame(const Yuv420Image& frame) {
+  Impl& m = *impl_;
   if (m.finished) return Status::Error(m.path + ": frame added after finish()");
   if (frame.width != m.options.width || frame.height != m.options.height) {
     return Status::Error(m.path + ": frame is " + std::to_string(frame.width) + "x" +
                          std::to_string(frame.height) + ", the video " +
                          std::to_string(m.options.width) + "x" + std::to_string(m.options.height));
   }
-  AVFrame* src = av_frame_alloc();
-  src->format = AV_PIX_FMT_RGBA;
-  src->width = frame.width;
-  src->height = frame.height;
-  src->linesize[0] = frame.width * 4;
-  uint8_t* pixels = const_cast<uint8_t*>(frame.pixels.data());
-  src->buf[0] = av_buffer_create(pixels, frame.pixels.size(), no_free, nullptr,
-                                 AV_BUFFER_FLAG_READONLY);
-  src->data[0] = pixels;
-  int rc = av_frame_make_writable(m.yuv);  // the encoder may still hold the last one
-  if (rc >= 0) rc = sws_scale_frame(m.sws, m.yuv, src);
-  av_frame_free(&src);
-  if (rc < 0) return m.fail("colour conversion failed", rc);
-  m.yuv->pts = m.next_pts++;
-  return m.encode(m.yuv);
+  const size_t luma = static_cast<size_t>(frame.width) * frame.height;
+  if (frame.y.size() != luma || frame.u.size() != luma / 4 || frame.v.size() != luma / 4) {
+    return Status::Error(m.path + ": a yuv420p frame's planes do not match its size");
+  }
+  uint8_t* planes[4] = {const_cast<uint8_t*>(frame.y.data()), const_cast<uint8_t*>(frame.u.data()),
+                        const_cast<uint8_t*>(frame.v.data()), nullptr};
+  const size_t sizes[3] = {frame.y.size(), frame.u.size(), frame.v.size()};
+  const int strides[4] = {frame.width, frame.width / 2, frame.width / 2, 0};
+  AVFrame* f = m.wrap;
+  if (f) {  // libx264
+    f->format = AV_PIX_FMT_YUV420P;
+    f->width = frame.width;
+    f->height = frame.height;
+    for (int p = 0; p < 3; ++p) {
+      f->buf[p] = av_buffer_create(planes[p], sizes[p], no_free, nullptr, AV_BUFFER_FLAG_READONLY);
+      if (!f->buf[p]) {
+        av_frame_unref(f);
+        return Status::Error(m.path + ": out of memory");
+      }
+      f->data[p] = planes[p];
+      f->linesize[p] = strides[p];
+    }
+  } else {
+    // Other encoders may keep the frame past this call (libavcodec's frame threads): copy.
+    f = m.yuv;
+    const int rc = av_frame_make_writable(f);  // the encoder may still hold the last one
+    if (rc < 0) return m.fail("cannot allocate a frame", rc);
+    av_image_copy(f->data, f->linesize, const_cast<const uint8_t**>(planes), strides,
+                  AV_PIX_FMT_YUV420P, frame.width, frame.height);
+  }
+  f->pts = m.next_pts++;
+  const Status s = m.encode(f);
+  // Drained to EAGAIN: the encoder has let go of the caller's planes.
+  if (f == m.wrap) av_frame_unref(m.wrap);
+  return s;
 }
 
 Status VideoEncoder::finish() {

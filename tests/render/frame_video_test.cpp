@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "render/font.h"
 #include "render/frame_pngs.h"
@@ -77,6 +79,29 @@ TEST_F(FrameVideo, DecodedFramesMatchThePngFramesOfTheSameTimes) {
   EXPECT_NEAR(info.duration_s, plan.count / 10.0, 1e-6);
   ASSERT_EQ(static_cast<int>(psnr.size()), plan.count);
   for (size_t i = 0; i < psnr.size(); ++i) EXPECT_GE(psnr[i], 35.0) << "frame " << i;
+}
+
+TEST_F(FrameVideo, BytesAreTheSameOnAnyNumberOfWorkers) {
+  FrameSequenceOptions options;
+  options.frame.width = 320;
+  options.frame.height = 180;
+  options.fps = 10;
+  options.speed = 5;
+  options.to_s = 4;
+  options.backend = FrameBackend::kCairo;
+  FramePlan plan;
+  ASSERT_TRUE(plan_frame_sequence(timeline, options, &plan).ok());
+  std::string first;
+  for (int workers : {1, 2, 3}) {
+    const fs::path video = scratch("workers.mp4");
+    ASSERT_TRUE(
+        write_frame_video(timeline, fonts, options, plan, workers, {}, video.string()).ok());
+    std::ifstream in(video, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(bytes.size(), 1000u);
+    if (first.empty()) first = bytes;
+    EXPECT_EQ(bytes, first) << workers << " workers";
+  }
 }
 
 TEST_F(FrameVideo, OddSizeIsRefusedAndLeavesNothing) {

@@ -18,7 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("loopscope_video_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("loopscope_video_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir / name;
 }
@@ -80,7 +81,9 @@ TEST(VideoEncoder, DecodesBackWithTheFramesSizeDurationAndPictureAsked) {
   for (size_t i = 0; i < psnr.size(); ++i) EXPECT_GE(psnr[i], 35.0) << "frame " << i;
   // A decoded frame is not just any picture: it is far from a neighbour's.
   RgbaImage frame0;
-  decode_video(out.string(), &info, [&](int i, const RgbaImage& f) { if (i == 0) frame0 = f; });
+  decode_video(out.string(), &info, [&](int i, const RgbaImage& f) {
+    if (i == 0) frame0 = f;
+  });
   EXPECT_LT(psnr_rgb(frame0, test_frame(320, 240, 20)), 30.0);
 }
 
@@ -97,6 +100,65 @@ TEST(VideoEncoder, IndexIsAtTheFrontAndOutputIsDeterministic) {
   ASSERT_NE(mdat, std::string::npos);
   EXPECT_LT(moov, mdat) << "faststart: the index must come before the media data";
   EXPECT_EQ(bytes, read_bytes(b));
+}
+
+TEST(VideoEncoder, BytesDependOnTheThreadCountAskedNeverOnTheMachine) {
+  VideoOptions o;
+  o.width = 320;
+  o.height = 240;
+  // 0 is a fixed count, not one per core: the same bytes as asking for it by number.
+  const fs::path zero = scratch("threads_0.mp4"), fixed = scratch("threads_fixed.mp4");
+  ASSERT_TRUE(encode(zero, o, 20).ok());
+  VideoOptions f = o;
+  f.threads = kDefaultVideoThreads;
+  ASSERT_TRUE(encode(fixed, f, 20).ok());
+  EXPECT_EQ(read_bytes(zero), read_bytes(fixed));
+  // Any count asked for is repeatable.
+  for (int threads : {1, 3}) {
+    VideoOptions t = o;
+    t.threads = threads;
+    const fs::path a = scratch("threads_a.mp4"), b = scratch("threads_b.mp4");
+    ASSERT_TRUE(encode(a, t, 20).ok());
+    ASSERT_TRUE(encode(b, t, 20).ok());
+    EXPECT_EQ(read_bytes(a), read_bytes(b)) << threads << " threads";
+  }
+}
+
+TEST(VideoEncoder, Yuv420FramesEncodeAsTheRgbaFramesTheyWereConvertedFrom) {
+  VideoOptions o;
+  o.width = 160;
+  o.height = 120;
+  const fs::path rgba = scratch("from_rgba.mp4"), yuv = scratch("from_yuv.mp4");
+  ASSERT_TRUE(encode(rgba, o, 10).ok());
+  std::unique_ptr<VideoEncoder> enc;
+  ASSERT_TRUE(VideoEncoder::open(yuv.string(), o, &enc).ok());
+  Yuv420Image frame;
+  for (int i = 0; i < 10; ++i) {
+    rgba_to_yuv420(test_frame(o.width, o.height, i), &frame);
+    ASSERT_TRUE(enc->add_frame(frame).ok());
+  }
+  ASSERT_TRUE(enc->finish().ok());
+  EXPECT_EQ(read_bytes(rgba), read_bytes(yuv));
+}
+
+TEST(VideoEncoder, AYuv420FrameOfTheWrongSizeIsRefused) {
+  VideoOptions o;
+  o.width = 64;
+  o.height = 64;
+  const fs::path out = scratch("wrong_yuv.mp4");
+  std::unique_ptr<VideoEncoder> enc;
+  ASSERT_TRUE(VideoEncoder::open(out.string(), o, &enc).ok());
+  Yuv420Image small;
+  rgba_to_yuv420(test_frame(32, 32, 0), &small);
+  Status s = enc->add_frame(small);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("32x32"), std::string::npos) << s.message();
+  Yuv420Image torn;
+  rgba_to_yuv420(test_frame(64, 64, 0), &torn);
+  torn.u.pop_back();
+  s = enc->add_frame(torn);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("planes"), std::string::npos) << s.message();
 }
 
 TEST(VideoEncoder, Mpeg4FallbackEncodesToo) {
@@ -126,8 +188,8 @@ TEST(VideoEncoder, BadRequestsFailClearlyAndLeaveNoFile) {
   codec.codec = "vp42";
   VideoOptions crf;
   crf.crf = 60;
-  for (const Case& c : {Case{odd, "even"}, Case{huge, "larger"}, Case{codec, "unknown codec"},
-                        Case{crf, "crf"}}) {
+  for (const Case& c :
+       {Case{odd, "even"}, Case{huge, "larger"}, Case{codec, "unknown codec"}, Case{crf, "crf"}}) {
     const fs::path out = scratch("bad.mp4");
     std::unique_ptr<VideoEncoder> enc;
     const Status s = VideoEncoder::open(out.string(), c.options, &enc);
@@ -180,7 +242,9 @@ TEST(VideoEncoder, FfprobeSeesCodecPixelFormatAndFrameCount) {
   ASSERT_TRUE(encode(out, o, 30).ok());
   const std::string cmd =
       "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-      "stream=codec_name,pix_fmt,nb_read_frames,width,height -of default=nw=1 " + out.string();
+      "stream=codec_name,pix_fmt,nb_read_frames,width,height,color_space,color_range "
+      "-of default=nw=1 " +
+      out.string();
   std::FILE* pipe = ::popen(cmd.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string text;
@@ -191,6 +255,9 @@ TEST(VideoEncoder, FfprobeSeesCodecPixelFormatAndFrameCount) {
   EXPECT_NE(text.find("pix_fmt=yuv420p"), std::string::npos) << text;
   EXPECT_NE(text.find("nb_read_frames=30"), std::string::npos) << text;
   EXPECT_NE(text.find("width=192"), std::string::npos) << text;
+  // Tagged as converted (render/yuv420.h), so players need not guess (BT.709 for HD).
+  EXPECT_NE(text.find("color_space=smpte170m"), std::string::npos) << text;
+  EXPECT_NE(text.find("color_range=tv"), std::string::npos) << text;
 }
 
 TEST(OrderedPipeline, ConsumesInOrderWithBoundedFramesInFlight) {
