@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cli/assets.h"
+#include "cli/progress_line.h"
 #include "render/cairo_canvas.h"
 #include "render/figure_file.h"
 #include "render/font.h"
@@ -48,7 +49,7 @@ void add_frame_sequence_options(CLI::App* sub, RenderFramesOptions* f) {
 
 RenderCommand add_render_command(CLI::App& app, RenderFramesOptions* f, RenderFigureOptions* g,
                                  RenderVideoOptions* v) {
-  CLI::App* cmd = app.add_subcommand("render", "Draw frames of a trace, or the paper's figures");
+  CLI::App* cmd = app.add_subcommand("render", "Draw frames, videos and the paper's figures");
   cmd->require_subcommand(1);
   RenderCommand out;
 
@@ -109,27 +110,6 @@ Status load_trace(const std::string& path, Timeline* timeline) {
   for (const std::string& w : timeline->warnings()) std::cerr << "warning: " << w << "\n";
   return Status::Ok();
 }
-
-// "frames 120/900" rewritten in place on stderr, when stderr is a terminal.
-class ProgressLine {
- public:
-  explicit ProgressLine(bool enabled) : enabled_(enabled && ::isatty(2)) {}
-  void update(int done, int total) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
-    last_ = now;
-    const double s = std::chrono::duration<double>(now - start_).count();
-    std::fprintf(stderr, "\rframes %d/%d  %.0f frames/s ", done, total, s > 0 ? done / s : 0.0);
-    if (done == total) std::fputc('\n', stderr);
-    std::fflush(stderr);
-  }
-
- private:
-  bool enabled_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::time_point last_{};
-};
 
 int usage_error(const std::string& message) {
   std::cerr << "loopscope render: " << message << "\n";

@@ -242,6 +242,43 @@ Status Timeline::load(const std::string& path, Timeline* out) {
   return Status::Ok();
 }
 
+Status Timeline::from_events(
+    std::string name, TraceHeader header,
+    const std::function<Status(EventSink* sink, TraceSummary* summary)>& play, Timeline* out) {
+  // The events a trace file would hold, counted as the reader counts its lines.
+  class Sink final : public EventSink {
+   public:
+    explicit Sink(TimelineBuilder* builder, bool receive_events)
+        : builder_(*builder), receive_events_(receive_events) {}
+    void on_event(const Event& e) override {
+      if (!receive_events_ && e.type == EventType::kReceive) return;
+      builder_.on_event(e);
+      ++count;
+      last_t = e.t;
+    }
+    int64_t count = 0;
+    double last_t = 0.0;
+
+   private:
+    TimelineBuilder& builder_;
+    bool receive_events_;
+  };
+  Timeline t;
+  t.path_ = std::move(name);
+  t.header_ = std::move(header);
+  TimelineBuilder builder(&t);
+  builder.begin();
+  Sink sink(&builder, t.header_.receive_events);
+  TraceSummary summary;
+  if (Status s = play(&sink, &summary); !s.ok()) return s;
+  builder.finish();
+  t.summary_ = std::move(summary);
+  t.event_count_ = sink.count;
+  t.last_event_t_ = sink.last_t;
+  *out = std::move(t);
+  return Status::Ok();
+}
+
 double Timeline::end_s() const { return summary_ ? summary_->t : last_event_t_; }
 
 size_t Timeline::segment_index_at(int vehicle, double t) const {

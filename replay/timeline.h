@@ -7,6 +7,7 @@
 // route changes and memory insertions, never with the text.
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <span>
@@ -15,6 +16,7 @@
 
 #include "replay/trace_header.h"
 #include "replay/trace_summary.h"
+#include "sim/event.h"
 #include "sim/status.h"
 
 namespace loopscope {
@@ -57,6 +59,13 @@ class Timeline {
  public:
   // Reads and indexes the trace at `path`. A trace cut short loads with a warning.
   static Status load(const std::string& path, Timeline* out);
+  // Indexes events that never went through a file (replay/run_timeline.h feeds it a run):
+  // `header` is what the trace's header line reads back as; `play` reports every event to
+  // the sink, in trace order, then sets the summary the trace would end with. `name`
+  // stands for the path in messages. Trusts the events (nothing is re-checked).
+  static Status from_events(
+      std::string name, TraceHeader header,
+      const std::function<Status(EventSink* sink, TraceSummary* summary)>& play, Timeline* out);
 
   const TraceHeader& header() const { return header_; }
   const std::string& path() const { return path_; }

@@ -37,16 +37,11 @@ for fig in 2:fig2_network 4:fig4_routing_loop; do
   "$bin" render figure "$out/traces/config4.jsonl" --figure "${fig%%:*}" \
     -o "$out/figures/$name.png" -o "$out/figures/$name.pdf" -o "$out/figures/$name.svg"
 done
-# The routing loop as a video (issue 6, in progress: docs/rendering.md): replay's loop finder
-# picks the first looping vehicle of that Config 4 run; the camera follows it, with its route
-# and memory drawn, from just before the loop for 80 s of simulated time.
-loop=$("$bin" replay loops "$out/traces/config4.jsonl" | sed -n '1s/^vehicle \([0-9]*\):.* from \([0-9.]*\) s.*/\1 \2/p')
-if [ -n "$loop" ]; then
-  vehicle=${loop% *}
-  start=${loop#* }
-  from=$(awk -v s="$start" 'BEGIN { f = s - 5; if (f < 0) f = 0; print f }')
-  to=$(awk -v f="$from" 'BEGIN { print f + 80 }')
-  "$bin" render video "$out/traces/config4.jsonl" -o "$out/loop_config4.mp4" --size 1280x720 \
-    --fps 30 --speed 5 --from "$from" --to "$to" --follow "$vehicle" --quiet
-fi
-echo "wrote $out/ (comparison, sweep tables, paper-comparison.md, figures/, loop_config4.mp4)" >&2
+# The routing loop as videos (issue 6, docs/rendering.md): `render loop` runs the default
+# scenario under Config 4 in memory, films the clearest loop episode replay's loop finder
+# reports (the camera following the looping vehicle, its route and memory drawn, from 5 s
+# before its first encounter through two cycles), and then the same draw under Config 4 and
+# Config 6 side by side, captioned, in step.
+"$bin" render loop --seed 1 -o "$out/loop_config4.mp4" --quiet
+"$bin" render loop --seed 1 --side-by-side -o "$out/loop_config4_vs_config6.mp4" --quiet
+echo "wrote $out/ (comparison, sweep tables, paper-comparison.md, figures/, loop_config4.mp4, loop_config4_vs_config6.mp4)" >&2

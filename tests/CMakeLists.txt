@@ -35,5 +35,8 @@ if(LOOPSCOPE_CLI_TESTS)
     LOOPSCOPE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
   add_dependencies(cli_tests loopscope)
+  if(TARGET loopscope_render)  # decodes the videos `render` writes (render/video_decoder.h)
+    target_link_libraries(cli_tests PRIVATE loopscope_render)
+  endif()
   gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -1,0 +1,284 @@
+#include "cli/render_loop_command.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "cli/assets.h"
+#include "cli/progress_line.h"
+#include "cli/render_command.h"
+#include "cli/seed_option.h"
+#include "render/font.h"
+#include "render/frame_source_video.h"
+#include "render/frame_video.h"
+#include "render/side_by_side.h"
+#include "replay/loop_window.h"
+#include "replay/run_timeline.h"
+#include "sim/input_limits.h"
+#include "sim/network_io.h"
+#include "sim/scenario.h"
+
+namespace loopscope {
+
+CLI::App* add_render_loop_command(CLI::App* render, RenderLoopOptions* o) {
+  CLI::App* cmd = render->add_subcommand(
+      "loop", "Run Config 4, find its clearest routing loop and film it as an MP4");
+  cmd->add_option("-o,--out", o->out, "Output file (.mp4)")->required();
+  cmd->add_option("--network", o->network,
+                  "Network file (GraphML or JSON); default: shipped paper86");
+  cmd->add_option("--vehicles", o->vehicles, "Number of vehicles (default 55)")
+      ->check(CLI::Range(1, limits::kMaxVehicles));
+  cmd->add_option("--obstacles", o->obstacles, "Number of obstacle nodes (default 20)")
+      ->check(CLI::Range(0, limits::kMaxObstacles));
+  cmd->add_option("--pattern", o->pattern, "Trip pattern")
+      ->check(CLI::IsMember({"left-right", "random"}));
+  cmd->add_option("--seed", o->seed, "Master seed (default 1)")->check(seed_validator());
+  cmd->add_option("--trial", o->trial, "Trial index of the cell (default 0)")
+      ->check(CLI::Range(0, 1000000000));
+  cmd->add_option("--vehicle", o->vehicle, "Film this vehicle's clearest loop")
+      ->check(CLI::Range(0, 100000000));
+  cmd->add_option("--cycles", o->cycles, "Loop cycles to show (default 2)")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--lead", o->lead_s, "Sim seconds before the first encounter (default 5)")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--tail", o->tail_s, "Sim seconds after the last encounter shown (default 3)")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--from", o->from, "First frame's sim time (default: the episode's window)");
+  cmd->add_option("--to", o->to, "Last sim time (default: the episode's window)");
+  cmd->add_flag("--side-by-side", o->side_by_side,
+                "Config 4 (left) beside Config 6 (right) on the same draw, in sync");
+  cmd->add_option("--size", o->size,
+                  "Frame size WIDTHxHEIGHT, even (default 1280x720; 1920x600 side by side)");
+  cmd->add_option("--fps", o->fps, "Frames a video second, whole (default 30)");
+  cmd->add_option("--speed", o->speed, "Sim seconds a video second (default 5)");
+  cmd->add_option("--zoom", o->zoom, "Zoom about the followed vehicle (default 2.5)");
+  cmd->add_option("--trail", o->trail_s, "Trail length, sim seconds (default 10; 0: none)")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--backend", o->backend, "gl (OpenGL via OSMesa) or cairo")
+      ->check(CLI::IsMember({"gl", "cairo"}));
+  cmd->add_option("--crf", o->crf, "H.264 quality, 0 (lossless) to 51 (default 20)")
+      ->check(CLI::Range(0, 51));
+  cmd->add_option("--preset", o->preset, "x264 preset (default veryfast)")
+      ->check(CLI::IsMember({"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
+                             "slow", "slower", "veryslow"}));
+  cmd->add_option("--codec", o->codec, "auto (libx264, else mpeg4), libx264 or mpeg4")
+      ->check(CLI::IsMember({"auto", "libx264", "mpeg4"}));
+  cmd->add_option("--threads", o->threads, "Frame worker threads; 0: one per core")
+      ->check(CLI::Range(0, 256));
+  cmd->add_flag("--quiet", o->quiet, "No progress line");
+  return cmd;
+}
+
+namespace {
+
+int usage_error(const std::string& message) {
+  std::cerr << "loopscope render loop: " << message << "\n";
+  return 2;
+}
+
+int runtime_error(const std::string& message) {
+  std::cerr << "loopscope render loop: " << message << "\n";
+  return 1;
+}
+
+// The shortest text that reads back as the same double: printed times can be fed back
+// (`render frames --from`) to draw exactly the same moment.
+std::string exact(double v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
+}
+
+// An optional time option: false if it is given but not a finite number.
+bool parse_time(const std::string& text, double* out) {
+  if (text.empty()) return true;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), *out);
+  return ec == std::errc() && end == text.data() + text.size() && std::isfinite(*out);
+}
+
+std::string node_list(const std::vector<int>& nodes) {
+  std::string s;
+  for (size_t k = 0; k < nodes.size(); ++k) s += (k ? ", " : "") + std::to_string(nodes[k]);
+  return s;
+}
+
+// Whether `vehicle` loops in `timeline` at some time in [from, to].
+bool loops_within(const Timeline& timeline, int vehicle, double from, double to) {
+  for (const LoopEpisode& e : find_loops(timeline)) {
+    if (e.vehicle == vehicle && e.start_s <= to && e.end_s >= from) return true;
+  }
+  return false;
+}
+
+// Both halves of the side-by-side video, as the encoder's frame source.
+class SideBySideSource final : public FrameSource {
+ public:
+  SideBySideSource(std::unique_ptr<SideBySideRenderer> r, const FramePlan& plan)
+      : renderer_(std::move(r)), plan_(plan) {}
+  Status render(int index, RgbaImage* out) override {
+    return renderer_->render_at(plan_.time(index), out);
+  }
+
+ private:
+  std::unique_ptr<SideBySideRenderer> renderer_;
+  FramePlan plan_;
+};
+
+}  // namespace
+
+int render_loop_command(const RenderLoopOptions& o) {
+  // Options first: nothing runs on a bad request.
+  const std::string size = o.size.empty() ? (o.side_by_side ? "1920x600" : "1280x720") : o.size;
+  int width = 0, height = 0;
+  if (!parse_frame_size(size, &width, &height)) {
+    return usage_error("--size '" + size + "': expected WIDTHxHEIGHT, e.g. 1280x720");
+  }
+  if (width < 2 || height < 2 || width > 8192 || height > 8192) {
+    return usage_error("--size " + size + ": out of range (2 to 8192 pixels a side)");
+  }
+  if (width % 2 || height % 2) {
+    return usage_error("--size " + size + ": H.264 in yuv420p needs an even width and height");
+  }
+  if (!(o.fps >= 1 && o.fps <= 240) || o.fps != std::round(o.fps)) {
+    return usage_error("--fps must be a whole number from 1 to 240");
+  }
+  if (!(o.speed > 0) || !std::isfinite(o.speed)) {
+    return usage_error("--speed must be a positive number (sim seconds a video second)");
+  }
+  if (!(o.zoom > 0) || !std::isfinite(o.zoom)) return usage_error("--zoom must be positive");
+  double from = 0.0, to = 0.0;
+  if (!parse_time(o.from, &from)) return usage_error("--from '" + o.from + "' is not a number");
+  if (!parse_time(o.to, &to)) return usage_error("--to '" + o.to + "' is not a number");
+  if (!o.from.empty() && !o.to.empty() && !(to > from)) {
+    return usage_error("the time window is empty (zero length): --to " + o.to +
+                       " is not after --from " + o.from);
+  }
+  if (o.codec != "auto" && !has_video_encoder(o.codec)) {
+    return runtime_error(o.out + ": this FFmpeg has no '" + o.codec + "' encoder" +
+                         (o.codec == "libx264" ? " (install libx264, or use --codec mpeg4)" : ""));
+  }
+  FrameSequenceOptions options;
+  parse_frame_backend(o.backend, &options.backend);
+  if (Status s = gl_context_kind_from_environment(&options.gl); !s.ok()) {
+    return runtime_error(s.message());
+  }
+
+  // The draw, as `loopscope run` makes it: the same flags give the same scenario.
+  const std::string network_path = o.network.empty() ? default_network_path() : o.network;
+  Network network;
+  if (Status s = load_network(network_path, &network); !s.ok()) return runtime_error(s.message());
+  ScenarioSpec spec;
+  spec.vehicles = o.vehicles;
+  spec.obstacles = o.obstacles;
+  if (!parse_pattern(o.pattern, &spec.pattern)) {
+    return usage_error("--pattern must be left-right or random");
+  }
+  const uint64_t seed = cell_seed(o.seed, spec, o.trial);
+  Scenario scenario;
+  if (Status s = generate_scenario(network, spec, seed, &scenario); !s.ok()) {
+    return usage_error(network_path + ": " + s.message());
+  }
+  TraceHeaderInfo info;
+  info.seed = o.seed;
+  info.scenario_spec = {{"vehicles", spec.vehicles},
+                        {"obstacles", spec.obstacles},
+                        {"pattern", pattern_name(spec.pattern)},
+                        {"trial", o.trial},
+                        {"cell_seed", seed}};
+  Timeline c4;
+  if (Status s = run_timeline(network, scenario, config_by_id(4), info, "the Config 4 run", &c4);
+      !s.ok()) {
+    return runtime_error(s.message());
+  }
+
+  LoopWindowOptions wo;
+  wo.vehicle = o.vehicle;
+  wo.cycles = o.cycles;
+  wo.lead_s = o.lead_s;
+  wo.tail_s = o.tail_s;
+  LoopWindow window;
+  if (Status s = choose_loop_window(c4, wo, &window); !s.ok()) {
+    return runtime_error(s.message() + "; nothing written to " + o.out);
+  }
+  const LoopEpisode& ep = window.episode;
+  options.fps = o.fps;
+  options.speed = o.speed;
+  options.from_s = o.from.empty() ? window.from_s : from;
+  options.to_s = o.to.empty() ? window.to_s : to;
+  if (!(options.to_s > options.from_s)) {
+    return usage_error("the time window is empty (zero length): from " + exact(options.from_s) +
+                       " s to " + exact(options.to_s) + " s");
+  }
+  options.frame.width = width;
+  options.frame.height = height;
+  options.frame.follow = ep.vehicle;  // centred, and in focus: its route and memory drawn
+  options.frame.zoom = o.zoom;
+  options.frame.scene.trail_s = o.trail_s;
+  FramePlan plan;
+  if (Status s = plan_frame_sequence(c4, options, &plan); !s.ok()) {
+    return usage_error(s.message());
+  }
+  std::cout << "loop: vehicle " << ep.vehicle << " between obstacles " << node_list(ep.obstacles)
+            << " (" << ep.cycles << " cycles, " << ep.encounters << " encounters, " << ep.start_s
+            << " to " << ep.end_s << " s)\n"
+            << "clip: t " << exact(plan.from_s) << " to " << exact(plan.time(plan.count - 1))
+            << " s, " << plan.count << " frames, " << window.cycles << " cycles shown\n";
+
+  FontSet fonts;
+  if (Status s = load_font_set(asset_dir() + "/fonts", &fonts); !s.ok()) {
+    return runtime_error(s.message());
+  }
+  const int workers = o.threads > 0
+                          ? o.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  VideoOptions video;
+  video.width = width;
+  video.height = height;
+  video.fps = static_cast<int>(o.fps);
+  video.crf = o.crf;
+  video.preset = o.preset;
+  video.codec = o.codec;
+  // video.threads stays at its default: x264's bytes change with its thread count, and the
+  // same request must give the same file whatever --threads (the frame workers) is.
+  ProgressLine progress(!o.quiet);
+  const auto on_progress = [&](int done, int total) { progress.update(done, total); };
+  FrameVideoResult result;
+  Status s;
+  if (!o.side_by_side) {
+    s = write_frame_video(c4, fonts, options, plan, workers, video, o.out, on_progress, &result);
+  } else {
+    Timeline c6;
+    s = run_timeline(network, scenario, config_by_id(6), info, "the Config 6 run", &c6);
+    if (!s.ok()) return runtime_error(s.message());
+    SideBySideOptions sbs;
+    sbs.width = width;
+    sbs.height = height;
+    const std::string v = std::to_string(ep.vehicle);
+    sbs.left_caption = "Config 4: rerouting without memory \u2014 vehicle " + v + " loops";
+    sbs.right_caption =
+        "Config 6: shared obstacle memory (OMM) \u2014 " +
+        (loops_within(c6, ep.vehicle, plan.from_s, plan.to_s) ? "vehicle " + v + " loops too"
+                                                              : std::string("no loop"));
+    const auto make = [&](std::unique_ptr<FrameSource>* out) -> Status {
+      std::unique_ptr<SideBySideRenderer> r;
+      if (Status e = SideBySideRenderer::create(c4, c6, fonts, options, sbs, &r); !e.ok()) {
+        return e;
+      }
+      *out = std::make_unique<SideBySideSource>(std::move(r), plan);
+      return Status::Ok();
+    };
+    s = write_source_video(plan.count, workers, make, video, o.out, on_progress, &result);
+  }
+  if (!s.ok()) return runtime_error(s.message());
+  std::cout << "wrote " << o.out << ": " << result.frames << " frames, " << width << "x" << height
+            << " at " << video.fps << " fps, " << result.codec << " ("
+            << frame_backend_name(options.backend)
+            << (o.side_by_side ? ", Config 4 | Config 6" : "") << ")\n";
+  return 0;
+}
+
+}  // namespace loopscope

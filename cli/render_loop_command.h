@@ -1,0 +1,51 @@
+#pragma once
+// `loopscope render loop -o OUT.mp4`: runs the scenario under Config 4 in memory (no trace
+// file), asks replay's loop finder for the clearest loop episode and films it, the camera
+// following the looping vehicle, its route and memory drawn. With --side-by-side, one
+// video of Config 4 beside Config 6 on the same draw, captioned, at the same sim time in
+// every frame. docs/rendering.md has the details.
+
+#include <cstdint>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace loopscope {
+
+struct RenderLoopOptions {
+  std::string out;
+  // The run, as `loopscope run` draws it.
+  std::string network;  // empty: the shipped default network
+  int vehicles = 55;
+  int obstacles = 20;
+  std::string pattern = "left-right";
+  uint64_t seed = 1;
+  int trial = 0;
+  // The episode and its window.
+  int vehicle = -1;  // -1: the clearest loop of any vehicle
+  int cycles = 2;
+  double lead_s = 5.0;
+  double tail_s = 3.0;
+  std::string from, to;  // override the window's ends (sim seconds); empty: the episode's
+  bool side_by_side = false;
+  // The video.
+  std::string size;  // empty: 1280x720, or 1920x600 side by side
+  double fps = 30.0;
+  double speed = 5.0;  // sim seconds a video second
+  double zoom = 2.5;
+  double trail_s = 10.0;
+  std::string backend = "gl";
+  int crf = 20;
+  std::string preset = "veryfast";
+  std::string codec = "auto";
+  int threads = 0;  // frame workers; 0: one per core
+  bool quiet = false;
+};
+
+// Registers `loop` under the `render` subcommand; `options` must outlive the parse.
+CLI::App* add_render_loop_command(CLI::App* render, RenderLoopOptions* options);
+// 0 on success; 1 on a runtime error (unreadable network, no loop, no GL, a missing codec,
+// an unwritable output); 2 on a usage error (a bad option value, an empty window).
+int render_loop_command(const RenderLoopOptions& options);
+
+}  // namespace loopscope
