@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/assets.h"
+#include "cli/seed_option.h"
 #include "sim/network_generator.h"
 #include "sim/network_io.h"
 #include "sim/router.h"
@@ -18,10 +19,12 @@ NetworkCommand add_network_command(CLI::App& app, NetworkCommandOptions* o) {
   cmd->require_subcommand(1);
   NetworkCommand out;
   out.generate = cmd->add_subcommand(
-      "generate", "Write the seeded default network (assets/networks/paper86.graphml is seed 86161)");
-  out.generate->add_option("--seed", o->seed, "Generator seed");
+      "generate",
+      "Write the seeded default network (assets/networks/paper86.graphml is seed 86161)");
+  out.generate->add_option("--seed", o->seed, "Generator seed")->check(seed_validator());
   out.generate->add_option("-o,--output", o->output, "Output file (.graphml or .json)")->required();
-  out.info = cmd->add_subcommand("info", "Counts, connectivity and free-flow trip times of a network");
+  out.info =
+      cmd->add_subcommand("info", "Counts, connectivity and free-flow trip times of a network");
   out.info->add_option("file", o->input, "Network file (default: the shipped network)");
   out.info->add_flag("--json", o->json, "Machine-readable output");
   return out;
@@ -77,8 +80,8 @@ int network_info_command(const NetworkCommandOptions& o) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "network " << g.name() << " (" << path << ")\n"
-              << "  nodes " << g.node_count() << ", arcs " << g.arc_count()
-              << ", two-way segments " << g.two_way_segment_count() << "\n"
+              << "  nodes " << g.node_count() << ", arcs " << g.arc_count() << ", two-way segments "
+              << g.two_way_segment_count() << "\n"
               << "  strongly connected: " << (strongly_connected(g) ? "yes" : "no") << "\n"
               << "  west boundary " << west.size() << " nodes, east boundary " << east.size()
               << " nodes\n"

@@ -7,23 +7,28 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/assets.h"
+#include "cli/seed_option.h"
 #include "sim/engine.h"
+#include "sim/input_limits.h"
 #include "sim/network_io.h"
 #include "sim/trace_writer.h"
 
 namespace loopscope {
 
 CLI::App* add_run_command(CLI::App& app, RunCommandOptions* o) {
-  CLI::App* cmd = app.add_subcommand("run", "Simulate one scenario under one or all configurations");
-  cmd->add_option("--network", o->network, "Network file (GraphML or JSON); default: shipped paper86");
-  cmd->add_option("--vehicles", o->vehicles, "Number of vehicles")->check(CLI::Range(1, 1000000));
+  CLI::App* cmd =
+      app.add_subcommand("run", "Simulate one scenario under one or all configurations");
+  cmd->add_option("--network", o->network,
+                  "Network file (GraphML or JSON); default: shipped paper86");
+  cmd->add_option("--vehicles", o->vehicles, "Number of vehicles")
+      ->check(CLI::Range(1, limits::kMaxVehicles));
   cmd->add_option("--obstacles", o->obstacles, "Number of obstacle nodes")
-      ->check(CLI::Range(0, 1000000));
+      ->check(CLI::Range(0, limits::kMaxObstacles));
   cmd->add_option("--pattern", o->pattern, "Trip pattern")
       ->check(CLI::IsMember({"left-right", "random"}));
   cmd->add_option("--config", o->config, "Configuration 1..6, or all")
       ->check(CLI::IsMember({"1", "2", "3", "4", "5", "6", "all"}));
-  cmd->add_option("--seed", o->seed, "Master seed");
+  cmd->add_option("--seed", o->seed, "Master seed")->check(seed_validator());
   cmd->add_option("--trial", o->trial, "Trial index of the cell")->check(CLI::Range(0, 1000000000));
   cmd->add_option("--trace", o->trace,
                   "Write the event trace (JSON Lines); with --config all, one file per "
@@ -136,13 +141,15 @@ int run_command(const RunCommandOptions& o) {
     out["seed"] = o.seed;
     out["scenario"] = spec_json;
     out["runs"] = nlohmann::ordered_json::array();
-    for (size_t k = 0; k < configs.size(); ++k) out["runs"].push_back(run_json(configs[k], runs[k]));
+    for (size_t k = 0; k < configs.size(); ++k)
+      out["runs"].push_back(run_json(configs[k], runs[k]));
     std::cout << out.dump(2) << "\n";
   } else {
-    std::printf("network %s (%d nodes, %d arcs), %d vehicles, %d obstacles, %s, seed %llu, trial %d\n\n",
-                network.name().c_str(), network.node_count(), network.arc_count(), spec.vehicles,
-                spec.obstacles, pattern_name(spec.pattern),
-                static_cast<unsigned long long>(o.seed), o.trial);
+    std::printf(
+        "network %s (%d nodes, %d arcs), %d vehicles, %d obstacles, %s, seed %llu, trial %d\n\n",
+        network.name().c_str(), network.node_count(), network.arc_count(), spec.vehicles,
+        spec.obstacles, pattern_name(spec.pattern), static_cast<unsigned long long>(o.seed),
+        o.trial);
     print_table(configs, runs);
   }
   return 0;

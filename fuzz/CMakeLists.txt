@@ -10,6 +10,22 @@ if(TARGET loopscope_replay)
 endif()
 
 add_custom_target(fuzzers)
+if(LOOPSCOPE_FUZZ)
+  # libFuzzer steers by the coverage of the code under test: without this only the small
+  # *_fuzzer.cpp files were instrumented (graphml_fuzzer saw 47 edges). The callbacks the
+  # instrumentation calls come from the sanitizer runtime, so the other executables of the
+  # build (loopscope, the tests) still link when LOOPSCOPE_SANITIZE is on, as in scripts/fuzz.sh.
+  if(NOT LOOPSCOPE_SANITIZE)
+    message(WARNING "LOOPSCOPE_FUZZ without LOOPSCOPE_SANITIZE: the libraries are not "
+                    "coverage-instrumented, so the fuzzers run blind")
+  else()
+    foreach(lib loopscope_sim loopscope_replay)
+      if(TARGET ${lib})
+        target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+      endif()
+    endforeach()
+  endif()
+endif()
 foreach(target ${LOOPSCOPE_FUZZ_TARGETS})
   set(libs loopscope_sim)
   if(target STREQUAL "trace_fuzzer")

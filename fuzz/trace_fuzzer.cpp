@@ -1,34 +1,23 @@
 // The trace reader on arbitrary bytes: it must stop with a Status (naming the file) or
-// read to the end, never crash, hang or grow without bound. The reader reads files, so
-// the input goes into an in-memory file (memfd) opened by its /proc path.
-#include <sys/mman.h>
-#include <unistd.h>
-
+// read to the end, never crash, hang or grow without bound. The input is read in place
+// (TraceReader::open_buffer): no file per input, so it runs as fast as the other targets.
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "replay/trace_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const int fd = memfd_create("fuzz-trace", 0);
-  if (fd < 0) return 0;
-  size_t written = 0;
-  while (written < size) {
-    const ssize_t n = ::write(fd, data + written, size - written);
-    if (n <= 0) break;
-    written += static_cast<size_t>(n);
-  }
-  const std::string path = "/proc/self/fd/" + std::to_string(fd);
+  static const std::string kName = "fuzz.jsonl";
   loopscope::TraceReader reader;
-  if (reader.open(path).ok()) {
+  if (reader.open_buffer(std::string_view(reinterpret_cast<const char*>(data), size), kName).ok()) {
     loopscope::TraceEventLine e;
     int64_t lines = 0;
     while (reader.next(&e)) ++lines;
     if (lines != reader.event_count()) __builtin_trap();
-    if (!reader.status().ok() && reader.status().message().find(path) == std::string::npos) {
-      __builtin_trap();  // every error names its file
-    }
   }
-  ::close(fd);
+  if (!reader.status().ok() && reader.status().message().find(kName) == std::string::npos) {
+    __builtin_trap();  // every error names its file
+  }
   return 0;
 }

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/input_limits.h"
+
 namespace loopscope {
 
 namespace {
@@ -280,6 +282,11 @@ Status fallback(std::string_view text, EventLineBuffers* buffers, Fields* fields
   using json = nlohmann::json;
   for (Value& v : fields->v) v = Value{};
   fields->owned = std::make_unique<std::string[]>(kKeyCount);
+  // dump() below recurses: refuse a line nested deeper than any event before parsing it.
+  if (limits::json_too_deep_line(text) > 0) {
+    return Status::Error("JSON nesting deeper than " + std::to_string(limits::kMaxJsonDepth) +
+                         " (limit " + std::to_string(limits::kMaxJsonDepth) + ")");
+  }
   json j;
   try {
     j = json::parse(text.begin(), text.end());

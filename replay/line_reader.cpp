@@ -1,11 +1,16 @@
 #include "replay/line_reader.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
+
+#include "sim/input_limits.h"
 
 namespace loopscope {
 
-LineReader::LineReader(size_t buffer_bytes) : buffer_(buffer_bytes < 64 ? 64 : buffer_bytes) {}
+LineReader::LineReader(size_t buffer_bytes)
+    : buffer_bytes_(buffer_bytes < 64 ? 64 : buffer_bytes) {}
 
 LineReader::~LineReader() {
   if (file_) std::fclose(file_);
@@ -18,9 +23,26 @@ Status LineReader::open(const std::string& path) {
     status_ = Status::Error(path + ": cannot open: " + std::strerror(errno));
     return status_;
   }
-  // The buffer is ours; stdio's own would only add a copy.
+  // The buffer is ours; stdio's own would only add a copy. Allocated here, not before:
+  // reading from memory needs none (the fuzzer makes a reader per input).
   std::setvbuf(file_, nullptr, _IONBF, 0);
+  buffer_.resize(buffer_bytes_);
   return Status::Ok();
+}
+
+void LineReader::open_buffer(std::string_view text, const std::string& name) {
+  path_ = name;
+  memory_ = text.data();
+  begin_ = 0;
+  end_ = text.size();
+  eof_ = true;  // nothing to refill: the whole text is there
+}
+
+bool LineReader::too_long() {
+  status_ =
+      Status::Error(path_ + ":" + std::to_string(line_number_ + 1) +
+                    ": line: longer than the limit (limit " + limits::byte_text(max_line_) + ")");
+  return false;
 }
 
 bool LineReader::refill() {
@@ -43,26 +65,36 @@ bool LineReader::refill() {
 }
 
 bool LineReader::next(std::string_view* line) {
+  if (!status_.ok()) return false;
+  // A line of the limit's length and its "\r\n": past that many bytes without a '\n' the
+  // line is refused, so the buffer never holds much more than the limit.
+  const size_t cap = static_cast<uint64_t>(max_line_) >= SIZE_MAX - 2
+                         ? SIZE_MAX
+                         : static_cast<size_t>(max_line_) + 2;
   size_t scanned = 0;  // bytes of the current line already searched for '\n'
   for (;;) {
-    const char* start = buffer_.data() + begin_;
+    const char* start = data() + begin_;
     const size_t available = end_ - begin_;
-    const void* nl = std::memchr(start + scanned, '\n', available - scanned);
+    const size_t window = std::min(available, cap);
+    const void* nl = std::memchr(start + scanned, '\n', window - scanned);
     if (nl) {
-      size_t len = static_cast<size_t>(static_cast<const char*>(nl) - start);
-      begin_ += len + 1;
-      if (len > 0 && start[len - 1] == '\r') --len;
+      const size_t with_cr = static_cast<size_t>(static_cast<const char*>(nl) - start);
+      const size_t len = with_cr > 0 && start[with_cr - 1] == '\r' ? with_cr - 1 : with_cr;
+      if (static_cast<uint64_t>(len) > static_cast<uint64_t>(max_line_)) return too_long();
+      begin_ += with_cr + 1;
       *line = std::string_view(start, len);
       terminated_ = true;
       ++line_number_;
       return true;
     }
-    scanned = available;
+    if (window == cap) return too_long();
+    scanned = window;
     if (!refill()) break;
   }
   if (!status_.ok() || begin_ == end_) return false;
+  if (static_cast<uint64_t>(end_ - begin_) > static_cast<uint64_t>(max_line_)) return too_long();
   // The last line has no '\n': the file ends mid-line (or its writer left the '\n' out).
-  *line = std::string_view(buffer_.data() + begin_, end_ - begin_);
+  *line = std::string_view(data() + begin_, end_ - begin_);
   begin_ = end_;
   terminated_ = false;
   ++line_number_;

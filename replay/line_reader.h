@@ -1,6 +1,10 @@
 #pragma once
 // Streams a text file line by line through one large buffer, so a trace of several GB
-// is read without holding its text. Used by the trace reader and by verify's re-run.
+// is read without holding its text; or reads text already in memory (the fuzzer, tests).
+// Used by the trace reader and by verify's re-run.
+//
+// A line longer than max_line_bytes() is an error ("trace.jsonl:7: line: longer than the
+// limit (limit 64 MiB)"), found before more than the limit of it is held in memory.
 
 #include <cstdint>
 #include <cstdio>
@@ -20,6 +24,11 @@ class LineReader {
   LineReader& operator=(const LineReader&) = delete;
 
   Status open(const std::string& path);
+  // Reads `text`, which must outlive the reader; `name` stands for the path in messages.
+  void open_buffer(std::string_view text, const std::string& name);
+  // The longest line next() returns; may change between lines (default: no limit).
+  void set_max_line_bytes(int64_t bytes) { max_line_ = bytes; }
+  int64_t max_line_bytes() const { return max_line_; }
   // The next line without its '\n' (and without a '\r' before it); false at the end of the
   // file or on a read error (see status()). The view is valid until the next call.
   bool next(std::string_view* line);
@@ -32,11 +41,16 @@ class LineReader {
 
  private:
   bool refill();
+  bool too_long();
+  const char* data() const { return memory_ ? memory_ : buffer_.data(); }
 
   std::string path_;
   std::FILE* file_ = nullptr;
+  size_t buffer_bytes_;
   std::vector<char> buffer_;
-  size_t begin_ = 0, end_ = 0;  // unread bytes are buffer_[begin_, end_)
+  const char* memory_ = nullptr;  // open_buffer's text, read in place
+  size_t begin_ = 0, end_ = 0;    // unread bytes are data()[begin_, end_)
+  int64_t max_line_ = INT64_MAX;
   bool eof_ = false;
   bool terminated_ = true;
   int64_t line_number_ = 0;

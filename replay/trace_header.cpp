@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "replay/json_fields.h"
+#include "sim/input_limits.h"
 #include "sim/trace_format.h"
 
 namespace loopscope {
@@ -15,6 +16,23 @@ using json_fields::ojson;
 using namespace json_fields;
 
 std::string at(const std::string& path, size_t k) { return path + "[" + std::to_string(k) + "]"; }
+
+std::string limit_text(int64_t limit) { return std::to_string(limit); }
+
+// Times past the limit would overflow nothing here, but make every later sum meaningless.
+Status check_seconds(double value, const std::string& path, const char* key) {
+  if (std::fabs(value) <= limits::kMaxSeconds) return Status::Ok();
+  return field_error(
+      path, key,
+      "is too large (limit " + limit_text(static_cast<int64_t>(limits::kMaxSeconds)) + " s)");
+}
+
+// A list longer than `limit`: "header.vehicles: 200000 entries (limit 100000)".
+Status check_count(const ojson& list, const std::string& path, int64_t limit) {
+  if (static_cast<int64_t>(list.size()) <= limit) return Status::Ok();
+  return Status::Error(path + ": " + std::to_string(list.size()) + " entries (limit " +
+                       limit_text(limit) + ")");
+}
 
 Status node_index(const ojson& obj, const std::string& path, const char* key, int node_count,
                   int* out) {
@@ -48,6 +66,7 @@ Status read_config(const ojson& h, Config* c) {
         Positive{"horizon_s", &c->horizon_s}}) {
     if (s = read_number(j, path, p.key, p.value); !s.ok()) return s;
     if (!(*p.value > 0)) return field_error(path, p.key, "must be > 0");
+    if (Status t = check_seconds(*p.value, path, p.key); !t.ok()) return t;
   }
   c->obstacles = true;
   return Status::Ok();
@@ -65,6 +84,8 @@ Status read_network(const ojson& h, Network* out) {
   const ojson* arcs_json = nullptr;
   if (Status s = read_array(j, path, "nodes", &nodes_json); !s.ok()) return s;
   if (Status s = read_array(j, path, "arcs", &arcs_json); !s.ok()) return s;
+  if (Status s = check_count(*nodes_json, path + ".nodes", limits::kMaxNodes); !s.ok()) return s;
+  if (Status s = check_count(*arcs_json, path + ".arcs", limits::kMaxArcs); !s.ok()) return s;
   std::vector<Node> nodes(nodes_json->size());
   for (size_t k = 0; k < nodes.size(); ++k) {
     const std::string p = at(path + ".nodes", k);
@@ -98,6 +119,7 @@ Status read_vehicles(const ojson& h, int node_count, std::vector<VehicleSpec>* o
   const std::string path = "header.vehicles";
   const ojson* list = nullptr;
   if (Status s = read_array(h, "header", "vehicles", &list); !s.ok()) return s;
+  if (Status s = check_count(*list, path, limits::kMaxVehicles); !s.ok()) return s;
   out->resize(list->size());
   for (size_t k = 0; k < list->size(); ++k) {
     const std::string p = at(path, k);
@@ -117,6 +139,7 @@ Status read_vehicles(const ojson& h, int node_count, std::vector<VehicleSpec>* o
     }
     if (s.ok()) s = read_number(v, p, "depart_s", &spec.depart_s);
     if (s.ok() && spec.depart_s < 0) s = field_error(p, "depart_s", "is negative");
+    if (s.ok()) s = check_seconds(spec.depart_s, p, "depart_s");
     if (!s.ok()) return s;
   }
   return Status::Ok();
@@ -126,6 +149,10 @@ Status read_obstacles(const ojson& h, int node_count, std::vector<ObstacleSpec>*
   const std::string path = "header.obstacles";
   const ojson* list = nullptr;
   if (Status s = read_array(h, "header", "obstacles", &list); !s.ok()) return s;
+  // Each obstacle blocks its own node: more obstacles than nodes cannot be.
+  if (Status s = check_count(*list, path, std::min<int64_t>(node_count, limits::kMaxObstacles));
+      !s.ok())
+    return s;
   out->resize(list->size());
   for (size_t k = 0; k < list->size(); ++k) {
     const std::string p = at(path, k);
@@ -134,6 +161,7 @@ Status read_obstacles(const ojson& h, int node_count, std::vector<ObstacleSpec>*
     Status s = require_object(o, p);
     if (s.ok()) s = node_index(o, p, "node", node_count, &spec.node);
     if (s.ok()) s = read_number(o, p, "appear_s", &spec.appear_s);
+    if (s.ok()) s = check_seconds(spec.appear_s, p, "appear_s");
     if (!s.ok()) return s;
     auto clear = o.find("clear_s");
     if (clear == o.end()) return field_error(p, "clear_s", "missing (null: the whole run)");
@@ -143,6 +171,8 @@ Status read_obstacles(const ojson& h, int node_count, std::vector<ObstacleSpec>*
       return field_error(p, "clear_s", "expected a number or null, got " + describe(*clear));
     } else if (spec.clear_s < spec.appear_s) {
       return field_error(p, "clear_s", "is before appear_s");
+    } else if (s = check_seconds(spec.clear_s, p, "clear_s"); !s.ok()) {
+      return s;
     }
   }
   return Status::Ok();
@@ -220,6 +250,11 @@ void TraceHeader::index_clip() {
 }
 
 Status parse_trace_header(std::string_view line, const std::string& where, TraceHeader* out) {
+  if (const int depth_line = limits::json_too_deep_line(line); depth_line > 0) {
+    return Status::Error(where + ": header: JSON nesting deeper than " +
+                         std::to_string(limits::kMaxJsonDepth) + " (limit " +
+                         std::to_string(limits::kMaxJsonDepth) + ")");
+  }
   ojson h;
   try {
     h = ojson::parse(line.begin(), line.end());

@@ -3,6 +3,7 @@
 #include "replay/event_line.h"
 #include "replay/event_rules.h"
 #include "replay/line_reader.h"
+#include "sim/input_limits.h"
 #include "sim/trace_format.h"
 
 namespace loopscope {
@@ -12,7 +13,7 @@ struct TraceReader::Impl {
   std::string path;
   TraceHeader header;
   std::unique_ptr<EventRules> rules;
-  EventLineLimits limits;
+  EventLineLimits line_limits;
   EventLineBuffers buffers;
   Status status;
   bool done = false;
@@ -34,6 +35,36 @@ struct TraceReader::Impl {
     return false;
   }
 
+  // A read error or a line over the limit: the line reader's message names file and line.
+  bool fail_reading() {
+    status = lines.status();
+    done = true;
+    return false;
+  }
+
+  Status open(const std::string& name) {
+    path = name;
+    lines.set_max_line_bytes(limits::kMaxTraceHeaderLineBytes);
+    std::string_view first;
+    if (!lines.next(&first)) {
+      status = lines.status().ok() ? Status::Error(path + ": empty file: no trace header")
+                                   : lines.status();
+      done = true;
+      return status;
+    }
+    if (Status s = parse_trace_header(first, where(1), &header); !s.ok()) {
+      status = s;
+      done = true;
+      return s;
+    }
+    lines.set_max_line_bytes(limits::kMaxTraceLineBytes);
+    line_limits.node_count = header.network.node_count();
+    line_limits.vehicle_count = header.vehicle_count();
+    rules = std::make_unique<EventRules>(header);
+    if (!lines.line_terminated()) cut_short(" after its header");
+    return Status::Ok();
+  }
+
   void finish_warnings() {
     if (unknown_lines > 0) {
       warnings.push_back(where(first_unknown_line) + ": " + std::to_string(unknown_lines) +
@@ -52,7 +83,7 @@ struct TraceReader::Impl {
       return fail(lines.line_number(),
                   "a line after the summary (line " + std::to_string(summary_line) + ")");
     }
-    if (!lines.status().ok()) return fail(lines.line_number(), lines.status().message());
+    if (!lines.status().ok()) return fail_reading();
     if (Status s = rules->check_end(); !s.ok()) return fail(summary_line, s.message());
     complete = true;
     done = true;
@@ -75,7 +106,7 @@ struct TraceReader::Impl {
     std::string_view text;
     for (;;) {
       if (!lines.next(&text)) {
-        if (!lines.status().ok()) return fail(lines.line_number(), lines.status().message());
+        if (!lines.status().ok()) return fail_reading();
         cut_short("");
         return false;
       }
@@ -85,7 +116,7 @@ struct TraceReader::Impl {
         return fail(line, "an empty line");
       }
       LineType type = LineType::kEvent;
-      Status s = parse_event_line(text, limits, &buffers, &out->event, &type);
+      Status s = parse_event_line(text, line_limits, &buffers, &out->event, &type);
       if (!s.ok()) {
         if (!lines.line_terminated()) {  // the file ends inside this line: a killed run
           warnings.push_back(where(line) +
@@ -152,29 +183,18 @@ TraceReader::~TraceReader() = default;
 
 Status TraceReader::open(const std::string& path) {
   Impl& m = *impl_;
-  m.path = path;
   if (Status s = m.lines.open(path); !s.ok()) {
+    m.path = path;
     m.status = s;
     m.done = true;
     return s;
   }
-  std::string_view first;
-  if (!m.lines.next(&first)) {
-    m.status = m.lines.status().ok() ? Status::Error(path + ": empty file: no trace header")
-                                     : m.lines.status();
-    m.done = true;
-    return m.status;
-  }
-  if (Status s = parse_trace_header(first, m.where(1), &m.header); !s.ok()) {
-    m.status = s;
-    m.done = true;
-    return s;
-  }
-  m.limits.node_count = m.header.network.node_count();
-  m.limits.vehicle_count = m.header.vehicle_count();
-  m.rules = std::make_unique<EventRules>(m.header);
-  if (!m.lines.line_terminated()) m.cut_short(" after its header");
-  return Status::Ok();
+  return m.open(path);
+}
+
+Status TraceReader::open_buffer(std::string_view text, const std::string& name) {
+  impl_->lines.open_buffer(text, name);
+  return impl_->open(name);
 }
 
 const TraceHeader& TraceReader::header() const { return impl_->header; }

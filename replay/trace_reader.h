@@ -6,7 +6,8 @@
 //
 // A trace whose summary line is missing was cut short (a killed run): it reads to its
 // last complete line with a warning, and a last line the file ends in the middle of is
-// dropped. Memory stays that of one line and the per-vehicle checks, whatever the size.
+// dropped. Memory stays that of one line and the per-vehicle checks, whatever the size; a
+// line over its limit (512 MiB the header, 64 MiB any other; sim/input_limits.h) is an error.
 //
 //   TraceReader reader;
 //   if (Status s = reader.open(path); !s.ok()) ...
@@ -42,6 +43,9 @@ class TraceReader {
 
   // Opens `path` and reads and checks its header (line 1).
   Status open(const std::string& path);
+  // The same on a trace already in memory (the fuzzer, tests): `text` must outlive the
+  // reader; `name` stands for the path in messages and path().
+  Status open_buffer(std::string_view text, const std::string& name);
   const TraceHeader& header() const;
 
   // The next event line, checked. Lines of event types TRACE.md does not list are skipped

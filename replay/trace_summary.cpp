@@ -1,6 +1,7 @@
 #include "replay/trace_summary.h"
 
 #include "replay/json_fields.h"
+#include "sim/input_limits.h"
 #include "sim/trace_format.h"
 
 namespace loopscope {
@@ -72,6 +73,11 @@ std::vector<int> traced_vehicles(const TraceHeader& header) {
 
 Status parse_trace_summary(std::string_view line, const std::string& where,
                            const TraceHeader& header, TraceSummary* out) {
+  if (limits::json_too_deep_line(line) > 0) {
+    return Status::Error(where + ": summary: JSON nesting deeper than " +
+                         std::to_string(limits::kMaxJsonDepth) + " (limit " +
+                         std::to_string(limits::kMaxJsonDepth) + ")");
+  }
   ojson j;
   try {
     j = ojson::parse(line.begin(), line.end());

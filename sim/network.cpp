@@ -1,5 +1,7 @@
 #include "sim/network.h"
 
+#include "sim/input_limits.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -64,15 +66,27 @@ Status check_network(const std::vector<Node>& nodes, const std::vector<Arc>& arc
                      const std::string& where) {
   const std::string prefix = where.empty() ? "" : where + ": ";
   if (nodes.empty()) return Status::Error(prefix + "empty graph: no nodes");
+  if (nodes.size() > static_cast<size_t>(limits::kMaxNodes)) {
+    return Status::Error(prefix + std::to_string(nodes.size()) + " nodes (limit " +
+                         std::to_string(limits::kMaxNodes) + ")");
+  }
+  if (static_cast<int64_t>(arcs.size()) > limits::kMaxArcs) {
+    return Status::Error(prefix + std::to_string(arcs.size()) + " arcs (limit " +
+                         std::to_string(limits::kMaxArcs) + ")");
+  }
   std::unordered_set<std::string> ids;
   for (size_t i = 0; i < nodes.size(); ++i) {
     const Node& v = nodes[i];
     if (!ids.insert(v.id).second) {
-      return Status::Error(prefix + "duplicate node id '" + v.id + "' (node " +
-                           std::to_string(i) + ")");
+      return Status::Error(prefix + "duplicate node id '" + v.id + "' (node " + std::to_string(i) +
+                           ")");
     }
     if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
       return Status::Error(prefix + "node '" + v.id + "': coordinate x/y is not a finite number");
+    }
+    if (std::fabs(v.x) > limits::kMaxCoordinate || std::fabs(v.y) > limits::kMaxCoordinate) {
+      return Status::Error(prefix + "node '" + v.id + "': coordinate x/y is too large (limit " +
+                           std::to_string(static_cast<int64_t>(limits::kMaxCoordinate)) + ")");
     }
   }
   const int n = static_cast<int>(nodes.size());
@@ -86,6 +100,11 @@ Status check_network(const std::vector<Node>& nodes, const std::vector<Arc>& arc
     if (!std::isfinite(a.travel_s) || !(a.travel_s > 0)) {
       return Status::Error(prefix + name + " (" + nodes[a.from].id + " -> " + nodes[a.to].id +
                            "): travel time must be a finite number > 0");
+    }
+    if (a.travel_s > limits::kMaxSeconds) {
+      return Status::Error(prefix + name + " (" + nodes[a.from].id + " -> " + nodes[a.to].id +
+                           "): travel time is too large (limit " +
+                           std::to_string(static_cast<int64_t>(limits::kMaxSeconds)) + " s)");
     }
   }
   return Status::Ok();

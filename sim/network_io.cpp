@@ -21,6 +21,8 @@
 
 #include <pugixml.hpp>
 
+#include "sim/input_limits.h"
+
 namespace loopscope {
 namespace {
 
@@ -82,6 +84,9 @@ std::string format_double(double v) {
   return std::string(buf.data(), result.ptr);
 }
 
+// A limit such as 1e9 as the integer it is: "1000000000".
+std::string limit_text(double limit) { return std::to_string(static_cast<int64_t>(limit)); }
+
 enum class NumberParse { kOk, kNotNumber, kOutOfRange };
 
 // Locale-independent (unlike strtod), and exact: from_chars rounds correctly, which the
@@ -101,21 +106,7 @@ NumberParse parse_number(std::string_view s, double* value) {
 }
 
 Status read_file(const std::string& path, std::string* out) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    const int err = errno;  // before building the message, which may allocate
-    return Status::Error("cannot open '" + path + "': " + std::strerror(err));
-  }
-  std::string text;
-  std::array<char, 1 << 16> buf;
-  size_t got = 0;
-  while ((got = std::fread(buf.data(), 1, buf.size(), f)) > 0) text.append(buf.data(), got);
-  const bool failed = std::ferror(f) != 0;
-  const int err = errno;
-  std::fclose(f);
-  if (failed) return Status::Error("cannot read '" + path + "': " + std::strerror(err));
-  *out = std::move(text);
-  return Status::Ok();
+  return limits::read_file_limited(path, limits::kMaxNetworkFileBytes, "the network file", out);
 }
 
 // Readers of `path` (the simulator, a concurrent render) see the old file or the new one,
@@ -220,9 +211,9 @@ class GraphmlReader {
   Status ReadKeys(pugi::xml_node root);
   Status ReadData(pugi::xml_node element, Domain domain, const std::string& what,
                   std::span<Value> values) const;
-  // A present field as a finite number (> 0 when `positive`).
+  // A present field as a finite number (> 0 when `positive`) of at most `max_magnitude`.
   Status Number(const Value& v, std::string_view field, const std::string& what, bool positive,
-                double* out) const;
+                double max_magnitude, double* out) const;
   Status ReadNodes(pugi::xml_node graph);
   Status ReadEdges(pugi::xml_node graph, bool default_directed);
 
@@ -338,7 +329,7 @@ Status GraphmlReader::ReadData(pugi::xml_node element, Domain domain, const std:
 }
 
 Status GraphmlReader::Number(const Value& v, std::string_view field, const std::string& what,
-                             bool positive, double* out) const {
+                             bool positive, double max_magnitude, double* out) const {
   const std::string prefix = what + ": " + std::string(field) + ": ";
   double value = 0;
   switch (parse_number(v.text, &value)) {
@@ -355,12 +346,20 @@ Status GraphmlReader::Number(const Value& v, std::string_view field, const std::
                 prefix + (positive ? "must be a finite number > 0" : "must be a finite number") +
                     " (got " + quote_value(v.text) + ")");
   }
+  if (std::fabs(value) > max_magnitude) {
+    return Fail(v.source, prefix + quote_value(v.text) + " is too large (limit " +
+                              limit_text(max_magnitude) + ")");
+  }
   *out = value;
   return Status::Ok();
 }
 
 Status GraphmlReader::ReadNodes(pugi::xml_node graph) {
   for (pugi::xml_node element : graph.children("node")) {
+    if (nodes_.size() >= static_cast<size_t>(limits::kMaxNodes)) {
+      return Fail(element, "node: more than " + std::to_string(limits::kMaxNodes) +
+                               " nodes (limit " + std::to_string(limits::kMaxNodes) + ")");
+    }
     const std::string id = element.attribute("id").as_string();
     if (id.empty()) return Fail(element, "node without id");
     const std::string what = "node " + quote_value(id);
@@ -377,8 +376,10 @@ Status GraphmlReader::ReadNodes(pugi::xml_node graph) {
         return Fail(element, what + ": missing " + std::string(kNodeFields[f]) + " coordinate");
       }
     }
-    if (Status s = Number(values[kX], "x", what, false, &node.x); !s.ok()) return s;
-    if (Status s = Number(values[kY], "y", what, false, &node.y); !s.ok()) return s;
+    if (Status s = Number(values[kX], "x", what, false, limits::kMaxCoordinate, &node.x); !s.ok())
+      return s;
+    if (Status s = Number(values[kY], "y", what, false, limits::kMaxCoordinate, &node.y); !s.ok())
+      return s;
     nodes_.push_back(std::move(node));
     node_elements_.push_back(element);
   }
@@ -388,6 +389,10 @@ Status GraphmlReader::ReadNodes(pugi::xml_node graph) {
 Status GraphmlReader::ReadEdges(pugi::xml_node graph, bool default_directed) {
   int ordinal = 0;
   for (pugi::xml_node element : graph.children("edge")) {
+    if (static_cast<int64_t>(arcs_.size()) >= limits::kMaxArcs) {
+      return Fail(element, "edge: more than " + std::to_string(limits::kMaxArcs) + " arcs (limit " +
+                               std::to_string(limits::kMaxArcs) + ")");
+    }
     const std::string_view id = element.attribute("id").as_string();
     const std::string what =
         id.empty() ? "edge #" + std::to_string(ordinal) : "edge " + quote_value(id);
@@ -425,7 +430,12 @@ Status GraphmlReader::ReadEdges(pugi::xml_node graph, bool default_directed) {
     std::array<double, kEdgeFieldCount> numbers = {0, 0, 0, 0};
     for (int f = 0; f < kEdgeFieldCount; ++f) {
       if (values[f].text == nullptr) continue;
-      if (Status s = Number(values[f], kEdgeFields[f], what, true, &numbers[f]); !s.ok()) return s;
+      // Times have the time limit; a length can be as long as the coordinates allow, and a
+      // speed gets the same generous bound (what matters is the travel time it gives).
+      const bool time = f == kTravelTime || f == kTravelS;
+      const double max = time ? limits::kMaxSeconds : limits::kMaxCoordinate;
+      if (Status s = Number(values[f], kEdgeFields[f], what, true, max, &numbers[f]); !s.ok())
+        return s;
     }
     double travel_s = 0;
     if (values[kTravelTime].text != nullptr) {
@@ -444,6 +454,12 @@ Status GraphmlReader::ReadEdges(pugi::xml_node graph, bool default_directed) {
         return Fail(element, what + ": travel time length / speed (" +
                                  format_double(numbers[kLength]) + " m at " +
                                  format_double(speed_kph) + " km/h) is not a finite number > 0");
+      }
+      if (travel_s > limits::kMaxSeconds) {
+        return Fail(element, what + ": travel time length / speed (" +
+                                 format_double(numbers[kLength]) + " m at " +
+                                 format_double(speed_kph) + " km/h) is too large (limit " +
+                                 limit_text(limits::kMaxSeconds) + " s)");
       }
     } else {
       return Fail(element,
@@ -822,6 +838,10 @@ class JsonReader {
 };
 
 Status JsonReader::Parse(json* doc) const {
+  if (const int line = limits::json_too_deep_line(text_); line > 0) {
+    return Fail(line, "JSON nesting deeper than " + std::to_string(limits::kMaxJsonDepth) +
+                          " (limit " + std::to_string(limits::kMaxJsonDepth) + ")");
+  }
   try {
     *doc = json::parse(text_.begin(), text_.end());
     return Status::Ok();
@@ -893,6 +913,10 @@ Status JsonReader::ReadNodes(const json& nodes) {
   const int key_line = layout_.top_key_line("nodes");
   if (!nodes.is_array()) return Fail(key_line, "nodes: must be an array " + got(nodes));
   if (nodes.empty()) return Fail(key_line, "nodes: empty graph: no nodes");
+  if (nodes.size() > static_cast<size_t>(limits::kMaxNodes)) {
+    return Fail(key_line, "nodes: " + std::to_string(nodes.size()) + " nodes (limit " +
+                              std::to_string(limits::kMaxNodes) + ")");
+  }
   for (size_t i = 0; i < nodes.size(); ++i) {
     const json& v = nodes[i];
     const std::string what = "nodes[" + std::to_string(i) + "]";
@@ -917,6 +941,10 @@ Status JsonReader::ReadNodes(const json& nodes) {
         return Fail(line(field), what + "." + field + ": must be a number " + got(*c));
       }
       *coordinate = c->get<double>();
+      if (std::fabs(*coordinate) > limits::kMaxCoordinate) {
+        return Fail(line(field), what + "." + field + ": " + c->dump() + " is too large (limit " +
+                                     limit_text(limits::kMaxCoordinate) + ")");
+      }
     }
     const auto [it, inserted] = node_index_.emplace(node.id, static_cast<int>(i));
     if (!inserted) {
@@ -964,6 +992,10 @@ Status JsonReader::Endpoint(const json& arc, size_t i, const char* field, int* o
 Status JsonReader::ReadArcs(const json& arcs) {
   const int key_line = layout_.top_key_line("arcs");
   if (!arcs.is_array()) return Fail(key_line, "arcs: must be an array " + got(arcs));
+  if (static_cast<int64_t>(arcs.size()) > limits::kMaxArcs) {
+    return Fail(key_line, "arcs: " + std::to_string(arcs.size()) + " arcs (limit " +
+                              std::to_string(limits::kMaxArcs) + ")");
+  }
   for (size_t i = 0; i < arcs.size(); ++i) {
     const json& a = arcs[i];
     const std::string what = "arcs[" + std::to_string(i) + "]";
@@ -981,6 +1013,11 @@ Status JsonReader::ReadArcs(const json& arcs) {
       return Fail(line("travel_s"), what + ".travel_s: must be a number > 0 " + got(*travel));
     }
     arc.travel_s = travel->get<double>();
+    if (arc.travel_s > limits::kMaxSeconds) {
+      return Fail(line("travel_s"), what + ".travel_s: " + travel->dump() +
+                                        " is too large (limit " + limit_text(limits::kMaxSeconds) +
+                                        ")");
+    }
     bool two_way = false;
     if (const auto t = a.find("two_way"); t != a.end()) {
       if (!t->is_boolean()) {

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <set>
 
 #include "sim/config.h"
+#include "sim/input_limits.h"
 
 namespace loopscope {
 
@@ -39,30 +39,29 @@ namespace {
 template <typename T>
 Status check_list(const std::vector<T>& list, const char* field, T min, T max) {
   if (list.empty()) return Status::Error(std::string(field) + ": must list at least one value");
+  std::set<T> seen;  // not a pairwise test: a 1 MiB grid can list 200,000 values
   for (size_t i = 0; i < list.size(); ++i) {
     if (list[i] < min || list[i] > max) {
       return Status::Error(std::string(field) + ": " + std::to_string(list[i]) +
                            " is out of range [" + std::to_string(min) + ", " + std::to_string(max) +
                            "]");
     }
-    for (size_t j = 0; j < i; ++j) {
-      if (list[j] == list[i]) {
-        return Status::Error(std::string(field) + ": " + std::to_string(list[i]) +
-                             " is listed twice");
-      }
+    if (!seen.insert(list[i]).second) {
+      return Status::Error(std::string(field) + ": " + std::to_string(list[i]) +
+                           " is listed twice");
     }
   }
   return Status::Ok();
 }
 
+// What a grid JSON integer may be before check_grid's per-field limits look at it.
 constexpr int kMaxCount = 1000000;
-constexpr int64_t kMaxRuns = int64_t{1} << 40;
 
 }  // namespace
 
 Status check_grid(const SweepGrid& g) {
-  if (Status s = check_list(g.vehicles, "vehicles", 1, kMaxCount); !s.ok()) return s;
-  if (Status s = check_list(g.obstacles, "obstacles", 0, kMaxCount); !s.ok()) return s;
+  if (Status s = check_list(g.vehicles, "vehicles", 1, limits::kMaxVehicles); !s.ok()) return s;
+  if (Status s = check_list(g.obstacles, "obstacles", 0, limits::kMaxObstacles); !s.ok()) return s;
   if (Status s = check_list(g.configs, "configs", 1, kConfigCount); !s.ok()) return s;
   if (g.patterns.empty()) return Status::Error("patterns: must list at least one value");
   for (size_t i = 0; i < g.patterns.size(); ++i) {
@@ -76,11 +75,23 @@ Status check_grid(const SweepGrid& g) {
   if (g.trials < 1) {
     return Status::Error("trials: must be at least 1 (got " + std::to_string(g.trials) + ")");
   }
+  if (g.trials > limits::kMaxTrials) {
+    return Status::Error("trials: " + std::to_string(g.trials) + " is too many (limit " +
+                         std::to_string(limits::kMaxTrials) + ")");
+  }
   if (!std::isfinite(g.max_depart_s) || g.max_depart_s < 0) {
     return Status::Error("max_depart_s: must be a finite number >= 0");
   }
-  if (g.condition_count() > kMaxRuns / g.trials / static_cast<int64_t>(g.configs.size())) {
-    return Status::Error("the grid has more than 2^40 runs");
+  if (g.max_depart_s > limits::kMaxSeconds) {
+    return Status::Error("max_depart_s: too large (limit " +
+                         std::to_string(static_cast<int64_t>(limits::kMaxSeconds)) + ")");
+  }
+  // Every run is kept in memory until the tables are written: refuse absurd grids up front.
+  // The lists are at most 100,000 long each, so the product cannot overflow before the test.
+  const int64_t per_trial = g.condition_count() * static_cast<int64_t>(g.configs.size());
+  if (per_trial > limits::kMaxSweepRuns / g.trials) {
+    return Status::Error("the grid has more than " + std::to_string(limits::kMaxSweepRuns) +
+                         " runs (limit " + std::to_string(limits::kMaxSweepRuns) + ")");
   }
   return Status::Ok();
 }
@@ -118,12 +129,23 @@ Status read_int_list(const nlohmann::json& j, const std::string& name, const std
 }  // namespace
 
 Status parse_grid_json(std::string_view text, const std::string& name, SweepGrid* out) {
+  if (static_cast<int64_t>(text.size()) > limits::kMaxGridFileBytes) {
+    return Status::Error(name + ": the grid is larger than the limit (limit " +
+                         limits::byte_text(limits::kMaxGridFileBytes) + ")");
+  }
+  if (const int line = limits::json_too_deep_line(text); line > 0) {
+    return Status::Error(name + ":" + std::to_string(line) + ": JSON nesting deeper than " +
+                         std::to_string(limits::kMaxJsonDepth) + " (limit " +
+                         std::to_string(limits::kMaxJsonDepth) + ")");
+  }
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     // nlohmann's message carries the line and column.
     return Status::Error(name + ": not valid JSON: " + e.what());
+  } catch (const nlohmann::json::exception& e) {  // out_of_range: a number such as 1e999
+    return Status::Error(name + ": not valid JSON: a number overflows a double (" + e.what() + ")");
   }
   if (!j.is_object()) return Status::Error(name + ": must be a JSON object");
   SweepGrid g;
@@ -164,11 +186,11 @@ Status parse_grid_json(std::string_view text, const std::string& name, SweepGrid
 }
 
 Status load_grid_json(const std::string& path, SweepGrid* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::Error(path + ": cannot open the grid file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_grid_json(text.str(), path, out);
+  std::string text;
+  if (Status s = limits::read_file_limited(path, limits::kMaxGridFileBytes, "the grid file", &text);
+      !s.ok())
+    return s;
+  return parse_grid_json(text, path, out);
 }
 
 nlohmann::ordered_json grid_to_json(const SweepGrid& g) {

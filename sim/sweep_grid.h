@@ -44,14 +44,16 @@ struct SweepCell {
 
 SweepCell sweep_cell(const SweepGrid& grid, int64_t cell_index);
 
-// The static checks, before any draw: non-empty lists without duplicates, vehicles >= 1,
-// obstacles >= 0, configurations in 1..6, trials >= 1, a finite departure window >= 0.
+// The static checks, before any draw: non-empty lists without duplicates, vehicles in
+// 1..100,000, obstacles in 0..1,000,000, configurations in 1..6, trials in 1..1,000,000, a
+// departure window in [0, 1e9] s, at most 10,000,000 runs (sim/input_limits.h).
 // Messages name the field, e.g. "trials: must be at least 1 (got 0)".
 Status check_grid(const SweepGrid& grid);
 
 // {"vehicles":[..],"obstacles":[..],"patterns":["left-right",..],"configs":[..],
 //  "trials":n,"max_depart_s":x}: every key optional (the paper's values), no other key.
 // Errors name the source and the field: "grid.json: field 'trials': must be an integer".
+// A grid text over 1 MiB or nesting deeper than 64 is refused before it is parsed.
 Status parse_grid_json(std::string_view text, const std::string& name, SweepGrid* out);
 Status load_grid_json(const std::string& path, SweepGrid* out);
 nlohmann::ordered_json grid_to_json(const SweepGrid& grid);

@@ -145,7 +145,19 @@ INSTANTIATE_TEST_SUITE_P(
                   "28: vehicle 1 departs at 1.0, within the horizon, but has no depart event"},
         Malformed{"summary_missing_field.jsonl", "52: summary.vehicles[0].travel_s: missing"},
         Malformed{"summary_not_json.jsonl", "52: summary: not valid JSON ("},
-        Malformed{"line_after_summary.jsonl", "53: a line after the summary (line 52)"}),
+        Malformed{"line_after_summary.jsonl", "53: a line after the summary (line 52)"},
+        // The limits on untrusted input (sim/input_limits.h).
+        Malformed{"limit_header_too_deep.jsonl",
+                  "1: header: JSON nesting deeper than 64 (limit 64)"},
+        Malformed{"limit_event_too_deep.jsonl", "3: JSON nesting deeper than 64 (limit 64)"},
+        Malformed{"limit_obstacles_over_nodes.jsonl", "1: header.obstacles: 7 entries (limit 6)"},
+        Malformed{"limit_horizon_too_large.jsonl",
+                  "1: header.config.horizon_s: is too large (limit 1000000000 s)"},
+        Malformed{"limit_depart_too_large.jsonl",
+                  "1: header.vehicles[1].depart_s: is too large (limit 1000000000 s)"},
+        Malformed{"limit_coordinate_too_large.jsonl",
+                  "1: header.network: node 'n2': coordinate x/y is too large (limit "
+                  "1000000000000000000)"}),
     [](const ::testing::TestParamInfo<Malformed>& param_info) {
       std::string name = param_info.param.file;
       name = name.substr(0, name.find('.'));
@@ -209,6 +221,66 @@ TEST(TraceReader, AMissingFileIsAnErrorNamingIt) {
   EXPECT_FALSE(r.status.ok());
   EXPECT_EQ(r.status.message().rfind("/no/such/trace.jsonl: cannot open", 0), 0u)
       << r.status.message();
+}
+
+TEST(TraceReader, ReadsATraceInMemoryAsItReadsTheFile) {
+  const std::string path = fixture("two_c6.jsonl");
+  const std::string text = testing::read_text(path);
+  TraceReader reader;
+  ASSERT_TRUE(reader.open_buffer(text, "memory.jsonl").ok()) << reader.status().message();
+  TraceEventLine e;
+  int64_t events = 0;
+  double last_t = 0;
+  while (reader.next(&e)) {
+    ++events;
+    last_t = e.event.t;
+  }
+  ASSERT_TRUE(reader.status().ok()) << reader.status().message();
+  const ReadOutcome from_file = read_all(path);
+  EXPECT_EQ(events, from_file.events);
+  EXPECT_TRUE(reader.complete());
+  EXPECT_DOUBLE_EQ(last_t, reader.last_t());
+  EXPECT_EQ(reader.path(), "memory.jsonl");
+  // Errors name the given name and the line, as they name a file's path.
+  std::string broken = text;
+  broken.insert(text.find('\n') + 1, "\n");
+  TraceReader bad;
+  ASSERT_TRUE(bad.open_buffer(broken, "memory.jsonl").ok());
+  while (bad.next(&e)) {
+  }
+  EXPECT_EQ(bad.status().message(), "memory.jsonl:2: an empty line");
+}
+
+TEST(TraceReader, ALineOverTheLimitIsRefusedNamingItsLine) {
+  // A 65 MiB event line: refused at the 64 MiB limit, from a file and from memory.
+  std::string text = testing::read_text(fixture("two_c6.jsonl"));
+  const size_t second = text.find('\n') + 1;
+  text.insert(second,
+              "{\"type\":\"note\",\"pad\":\"" + std::string(size_t{65} << 20, 'x') + "\"}\n");
+  const std::string expected = ":2: line: longer than the limit (limit 64 MiB)";
+  TraceReader memory;
+  ASSERT_TRUE(memory.open_buffer(text, "big.jsonl").ok());
+  TraceEventLine e;
+  EXPECT_FALSE(memory.next(&e));
+  EXPECT_EQ(memory.status().message(), "big.jsonl" + expected);
+  const std::string path = testing::scratch_path("big.jsonl");
+  testing::write_text(path, text);
+  const ReadOutcome r = read_all(path);
+  EXPECT_EQ(r.status.message(), path + expected);
+}
+
+TEST(TraceReader, AHeaderWithMoreVehiclesThanTheLimitIsRefused) {
+  // The count is checked before any entry is read, so the entries need not be vehicles.
+  std::string text = testing::read_text(fixture("two_c6.jsonl"));
+  const size_t start = text.find("\"vehicles\":[") + 12;
+  const size_t end = text.find(']', start);
+  std::string many = "0";
+  for (int i = 1; i <= 100000; ++i) many += ",0";
+  text.replace(start, end - start, many);
+  TraceReader reader;
+  const Status s = reader.open_buffer(text, "crowd.jsonl");
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), "crowd.jsonl:1: header.vehicles: 100001 entries (limit 100000)");
 }
 
 TEST(TraceReader, EveryTraceTheEngineWritesLoads) {

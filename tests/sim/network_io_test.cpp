@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/input_limits.h"
+
 namespace loopscope {
 namespace {
 
@@ -283,6 +285,17 @@ const BadInput kBadGraphml[] = {
     {"wrong_domain_key.graphml", 11, {"data key 'd2'", "declared for edge, not node"}},
     {"bad_edgedefault.graphml", 8, {"edgedefault", "'sideways'"}},
     {"bad_directed.graphml", 12, {"edge 'e0'", "directed", "'yes'"}},
+    // The limits on untrusted input (sim/input_limits.h).
+    {"limit_coordinate.graphml",
+     10,
+     {"node 'n1': y: '-2e20' is too large (limit 1000000000000000000)"}},
+    {"limit_length.graphml",
+     12,
+     {"edge 'e0': length: '1e20' is too large (limit 1000000000000000000)"}},
+    {"limit_travel_time.graphml",
+     12,
+     {"edge 'e0': travel time length / speed (1e+15 m at 50 km/h) is too large (limit "
+      "1000000000 s)"}},
 };
 
 const BadInput kBadJson[] = {
@@ -316,6 +329,10 @@ const BadInput kBadJson[] = {
     {"bad_format.json", 1, {"format:", "loopscope-network", "loopscope-trace"}},
     {"bad_version.json", 1, {"version: unsupported version (got 2)"}},
     {"name_not_string.json", 1, {"name: must be a string (got 86)"}},
+    // The limits on untrusted input (sim/input_limits.h).
+    {"limit_coordinate.json", 4, {"nodes[1].x: 1e+20 is too large (limit 1000000000000000000)"}},
+    {"limit_travel_s.json", 9, {"arcs[1].travel_s: 5000000000 is too large (limit 1000000000)"}},
+    {"limit_too_deep.json", 4, {"JSON nesting deeper than 64 (limit 64)"}},
 };
 
 std::string CaseName(const ::testing::TestParamInfo<BadInput>& info) {
@@ -372,7 +389,7 @@ TEST(NetworkIo, MalformedTextNamesLineAndProblem) {
        {"node 'a'", "more than one value for x", "first at line 3"}},
       {"unclosed", true, "<graphml>\n<graph>\n", 2, {"XML syntax error"}},
       {"empty json", false, "", 1, {"JSON syntax error"}},
-      {"deep json", false, deep, 1, {"top level must be an object (got array)"}},
+      {"deep json", false, deep, 1, {"JSON nesting deeper than 64 (limit 64)"}},
       {"underflow is zero",
        false,
        "{\"nodes\":[{\"id\":\"a\",\"x\":0,\"y\":0}],\n\"arcs\":[{\"from\":0,\"to\":0,\n"
@@ -552,6 +569,51 @@ TEST_F(NetworkIoFiles, WritersRefuseWhatTheLoadersWouldRefuse) {
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("control characters"), std::string::npos) << s.message();
   EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+// ---------------------------------------------------------------------------------------
+// Limits on untrusted input (sim/input_limits.h)
+
+TEST_F(NetworkIoFiles, AFileOverTheSizeLimitIsRefusedBeforeItIsRead) {
+  const std::string path = Path("huge.graphml");
+  { std::ofstream(path) << "<"; }
+  fs::resize_file(path, (uint64_t{256} << 20) + 1);  // sparse: nothing is written
+  Network g("sentinel", {{"s", 1.0, 2.0}}, {});
+  const Status s = load_network(path, &g);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(),
+            path + ": the network file is 268435457 bytes, larger than the limit (limit 256 MiB)");
+  EXPECT_EQ(g.name(), "sentinel");
+}
+
+TEST(NetworkIo, CheckNetworkRefusesMoreNodesOrArcsThanTheLimits) {
+  // The counts come first: no id is hashed, no arc looked at, before they pass.
+  std::vector<Node> nodes(limits::kMaxNodes + 1, Node{"", 0.0, 0.0});
+  Status s = check_network(nodes, {}, "big.json");
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), "big.json: 1000001 nodes (limit 1000000)");
+  nodes.resize(2);
+  nodes[0].id = "a";
+  nodes[1].id = "b";
+  const std::vector<Arc> arcs(static_cast<size_t>(limits::kMaxArcs) + 1, Arc{0, 1, 1.0});
+  s = check_network(nodes, arcs, "big.json");
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), "big.json: 10000001 arcs (limit 10000000)");
+}
+
+TEST(NetworkIo, DeeplyNestedXmlAroundTheGraphStillLoads) {
+  // pugixml parses and frees without recursion and the reader looks only at fixed depths,
+  // so XML needs no nesting limit: 100,000 levels of a foreign element are just skipped.
+  std::string text = read_text(data_path("three_nodes.graphml"));
+  const size_t graph_end = text.find("</graph>") + 8;
+  std::string deep;
+  for (int i = 0; i < 100000; ++i) deep += "<x>";
+  for (int i = 0; i < 100000; ++i) deep += "</x>";
+  text.insert(graph_end, deep);
+  Network g;
+  const Status s = parse_graphml(text, "deep.graphml", &g);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(g.node_count(), 3);
 }
 
 }  // namespace
