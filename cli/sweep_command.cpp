@@ -1,12 +1,15 @@
 #include "cli/sweep_command.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <charconv>
 #include <chrono>
 #include <condition_variable>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -14,7 +17,10 @@
 #include <thread>
 
 #include "cli/assets.h"
+#include "cli/seed_option.h"
+#include "sim/input_limits.h"
 #include "sim/network_io.h"
+#include "sim/sweep_checkpoint.h"
 #include "sim/sweep_output.h"
 
 namespace loopscope {
@@ -31,12 +37,15 @@ CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions* o) {
   cmd->add_option("--patterns", o->patterns, "Trip patterns: left-right,random");
   cmd->add_option("--configs", o->configs, "Configurations, e.g. 1,2,3,4,5,6 or all");
   cmd->add_option("--trials", o->trials, "Trials per cell (default 3)");
-  cmd->add_option("--seed", o->seed, "Master seed (default 1)");
+  cmd->add_option("--seed", o->seed, "Master seed (default 1)")->check(seed_validator());
   cmd->add_option("--threads", o->threads, "Worker threads; 0: one per core")
       ->check(CLI::Range(0, 4096));
   cmd->add_option("--shard", o->shard, "Run only the K-th of N disjoint slices: K/N");
   cmd->add_option("--out", o->out, "Output directory (default outputs/sweep)");
   cmd->add_flag("--quiet", o->quiet, "No progress line and no summary on stdout");
+  cmd->add_flag("--resume", o->resume,
+                "Continue an interrupted sweep from <out>/checkpoint, running only its missing "
+                "runs (starts afresh when there is none)");
   return cmd;
 }
 
@@ -121,20 +130,87 @@ class ProgressLine {
   std::jthread thread_;
 };
 
+// SIGINT and SIGTERM ask the sweep to stop: the workers finish or drop the cell they run, the
+// checkpoint is synced, and the command exits 128 + the signal. SA_RESETHAND: a second signal
+// kills at once (the checkpoint tolerates the record it may tear).
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void on_stop_signal(int signal_number) {
+  g_signal = signal_number;
+  g_stop.store(true);
+}
+
+void install_stop_handlers() {
+  struct sigaction action = {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART | SA_RESETHAND;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// The command line that resumes this sweep: the flags that define it, then --resume.
+std::string resume_command(const SweepCommandOptions& o) {
+  auto quoted = [](const std::string& word) {
+    if (!word.empty() &&
+        word.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789"
+                               "_./,:=+-@%") == std::string::npos) {
+      return word;
+    }
+    std::string q = "'";
+    for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+  };
+  std::string cmd = "loopscope sweep";
+  auto add = [&](const char* flag, const std::string& value) {
+    if (!value.empty()) cmd += std::string(" ") + flag + " " + quoted(value);
+  };
+  add("--network", o.network);
+  add("--grid", o.grid);
+  add("--vehicles", o.vehicles);
+  add("--obstacles", o.obstacles);
+  add("--patterns", o.patterns);
+  add("--configs", o.configs);
+  add("--trials", o.trials);
+  if (o.seed != 1) add("--seed", std::to_string(o.seed));
+  if (o.threads != 0) add("--threads", std::to_string(o.threads));
+  add("--shard", o.shard);
+  add("--out", o.out);
+  if (o.quiet) cmd += " --quiet";
+  return cmd + " --resume";
+}
+
+// A test hook, not a feature: LOOPSCOPE_TEST_HOLD_AFTER_CELLS=K makes the sweep wait, once K
+// cells are in the checkpoint, until it is asked to stop (or 60 s pass), so a test can
+// interrupt it at a known point whatever the machine's speed.
+std::function<void(int64_t)> test_hold_hook() {
+  const char* env = std::getenv("LOOPSCOPE_TEST_HOLD_AFTER_CELLS");
+  if (!env || !*env) return {};
+  const int64_t hold_at = std::atoll(env);
+  return [hold_at](int64_t cells) {
+    if (cells != hold_at) return;
+    for (int k = 0; k < 12000 && !g_stop.load(); ++k) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  };
+}
+
 }  // namespace
 
 int sweep_command(const SweepCommandOptions& o) {
   const char* me = "loopscope sweep: ";
   SweepGrid grid;  // the paper's
   if (!o.grid.empty()) {
-    std::ifstream in(o.grid, std::ios::binary);
-    if (!in) {
-      std::cerr << me << o.grid << ": cannot open the grid file\n";
+    std::string text;  // at most 1 MiB, refused before it is read
+    if (Status s =
+            limits::read_file_limited(o.grid, limits::kMaxGridFileBytes, "the grid file", &text);
+        !s.ok()) {
+      std::cerr << me << s.message() << "\n";
       return 1;
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (Status s = parse_grid_json(text.str(), o.grid, &grid); !s.ok()) {
+    if (Status s = parse_grid_json(text, o.grid, &grid); !s.ok()) {
       std::cerr << me << s.message() << "\n";
       return 2;
     }
@@ -174,24 +250,64 @@ int sweep_command(const SweepCommandOptions& o) {
     std::cerr << me << s.message() << "\n";
     return 1;
   }
+  // A checkpoint left in --out is continued only with --resume, and only by the same sweep.
+  if (Status s = check_checkpoint_use(o.out, make_sweep_manifest(network, grid, o.seed, run.shard),
+                                      o.resume);
+      !s.ok()) {
+    std::cerr << me << s.message() << "\n";
+    return 2;
+  }
 
   const int64_t runs =
       run.shard.cells_in(grid.cell_count()) * static_cast<int64_t>(grid.configs.size());
   const int threads = sweep_thread_count(o.threads, run.shard.cells_in(grid.cell_count()));
   std::atomic<int64_t> done{0};
   run.runs_done = &done;
+  run.stop = &g_stop;
+  SweepWriteOptions write_options;
+  write_options.resume = o.resume;
+  write_options.on_checkpoint = test_hold_hook();
+  SweepWriteReport report;
   SweepTables tables;
   const auto start = std::chrono::steady_clock::now();
   Status s;
+  install_stop_handlers();
   {
     ProgressLine progress(done, runs, !o.quiet);
-    s = write_sweep(network, grid, run, paper, o.out, &tables);
+    s = write_sweep(network, grid, run, paper, o.out, &tables, write_options, &report);
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string checkpoint = checkpoint_dir(o.out);
   if (!s.ok()) {
     std::cerr << me << s.message() << "\n";
+    if (report.runs_finished > 0) {
+      std::cerr << me << report.runs_finished << " of " << report.runs
+                << " runs finished are kept in " << checkpoint
+                << "; once the cause is fixed, resume with: " << resume_command(o) << "\n";
+    }
     return 1;
+  }
+  if (report.interrupted) {
+    std::cerr << me << "interrupted: " << report.runs_finished << " of " << report.runs
+              << " runs finished (in " << checkpoint << "); resume with: " << resume_command(o)
+              << "\n";
+    return 128 + (g_signal ? static_cast<int>(g_signal) : SIGINT);
+  }
+  if (!o.quiet && o.resume) {
+    if (report.resumed) {
+      std::printf("resumed: %lld of %lld runs were in %s",
+                  static_cast<long long>(report.runs_resumed), static_cast<long long>(report.runs),
+                  checkpoint.c_str());
+      if (report.dropped_records > 0) {
+        std::printf(" (%lld torn or invalid record%s dropped and recomputed)",
+                    static_cast<long long>(report.dropped_records),
+                    report.dropped_records == 1 ? "" : "s");
+      }
+      std::printf("\n");
+    } else {
+      std::printf("resume: no checkpoint in %s, so the whole sweep ran\n", o.out.c_str());
+    }
   }
   if (!o.quiet) {
     std::printf(
@@ -200,7 +316,8 @@ int sweep_command(const SweepCommandOptions& o) {
         run.shard.whole() ? "" : ("shard " + run.shard.str() + ": ").c_str(),
         static_cast<long long>(run.shard.cells_in(grid.cell_count())), grid.configs.size(), threads,
         threads == 1 ? "" : "s", seconds_text(seconds).c_str(),
-        seconds > 0 ? static_cast<double>(runs) / seconds : 0.0);
+        // The rate of this process's runs (not those a resume found done).
+        seconds > 0 ? static_cast<double>(runs - report.runs_resumed) / seconds : 0.0);
     if (run.shard.whole()) {
       std::printf(
           "wrote %s/: runs.csv vehicles.csv summary.csv summary.md table1.csv table1.md "

@@ -23,11 +23,13 @@ struct SweepCommandOptions {
   std::string shard;  // "K/N"; empty: the whole grid
   std::string out = "outputs/sweep";
   bool quiet = false;
+  bool resume = false;  // continue <out>/checkpoint (docs/sweep.md "Interruptions")
 };
 
 CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions* options);
 // 0 on success, 1 on a runtime error (unreadable file, unwritable output), 2 on a usage error
-// (bad flag, impossible grid).
+// (bad flag, impossible grid, a checkpoint of another sweep or one left without --resume);
+// 130 / 143 when interrupted by SIGINT / SIGTERM (the finished runs are in the checkpoint).
 int sweep_command(const SweepCommandOptions& options);
 
 }  // namespace loopscope

@@ -90,12 +90,16 @@ Status write_rows(const std::string& path, int width, int height, bool alpha, un
   encode_png(width, height, alpha, rows, threads, &bytes);
   const std::string temporary = temporary_path_for(path);
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (!file) return Status::Error(path + ": cannot create the file: " + std::strerror(errno));
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-  const bool closed = std::fclose(file) == 0;
-  if (!written || !closed) {
+  if (!file) return Status::Error("cannot write " + path + ": " + std::strerror(errno));
+  // The first error's errno: fclose may set another (or none) after a failed write.
+  int error = 0;
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size() || std::fflush(file) != 0) {
+    error = errno != 0 ? errno : EIO;
+  }
+  if (std::fclose(file) != 0 && error == 0) error = errno != 0 ? errno : EIO;
+  if (error != 0) {
     discard_temporary(temporary);
-    return Status::Error(path + ": cannot write the PNG: " + std::strerror(errno));
+    return Status::Error("cannot write " + path + ": " + std::strerror(error));
   }
   return commit_temporary(temporary, path);
 }

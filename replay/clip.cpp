@@ -34,19 +34,20 @@ class TempFile {
   }
   Status open() {
     file_ = std::fopen(tmp_.c_str(), "wb");
-    if (!file_) return Status::Error(path_ + ": cannot write: " + std::strerror(errno));
+    if (!file_) return Status::Error("cannot write " + path_ + ": " + std::strerror(errno));
     return Status::Ok();
   }
   void write(std::string_view text) {
-    if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) failed_ = true;
+    if (error_ == 0 && std::fwrite(text.data(), 1, text.size(), file_) != text.size()) {
+      error_ = errno != 0 ? errno : EIO;
+    }
   }
   Status commit() {
-    const bool flushed = std::fflush(file_) == 0;
-    const bool closed = std::fclose(file_) == 0;
+    // The first error's errno: fclose may set another (or none) after a failed write.
+    if (error_ == 0 && std::fflush(file_) != 0) error_ = errno != 0 ? errno : EIO;
+    if (std::fclose(file_) != 0 && error_ == 0) error_ = errno != 0 ? errno : EIO;
     file_ = nullptr;
-    if (failed_ || !flushed || !closed) {
-      return Status::Error(path_ + ": writing failed: " + std::strerror(errno));
-    }
+    if (error_ != 0) return Status::Error("cannot write " + path_ + ": " + std::strerror(error_));
     if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
       return Status::Error(path_ + ": cannot move into place: " + std::strerror(errno));
     }
@@ -57,7 +58,8 @@ class TempFile {
  private:
   std::string path_, tmp_;
   std::FILE* file_ = nullptr;
-  bool failed_ = false, committed_ = false;
+  int error_ = 0;  // errno of the first failed write
+  bool committed_ = false;
 };
 
 // Default vehicles: on the road at some time in [from, to]. One pass up to `from` finds

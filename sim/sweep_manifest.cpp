@@ -117,24 +117,30 @@ Status parse_sweep_manifest(std::string_view text, const std::string& name, Swee
   return Status::Ok();
 }
 
-Status same_sweep(const SweepManifest& a, const std::string& a_name, const SweepManifest& b,
-                  const std::string& b_name) {
-  auto differ = [&](const std::string& what) {
-    return Status::Error(b_name + ": " + what + " differs from " + a_name +
-                         ": not shards of the same sweep");
-  };
-  if (a.loopscope_version != b.loopscope_version) return differ("the loopscope version");
+std::string sweep_difference(const SweepManifest& a, const SweepManifest& b) {
+  if (a.loopscope_version != b.loopscope_version) {
+    return "the loopscope version (" + b.loopscope_version + " vs " + a.loopscope_version + ")";
+  }
   if (a.network_fingerprint != b.network_fingerprint || a.network_nodes != b.network_nodes ||
       a.network_arcs != b.network_arcs || a.network_name != b.network_name) {
-    return differ("the network");
+    return "the network";
   }
   if (a.seed != b.seed) {
-    return differ("the seed (" + std::to_string(b.seed) + " vs " + std::to_string(a.seed) + ")");
+    return "the seed (" + std::to_string(b.seed) + " vs " + std::to_string(a.seed) + ")";
   }
-  if (!(a.grid == b.grid)) return differ("the grid");
+  if (!(a.grid == b.grid)) return "the grid";
   if (a.shard.count != b.shard.count) {
-    return differ("the shard count (" + std::to_string(b.shard.count) + " vs " +
-                  std::to_string(a.shard.count) + ")");
+    return "the shard count (" + std::to_string(b.shard.count) + " vs " +
+           std::to_string(a.shard.count) + ")";
+  }
+  return "";
+}
+
+Status same_sweep(const SweepManifest& a, const std::string& a_name, const SweepManifest& b,
+                  const std::string& b_name) {
+  if (const std::string what = sweep_difference(a, b); !what.empty()) {
+    return Status::Error(b_name + ": " + what + " differs from " + a_name +
+                         ": not shards of the same sweep");
   }
   return Status::Ok();
 }

@@ -37,6 +37,10 @@ SweepManifest make_sweep_manifest(const Network& network, const SweepGrid& grid,
 std::string sweep_manifest_json(const SweepManifest& manifest);  // with a final "\n"
 Status parse_sweep_manifest(std::string_view text, const std::string& name, SweepManifest* out);
 
+// What differs between the sweeps of `a` and `b` ("the seed (2 vs 1)", `b`'s value first),
+// ignoring the shard index; "" when they are shards of one sweep.
+std::string sweep_difference(const SweepManifest& a, const SweepManifest& b);
+
 // Ok when `b` is a shard of the same sweep as `a` (everything equal but the shard index);
 // otherwise says what differs, naming both files.
 Status same_sweep(const SweepManifest& a, const std::string& a_name, const SweepManifest& b,

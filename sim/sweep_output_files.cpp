@@ -1,5 +1,7 @@
 #include "sim/sweep_output_files.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -20,22 +22,28 @@ OutputStream::~OutputStream() {
 void OutputStream::write(std::string_view text) {
   buffer_.append(text);
   if (buffer_.size() >= kFlushBytes && file_) {
-    if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) failed_ = true;
+    if (error_ == 0 && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
+      error_ = errno != 0 ? errno : EIO;
+    }
     buffer_.clear();
   }
 }
 
 Status OutputStream::close() {
   if (!file_) return Status::Ok();
-  if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
-    failed_ = true;
+  if (error_ == 0 && !buffer_.empty() &&
+      std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
+    error_ = errno != 0 ? errno : EIO;
   }
   buffer_.clear();
-  const bool flush_failed = std::fflush(file_) != 0;
-  const bool close_failed = std::fclose(file_) != 0;
+  // On disk before the rename, so a crash cannot leave an empty file under the final name.
+  if (error_ == 0 && (std::fflush(file_) != 0 || ::fsync(::fileno(file_)) != 0)) {
+    error_ = errno != 0 ? errno : EIO;
+  }
+  if (std::fclose(file_) != 0 && error_ == 0) error_ = errno != 0 ? errno : EIO;
   file_ = nullptr;
-  if (failed_ || flush_failed || close_failed) {
-    return Status::Error(path_ + ".tmp: write failed: " + errno_text());
+  if (error_ != 0) {
+    return Status::Error("cannot write " + path_ + ": " + std::strerror(error_));
   }
   return Status::Ok();
 }
@@ -61,7 +69,7 @@ Status OutputFileSet::open_stream(const std::string& name, OutputStream** out) {
   if (!dir_status_.ok()) return dir_status_;
   const std::string path = path_of(name);
   std::FILE* f = std::fopen((path + ".tmp").c_str(), "wb");
-  if (!f) return Status::Error(path + ".tmp: cannot open for writing: " + errno_text());
+  if (!f) return Status::Error("cannot write " + path + ": " + errno_text());
   files_.push_back(path);
   streams_.push_back(std::unique_ptr<OutputStream>(new OutputStream(path, f)));
   *out = streams_.back().get();

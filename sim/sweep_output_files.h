@@ -2,7 +2,8 @@
 // A set of output files that appear together: each is written under "<path>.tmp" and
 // renamed over its final name only by commit(), after every file has been written in full.
 // A set destroyed without commit() removes its temporary files, so a failed or interrupted
-// sweep leaves no half-written file under a final name.
+// sweep leaves no half-written file under a final name. Every write, flush, fsync and close
+// is checked: a full disk reads "cannot write <path>: No space left on device".
 
 #include <cstdio>
 #include <memory>
@@ -32,7 +33,7 @@ class OutputStream {
   std::string path_;  // the final path; the data goes to path_ + ".tmp"
   std::FILE* file_ = nullptr;
   std::string buffer_;
-  bool failed_ = false;
+  int error_ = 0;  // errno of the first failed write, 0 if none
 };
 
 class OutputFileSet {

@@ -95,20 +95,40 @@ Status check_sweep_cells(const Network& network, const SweepGrid& grid, uint64_t
 Status run_sweep(const Network& network, const SweepGrid& grid, const SweepRunOptions& options,
                  const CellSink& sink) {
   const ShardSpec shard = options.shard;
-  const int64_t work = shard.cells_in(grid.cell_count());
+  // The cells to run, in grid order; delivery positions index this list.
+  std::vector<int64_t> cells;
+  const int64_t shard_cells = shard.cells_in(grid.cell_count());
+  cells.reserve(static_cast<size_t>(shard_cells));
+  for (int64_t slot = 0; slot < shard_cells; ++slot) {
+    const int64_t cell = shard.index - 1 + slot * shard.count;
+    if (!options.skip_cell || !options.skip_cell(cell)) cells.push_back(cell);
+  }
+  const auto work = static_cast<int64_t>(cells.size());
   std::vector<Config> configs;
   for (int id : grid.configs) configs.push_back(config_by_id(id));
+  auto stopped = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
 
   OrderedDelivery delivery(sink);
-  std::atomic<int64_t> next_slot{0};
+  std::mutex any_order_mutex;  // serializes the sink when options.any_order
+  auto deliver = [&](int64_t position, CellResult&& result) {
+    if (!options.any_order) return delivery.deliver(position, std::move(result));
+    std::lock_guard lock(any_order_mutex);
+    if (delivery.failed()) return false;
+    if (Status s = sink(std::move(result)); !s.ok()) {
+      delivery.fail(std::move(s));
+      return false;
+    }
+    return true;
+  };
+  std::atomic<int64_t> next_position{0};
   auto worker = [&] {
     Engine engine(network);
     Scenario scenario;
-    while (!delivery.failed()) {
-      const int64_t slot = next_slot.fetch_add(1);
-      if (slot >= work) return;
+    while (!delivery.failed() && !stopped()) {
+      const int64_t position = next_position.fetch_add(1);
+      if (position >= work) return;
       CellResult result;
-      result.cell = sweep_cell(grid, shard.index - 1 + slot * shard.count);
+      result.cell = sweep_cell(grid, cells[static_cast<size_t>(position)]);
       result.seed = cell_seed(options.seed, result.cell.spec, result.cell.trial);
       if (Status s = generate_scenario(network, result.cell.spec, result.seed, &scenario);
           !s.ok()) {
@@ -117,11 +137,12 @@ Status run_sweep(const Network& network, const SweepGrid& grid, const SweepRunOp
       }
       result.runs.reserve(configs.size());
       for (const Config& config : configs) {
+        if (stopped()) return;  // abandon the cell: only whole cells are delivered
         result.runs.push_back(engine.run(scenario, config));
         if (options.runs_done) options.runs_done->fetch_add(1, std::memory_order_relaxed);
       }
       if (options.prepare) options.prepare(result);
-      if (!delivery.deliver(slot, std::move(result))) return;
+      if (!deliver(position, std::move(result))) return;
     }
   };
 

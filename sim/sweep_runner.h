@@ -39,9 +39,21 @@ struct SweepRunOptions {
   // Progress: incremented once per finished run (read by a progress display).
   std::atomic<int64_t>* runs_done = nullptr;
   CellPrepare prepare;  // may be empty
+  // Cells for which this returns true are not run (a resumed sweep's finished cells). May be
+  // empty.
+  std::function<bool(int64_t cell)> skip_cell;
+  // Once *stop is true, workers take no new cell and abandon the one they are running between
+  // two configurations; finished cells are still delivered (see any_order). run_sweep then
+  // returns ok. Meant to be set from a signal handler (std::atomic<bool> is lock-free).
+  const std::atomic<bool>* stop = nullptr;
+  // false: the sink sees the cells in grid order (a cell finished early waits for the ones
+  // before it, and is lost if the sweep stops first). true: in the order they finish, so a
+  // stop loses no finished cell (a checkpoint, which records the cell of every row).
+  bool any_order = false;
 };
 
-// Called once per cell of the shard, in grid order, never concurrently. A non-ok status stops
+// Called once per cell of the shard (but the skipped ones), in grid order unless
+// options.any_order, never concurrently. A non-ok status stops
 // the sweep and is returned by run_sweep.
 using CellSink = std::function<Status(CellResult&&)>;
 

@@ -109,7 +109,7 @@ Status TraceWriter::begin(const Network& network, const Scenario& scenario, cons
                           TraceHeaderInfo info) {
   file_ = std::fopen(tmp_path_.c_str(), "wb");
   if (!file_) {
-    return Status::Error(path_ + ": cannot write trace: " + std::strerror(errno));
+    return Status::Error("cannot write " + path_ + ": " + std::strerror(errno));
   }
   info.receive_events = options_.receive_events;
   buffer_ = trace_header(network, scenario, config, info).dump();
@@ -131,8 +131,8 @@ void TraceWriter::flush_if_full() {
 
 void TraceWriter::write_buffer() {
   if (!file_ || buffer_.empty()) return;
-  if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
-    write_failed_ = true;
+  if (error_ == 0 && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
+    error_ = errno != 0 ? errno : EIO;
   }
   buffer_.clear();
 }
@@ -142,13 +142,12 @@ Status TraceWriter::commit(const RunMetrics& metrics) {
   buffer_ += trace_summary(metrics).dump();
   buffer_.push_back('\n');
   write_buffer();
-  const bool flushed = std::fflush(file_) == 0;
-  const bool closed = std::fclose(file_) == 0;
+  if (error_ == 0 && std::fflush(file_) != 0) error_ = errno != 0 ? errno : EIO;
+  if (std::fclose(file_) != 0 && error_ == 0) error_ = errno != 0 ? errno : EIO;
   file_ = nullptr;
-  if (write_failed_ || !flushed || !closed) {
-    const std::string why = std::strerror(errno);
+  if (error_ != 0) {
     std::remove(tmp_path_.c_str());
-    return Status::Error(path_ + ": writing the trace failed (" + why + ")");
+    return Status::Error("cannot write " + path_ + ": " + std::strerror(error_));
   }
   if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
     const std::string why = std::strerror(errno);

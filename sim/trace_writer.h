@@ -2,7 +2,8 @@
 // Writes a run as JSON Lines (docs/trace.md) while it runs. The file appears at its
 // path only when commit() succeeds: until then it is "<path>.tmp", and a writer
 // destroyed without commit() removes it, so a failed or killed run leaves no
-// half-written trace under the final name.
+// half-written trace under the final name. Every write, flush and close is checked: a full
+// disk reads "cannot write <path>: No space left on device".
 
 #include <cstdio>
 #include <string>
@@ -42,7 +43,7 @@ class TraceWriter : public EventSink {
   TraceWriterOptions options_;
   std::FILE* file_ = nullptr;
   std::string buffer_;
-  bool write_failed_ = false;
+  int error_ = 0;  // errno of the first failed write, 0 if none
 };
 
 // Formats one event as its trace line (no newline). Exposed for tests and other sinks.

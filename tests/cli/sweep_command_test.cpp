@@ -108,7 +108,8 @@ TEST(SweepCommand, BadGridFileNamesFileAndField) {
       << r.err;
   r = run_loopscope("sweep --grid " + (dir / "missing.json").string());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("missing.json: cannot open"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot open '" + (dir / "missing.json").string() + "'"), std::string::npos)
+      << r.err;
 }
 
 TEST(SweepCommand, UnwritableOutputIsARuntimeError) {

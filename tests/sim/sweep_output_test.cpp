@@ -12,15 +12,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::files_in;
+using testing::kWholeFiles;
 using testing::paper_data;
 using testing::read_file;
 using testing::scratch_dir;
 using testing::small_grid;
 using testing::sweep_network;
-
-const std::vector<std::string> kWholeFiles = {
-    "manifest.json", "paper-comparison.md", "runs.csv",   "summary.csv", "summary.md",
-    "table1.csv",    "table1.md",           "table1.tex", "vehicles.csv"};
 
 fs::path run_to(const std::string& name, const SweepGrid& grid, SweepRunOptions options) {
   const fs::path dir = scratch_dir(name);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 
 #include "sim/engine.h"
@@ -118,6 +119,45 @@ TEST(SweepRunner, SinkErrorStopsTheSweep) {
       [&](CellResult&&) { return ++calls == 2 ? Status::Error("disk full") : Status::Ok(); });
   EXPECT_EQ(s.message(), "disk full");
   EXPECT_EQ(calls, 2);
+}
+
+TEST(SweepRunner, SkippedCellsAreNotRunAndTheOthersMatchAFullSweep) {
+  const auto full = collect(small_grid(), testing::run_options(5, 1));
+  SweepRunOptions options = testing::run_options(5, 2);
+  options.skip_cell = [](int64_t cell) { return cell % 3 == 0; };
+  options.any_order = true;
+  std::vector<int64_t> seen;
+  std::atomic<int> in_sink{0};
+  const Status s = run_sweep(sweep_network(), small_grid(), options, [&](CellResult&& c) {
+    EXPECT_EQ(in_sink.fetch_add(1), 0) << "never concurrent";
+    seen.push_back(c.cell.index);
+    for (size_t k = 0; k < c.runs.size(); ++k) {
+      expect_same_runs(c.runs[k], full[static_cast<size_t>(c.cell.index)].runs[k]);
+    }
+    in_sink.fetch_sub(1);
+    return Status::Ok();
+  });
+  ASSERT_TRUE(s.ok()) << s.message();
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(seen, (std::vector<int64_t>{1, 2, 4, 5, 7}));
+}
+
+TEST(SweepRunner, StopDeliversOnlyWholeCellsAndReturnsOk) {
+  for (int threads : {1, 3}) {
+    std::atomic<bool> stop{false};
+    SweepRunOptions options = testing::run_options(1, threads);
+    options.stop = &stop;
+    options.any_order = true;
+    int delivered = 0;
+    const Status s = run_sweep(sweep_network(), small_grid(), options, [&](CellResult&& c) {
+      EXPECT_EQ(c.runs.size(), 6u);
+      if (++delivered == 2) stop = true;
+      return Status::Ok();
+    });
+    EXPECT_TRUE(s.ok()) << s.message();
+    EXPECT_GE(delivered, 2);
+    EXPECT_LE(delivered, 2 + threads - 1) << "only cells already running when stopped";
+  }
 }
 
 TEST(SweepRunner, ImpossibleGridsAreRefusedBeforeRunningNamingTheCell) {

@@ -20,6 +20,11 @@
 
 namespace loopscope::testing {
 
+// Every file a finished sweep leaves in its folder, sorted (and nothing else: no .tmp).
+inline const std::vector<std::string> kWholeFiles = {
+    "manifest.json", "paper-comparison.md", "runs.csv",   "summary.csv", "summary.md",
+    "table1.csv",    "table1.md",           "table1.tex", "vehicles.csv"};
+
 inline const Network& sweep_network() {
   static const Network network = [] {
     Network g;
