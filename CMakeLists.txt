@@ -32,6 +32,9 @@ if(LOOPSCOPE_SANITIZE)
   target_compile_options(loopscope_options INTERFACE -fsanitize=address,undefined
                                                      -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(loopscope_options INTERFACE -fsanitize=address,undefined)
+  # The sanitizers' default options and our leak suppressions, in every executable.
+  target_sources(loopscope_options INTERFACE
+    $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:${CMAKE_CURRENT_SOURCE_DIR}/tools/sanitizer_defaults.cpp>)
 endif()
 
 find_package(nlohmann_json 3.10 REQUIRED)

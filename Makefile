@@ -1,11 +1,16 @@
 # Set-up is two commands on a fresh Debian 12 machine (see README.md):
 #   make paper   install what is missing, build, run the paper's job into outputs/paper/
 #   make test    install what is missing, build, run the whole test suite
+# And what CI (.ci/run) adds:
+#   make test-sanitize   the whole suite again, built by clang with ASan + UBSan
+#   make fuzz-smoke      a short bounded run of every libFuzzer target (FUZZ_SECONDS each)
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+SANITIZE_BUILD ?= build-sanitize
+FUZZ_SECONDS ?= 60
 
-.PHONY: all deps configure build paper test bench clean format
+.PHONY: all deps configure build paper test test-sanitize fuzz-smoke bench clean format
 
 all: build
 
@@ -24,8 +29,25 @@ paper: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# One clang build with ASan + UBSan serves both the sanitized suite and the fuzzers.
+$(SANITIZE_BUILD)/CMakeCache.txt: | deps
+	CC=clang CXX=clang++ cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DLOOPSCOPE_SANITIZE=ON -DLOOPSCOPE_FUZZ=ON -DLOOPSCOPE_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
+
+test-sanitize: deps $(SANITIZE_BUILD)/CMakeCache.txt
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	cd $(SANITIZE_BUILD) && ctest --output-on-failure -j $(JOBS)
+
+fuzz-smoke: deps $(SANITIZE_BUILD)/CMakeCache.txt
+	bash scripts/fuzz.sh $(FUZZ_SECONDS) $(SANITIZE_BUILD)
+
+# Every benchmark program; each prints its figures (docs/*.md say what they measure).
 bench: build
 	$(BUILD)/bench/sim_bench
+	$(BUILD)/replay/replay_bench
+	$(BUILD)/render/charts_bench
+	$(BUILD)/render/frames_bench
+	$(BUILD)/render/video_bench --frames 120
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.h')

@@ -11,7 +11,12 @@ packages=(
   libosmesa6-dev libcairo2-dev libfreetype-dev libpng-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev
   ffmpeg poppler-utils
+  clang libclang-rt-14-dev llvm
 )
+# ffmpeg/ffprobe and pdftoppm are used only by tests, as independent checks. clang with
+# its sanitizer and libFuzzer runtimes (libclang-rt-14-dev) builds the ASan/UBSan suite
+# and the fuzzers that CI runs (make test-sanitize, make fuzz-smoke); llvm brings
+# llvm-symbolizer so their reports name files and lines.
 
 missing=()
 for p in "${packages[@]}"; do

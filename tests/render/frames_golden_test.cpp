@@ -183,7 +183,9 @@ TEST_F(FramesTest, OneAndTwoThreadsGiveTheSameFrames) {
     ASSERT_TRUE(plan_frame_sequence(timeline("render_grid"), o, &plan).ok());
     ASSERT_EQ(plan.count, 13);
     std::vector<RgbaImage> one, two;
-    for (auto [workers, out] : {std::pair{1, &one}, std::pair{2, &two}}) {
+    for (auto [workers, frames] : {std::pair{1, &one}, std::pair{2, &two}}) {
+      // clang 14 cannot capture a structured binding; capture a plain copy.
+      std::vector<RgbaImage>* out = frames;
       std::vector<int> order;
       const Status s = render_frame_sequence(timeline("render_grid"), *fonts_, o, plan, workers,
                                              [&](int index, const RgbaImage& image) {
