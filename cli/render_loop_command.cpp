@@ -11,15 +11,12 @@
 #include "cli/assets.h"
 #include "cli/progress_line.h"
 #include "cli/render_command.h"
-#include "cli/seed_option.h"
 #include "render/font.h"
 #include "render/frame_source_video.h"
 #include "render/frame_video.h"
 #include "render/side_by_side.h"
 #include "replay/loop_window.h"
 #include "replay/run_timeline.h"
-#include "sim/input_limits.h"
-#include "sim/network_io.h"
 #include "sim/scenario.h"
 
 namespace loopscope {
@@ -28,17 +25,7 @@ CLI::App* add_render_loop_command(CLI::App* render, RenderLoopOptions* o) {
   CLI::App* cmd = render->add_subcommand(
       "loop", "Run Config 4, find its clearest routing loop and film it as an MP4");
   cmd->add_option("-o,--out", o->out, "Output file (.mp4)")->required();
-  cmd->add_option("--network", o->network,
-                  "Network file (GraphML or JSON); default: shipped paper86");
-  cmd->add_option("--vehicles", o->vehicles, "Number of vehicles (default 55)")
-      ->check(CLI::Range(1, limits::kMaxVehicles));
-  cmd->add_option("--obstacles", o->obstacles, "Number of obstacle nodes (default 20)")
-      ->check(CLI::Range(0, limits::kMaxObstacles));
-  cmd->add_option("--pattern", o->pattern, "Trip pattern")
-      ->check(CLI::IsMember({"left-right", "random"}));
-  cmd->add_option("--seed", o->seed, "Master seed (default 1)")->check(seed_validator());
-  cmd->add_option("--trial", o->trial, "Trial index of the cell (default 0)")
-      ->check(CLI::Range(0, 1000000000));
+  add_scenario_options(cmd, &o->scenario);
   cmd->add_option("--vehicle", o->vehicle, "Film this vehicle's clearest loop")
       ->check(CLI::Range(0, 100000000));
   cmd->add_option("--cycles", o->cycles, "Loop cycles to show (default 2)")
@@ -168,29 +155,14 @@ int render_loop_command(const RenderLoopOptions& o) {
   }
 
   // The draw, as `loopscope run` makes it: the same flags give the same scenario.
-  const std::string network_path = o.network.empty() ? default_network_path() : o.network;
-  Network network;
-  if (Status s = load_network(network_path, &network); !s.ok()) return runtime_error(s.message());
-  ScenarioSpec spec;
-  spec.vehicles = o.vehicles;
-  spec.obstacles = o.obstacles;
-  if (!parse_pattern(o.pattern, &spec.pattern)) {
-    return usage_error("--pattern must be left-right or random");
+  DrawnScenario draw;
+  if (int code = draw_scenario(o.scenario, "loopscope render loop", &draw); code != 0) {
+    return code;
   }
-  const uint64_t seed = cell_seed(o.seed, spec, o.trial);
-  Scenario scenario;
-  if (Status s = generate_scenario(network, spec, seed, &scenario); !s.ok()) {
-    return usage_error(network_path + ": " + s.message());
-  }
-  TraceHeaderInfo info;
-  info.seed = o.seed;
-  info.scenario_spec = {{"vehicles", spec.vehicles},
-                        {"obstacles", spec.obstacles},
-                        {"pattern", pattern_name(spec.pattern)},
-                        {"trial", o.trial},
-                        {"cell_seed", seed}};
+  const TraceHeaderInfo info = draw.header_info(o.scenario.seed);
   Timeline c4;
-  if (Status s = run_timeline(network, scenario, config_by_id(4), info, "the Config 4 run", &c4);
+  if (Status s =
+          run_timeline(draw.network, draw.scenario, config_by_id(4), info, "the Config 4 run", &c4);
       !s.ok()) {
     return runtime_error(s.message());
   }
@@ -252,7 +224,7 @@ int render_loop_command(const RenderLoopOptions& o) {
     s = write_frame_video(c4, fonts, options, plan, workers, video, o.out, on_progress, &result);
   } else {
     Timeline c6;
-    s = run_timeline(network, scenario, config_by_id(6), info, "the Config 6 run", &c6);
+    s = run_timeline(draw.network, draw.scenario, config_by_id(6), info, "the Config 6 run", &c6);
     if (!s.ok()) return runtime_error(s.message());
     SideBySideOptions sbs;
     sbs.width = width;

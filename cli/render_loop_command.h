@@ -10,17 +10,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/scenario_options.h"
+
 namespace loopscope {
 
 struct RenderLoopOptions {
   std::string out;
-  // The run, as `loopscope run` draws it.
-  std::string network;  // empty: the shipped default network
-  int vehicles = 55;
-  int obstacles = 20;
-  std::string pattern = "left-right";
-  uint64_t seed = 1;
-  int trial = 0;
+  ScenarioOptions scenario;  // the run, drawn as `loopscope run` draws it
   // The episode and its window.
   int vehicle = -1;  // -1: the clearest loop of any vehicle
   int cycles = 2;

@@ -6,11 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/assets.h"
-#include "cli/seed_option.h"
 #include "sim/engine.h"
-#include "sim/input_limits.h"
-#include "sim/network_io.h"
 #include "sim/trace_writer.h"
 
 namespace loopscope {
@@ -18,18 +14,9 @@ namespace loopscope {
 CLI::App* add_run_command(CLI::App& app, RunCommandOptions* o) {
   CLI::App* cmd =
       app.add_subcommand("run", "Simulate one scenario under one or all configurations");
-  cmd->add_option("--network", o->network,
-                  "Network file (GraphML or JSON); default: shipped paper86");
-  cmd->add_option("--vehicles", o->vehicles, "Number of vehicles")
-      ->check(CLI::Range(1, limits::kMaxVehicles));
-  cmd->add_option("--obstacles", o->obstacles, "Number of obstacle nodes")
-      ->check(CLI::Range(0, limits::kMaxObstacles));
-  cmd->add_option("--pattern", o->pattern, "Trip pattern")
-      ->check(CLI::IsMember({"left-right", "random"}));
+  add_scenario_options(cmd, &o->scenario);
   cmd->add_option("--config", o->config, "Configuration 1..6, or all")
       ->check(CLI::IsMember({"1", "2", "3", "4", "5", "6", "all"}));
-  cmd->add_option("--seed", o->seed, "Master seed")->check(seed_validator());
-  cmd->add_option("--trial", o->trial, "Trial index of the cell")->check(CLI::Range(0, 1000000000));
   cmd->add_option("--trace", o->trace,
                   "Write the event trace (JSON Lines); with --config all, one file per "
                   "configuration named <stem>.c<N><ext>");
@@ -76,25 +63,11 @@ void print_table(const std::vector<Config>& configs, const std::vector<RunMetric
 }  // namespace
 
 int run_command(const RunCommandOptions& o) {
-  const std::string network_path = o.network.empty() ? default_network_path() : o.network;
-  Network network;
-  if (Status s = load_network(network_path, &network); !s.ok()) {
-    std::cerr << "loopscope run: " << s.message() << "\n";
-    return 1;
-  }
-  ScenarioSpec spec;
-  spec.vehicles = o.vehicles;
-  spec.obstacles = o.obstacles;
-  if (!parse_pattern(o.pattern, &spec.pattern)) {
-    std::cerr << "loopscope run: --pattern must be left-right or random\n";
-    return 2;
-  }
-  const uint64_t seed = cell_seed(o.seed, spec, o.trial);
-  Scenario scenario;
-  if (Status s = generate_scenario(network, spec, seed, &scenario); !s.ok()) {
-    std::cerr << "loopscope run: " << network_path << ": " << s.message() << "\n";
-    return 2;
-  }
+  DrawnScenario draw;
+  if (int code = draw_scenario(o.scenario, "loopscope run", &draw); code != 0) return code;
+  const Network& network = draw.network;
+  const ScenarioSpec& spec = draw.spec;
+  const Scenario& scenario = draw.scenario;
 
   std::vector<Config> configs;
   if (o.config == "all") {
@@ -103,11 +76,6 @@ int run_command(const RunCommandOptions& o) {
     configs.push_back(config_by_id(std::stoi(o.config)));
   }
 
-  nlohmann::ordered_json spec_json = {{"vehicles", spec.vehicles},
-                                      {"obstacles", spec.obstacles},
-                                      {"pattern", pattern_name(spec.pattern)},
-                                      {"trial", o.trial},
-                                      {"cell_seed", seed}};
   Engine engine(network);
   std::vector<RunMetrics> runs;
   for (const Config& c : configs) {
@@ -118,10 +86,7 @@ int run_command(const RunCommandOptions& o) {
     TraceWriterOptions wopts;
     wopts.receive_events = !o.no_receive_events;
     TraceWriter writer(trace_path_for(o.trace, c.id, configs.size() > 1), wopts);
-    TraceHeaderInfo info;
-    info.seed = o.seed;
-    info.scenario_spec = spec_json;
-    Status s = writer.begin(network, scenario, c, info);
+    Status s = writer.begin(network, scenario, c, draw.header_info(o.scenario.seed));
     if (s.ok()) {
       runs.push_back(engine.run(scenario, c, &writer));
       s = writer.commit(runs.back());
@@ -134,12 +99,12 @@ int run_command(const RunCommandOptions& o) {
 
   if (o.json) {
     nlohmann::ordered_json out;
-    out["network"] = {{"path", network_path},
+    out["network"] = {{"path", draw.network_path},
                       {"name", network.name()},
                       {"nodes", network.node_count()},
                       {"arcs", network.arc_count()}};
-    out["seed"] = o.seed;
-    out["scenario"] = spec_json;
+    out["seed"] = o.scenario.seed;
+    out["scenario"] = draw.spec_json;
     out["runs"] = nlohmann::ordered_json::array();
     for (size_t k = 0; k < configs.size(); ++k)
       out["runs"].push_back(run_json(configs[k], runs[k]));
@@ -148,8 +113,8 @@ int run_command(const RunCommandOptions& o) {
     std::printf(
         "network %s (%d nodes, %d arcs), %d vehicles, %d obstacles, %s, seed %llu, trial %d\n\n",
         network.name().c_str(), network.node_count(), network.arc_count(), spec.vehicles,
-        spec.obstacles, pattern_name(spec.pattern), static_cast<unsigned long long>(o.seed),
-        o.trial);
+        spec.obstacles, pattern_name(spec.pattern),
+        static_cast<unsigned long long>(o.scenario.seed), o.scenario.trial);
     print_table(configs, runs);
   }
   return 0;

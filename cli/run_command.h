@@ -6,17 +6,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/scenario_options.h"
+
 namespace loopscope {
 
 struct RunCommandOptions {
-  std::string network;  // empty: the shipped default network
-  int vehicles = 55;
-  int obstacles = 20;
-  std::string pattern = "left-right";
+  ScenarioOptions scenario;    // the draw: network, vehicles, obstacles, pattern, seed, trial
   std::string config = "all";  // 1..6 or all
-  uint64_t seed = 1;
-  int trial = 0;
-  std::string trace;  // empty: no trace
+  std::string trace;           // empty: no trace
   bool no_receive_events = false;
   bool json = false;
 };

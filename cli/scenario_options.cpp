@@ -1,0 +1,60 @@
+#include "cli/scenario_options.h"
+
+#include <iostream>
+
+#include "cli/assets.h"
+#include "cli/seed_option.h"
+#include "sim/input_limits.h"
+#include "sim/network_io.h"
+
+namespace loopscope {
+
+void add_scenario_options(CLI::App* cmd, ScenarioOptions* o) {
+  cmd->add_option("--network", o->network,
+                  "Network file (GraphML or JSON); default: shipped paper86");
+  cmd->add_option("--vehicles", o->vehicles, "Number of vehicles (default 55)")
+      ->check(CLI::Range(1, limits::kMaxVehicles));
+  cmd->add_option("--obstacles", o->obstacles, "Number of obstacle nodes (default 20)")
+      ->check(CLI::Range(0, limits::kMaxObstacles));
+  cmd->add_option("--pattern", o->pattern, "Trip pattern (default left-right)")
+      ->check(CLI::IsMember({"left-right", "random"}));
+  cmd->add_option("--seed", o->seed, "Master seed (default 1)")->check(seed_validator());
+  cmd->add_option("--trial", o->trial, "Trial index of the cell (default 0)")
+      ->check(CLI::Range(0, 1000000000));
+}
+
+TraceHeaderInfo DrawnScenario::header_info(uint64_t master_seed) const {
+  TraceHeaderInfo info;
+  info.seed = master_seed;
+  info.scenario_spec = spec_json;
+  return info;
+}
+
+int draw_scenario(const ScenarioOptions& o, const char* command, DrawnScenario* out) {
+  out->network_path = o.network.empty() ? default_network_path() : o.network;
+  if (Status s = load_network(out->network_path, &out->network); !s.ok()) {
+    std::cerr << command << ": " << s.message() << "\n";
+    return 1;
+  }
+  out->spec = ScenarioSpec{};
+  out->spec.vehicles = o.vehicles;
+  out->spec.obstacles = o.obstacles;
+  if (!parse_pattern(o.pattern, &out->spec.pattern)) {
+    std::cerr << command << ": --pattern must be left-right or random\n";
+    return 2;
+  }
+  out->cell_seed = cell_seed(o.seed, out->spec, o.trial);
+  if (Status s = generate_scenario(out->network, out->spec, out->cell_seed, &out->scenario);
+      !s.ok()) {
+    std::cerr << command << ": " << out->network_path << ": " << s.message() << "\n";
+    return 2;
+  }
+  out->spec_json = {{"vehicles", out->spec.vehicles},
+                    {"obstacles", out->spec.obstacles},
+                    {"pattern", pattern_name(out->spec.pattern)},
+                    {"trial", o.trial},
+                    {"cell_seed", out->cell_seed}};
+  return 0;
+}
+
+}  // namespace loopscope

@@ -1,0 +1,47 @@
+#pragma once
+// Which scenario draw a command simulates: the network, the draw's size and pattern, the
+// master seed and the trial. `loopscope run` and `loopscope render loop` share these
+// options and this code, so the same flags give the same draw in both.
+
+#include <cstdint>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "sim/network.h"
+#include "sim/scenario.h"
+#include "sim/trace_format.h"
+
+namespace loopscope {
+
+struct ScenarioOptions {
+  std::string network;  // empty: the shipped default network
+  int vehicles = 55;
+  int obstacles = 20;
+  std::string pattern = "left-right";
+  uint64_t seed = 1;
+  int trial = 0;
+};
+
+// Registers --network, --vehicles, --obstacles, --pattern, --seed and --trial on `cmd`.
+void add_scenario_options(CLI::App* cmd, ScenarioOptions* options);
+
+struct DrawnScenario {
+  std::string network_path;  // the file read (the default network's when none was given)
+  Network network;
+  ScenarioSpec spec;
+  uint64_t cell_seed = 0;
+  Scenario scenario;
+  nlohmann::ordered_json spec_json;  // how it was drawn: a trace header's "scenario"
+
+  // The trace header's seed and scenario description for this draw.
+  TraceHeaderInfo header_info(uint64_t master_seed) const;
+};
+
+// Loads the network and draws the scenario. 0 on success; otherwise prints
+// "<command>: <what>" to stderr and returns 1 (an unreadable network) or 2 (a bad pattern,
+// a draw the network cannot hold).
+int draw_scenario(const ScenarioOptions& options, const char* command, DrawnScenario* out);
+
+}  // namespace loopscope
