@@ -45,12 +45,10 @@ find_package(Threads REQUIRED)
 # Where the shipped assets live; the binary also looks beside itself (see cli/assets.cpp).
 set(LOOPSCOPE_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
+# The layers, each only using the ones before it (docs/architecture.md).
 add_subdirectory(sim)
-foreach(lib replay render)  # later layers, each only when its folder exists
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
-    add_subdirectory(${lib})
-  endif()
-endforeach()
+add_subdirectory(replay)
+add_subdirectory(render)
 add_subdirectory(cli)
 
 if(LOOPSCOPE_BUILD_TESTS)

@@ -44,10 +44,10 @@ fuzz-smoke: deps $(SANITIZE_BUILD)/CMakeCache.txt
 # Every benchmark program; each prints its figures (docs/*.md say what they measure).
 bench: build
 	$(BUILD)/bench/sim_bench
-	$(BUILD)/replay/replay_bench
-	$(BUILD)/render/charts_bench
-	$(BUILD)/render/frames_bench
-	$(BUILD)/render/video_bench --frames 120
+	$(BUILD)/bench/replay_bench
+	$(BUILD)/bench/charts_bench
+	$(BUILD)/bench/frames_bench
+	$(BUILD)/bench/video_bench --frames 120
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.h')

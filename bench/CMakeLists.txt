@@ -1,7 +1,21 @@
-# Benchmarks are programs apart from the tests: no timing is ever asserted in a test.
-# sim_bench covers the simulator and the sweep; replay_bench, charts_bench and frames_bench
-# are defined beside their libraries (replay/, render/), which they link.
-add_executable(sim_bench sim_bench.cpp sweep_bench.cpp)
-target_link_libraries(sim_bench PRIVATE loopscope_sim benchmark::benchmark benchmark::benchmark_main
-                                        loopscope_options)
-target_compile_definitions(sim_bench PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
+# Every benchmark program: apart from the tests, since no timing is ever asserted in a test.
+# `make bench` runs them all; docs/*.md say what each measures.
+function(loopscope_add_bench name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBS")
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} benchmark::benchmark loopscope_options)
+  target_compile_definitions(${name} PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
+endfunction()
+
+# The simulator, the router and the sweep.
+loopscope_add_bench(sim_bench SOURCES sim_bench.cpp sweep_bench.cpp
+                    LIBS loopscope_sweep loopscope_sim_io benchmark::benchmark_main)
+# Loading and indexing traces, state queries.
+loopscope_add_bench(replay_bench SOURCES replay_bench.cpp
+                    LIBS loopscope_replay benchmark::benchmark_main)
+# One boxplot PNG against matplotlib drawing the same data.
+loopscope_add_bench(charts_bench SOURCES charts_bench.cpp LIBS loopscope_charts loopscope_cairo)
+# ms a 1920x1080 frame of the default network with 55 vehicles, GL and Cairo, +- PNG.
+loopscope_add_bench(frames_bench SOURCES frames_bench.cpp LIBS loopscope_frames Threads::Threads)
+# Video encoding in-process against PNG frames + the ffmpeg program, in the same run.
+loopscope_add_bench(video_bench SOURCES video_bench.cpp LIBS loopscope_frames Threads::Threads)

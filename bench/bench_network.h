@@ -7,10 +7,10 @@
 
 #include "sim/config.h"
 #include "sim/engine.h"
-#include "sim/network_generator.h"
-#include "sim/network_io.h"
+#include "sim/io/network_generator.h"
+#include "sim/io/network_io.h"
 #include "sim/scenario.h"
-#include "sim/trace_writer.h"
+#include "sim/io/trace_writer.h"
 
 namespace loopscope {
 

@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "render/boxplot_chart.h"
-#include "render/cairo_canvas.h"
-#include "render/palette.h"
-#include "render/sweep_chart_data.h"
+#include "render/charts/boxplot_chart.h"
+#include "render/cairo/cairo_canvas.h"
+#include "render/draw/palette.h"
+#include "render/charts/sweep_chart_data.h"
 
 namespace {
 

@@ -15,9 +15,9 @@
 #include <string>
 
 #include "bench/bench_network.h"
-#include "render/frame_pngs.h"
-#include "render/frame_sequence.h"
-#include "render/png_io.h"
+#include "render/frames/frame_pngs.h"
+#include "render/frames/frame_sequence.h"
+#include "render/png/png_io.h"
 
 namespace loopscope {
 namespace {

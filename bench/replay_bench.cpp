@@ -18,7 +18,7 @@
 #include "replay/timeline.h"
 #include "replay/trace_reader.h"
 #include "sim/engine.h"
-#include "sim/trace_writer.h"
+#include "sim/io/trace_writer.h"
 
 namespace loopscope {
 namespace {

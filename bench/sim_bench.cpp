@@ -11,7 +11,7 @@
 #include "bench/bench_network.h"
 #include "sim/engine.h"
 #include "sim/router.h"
-#include "sim/trace_writer.h"
+#include "sim/io/trace_writer.h"
 
 namespace loopscope {
 namespace {

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "bench/bench_network.h"
-#include "sim/sweep_output.h"
-#include "sim/sweep_runner.h"
+#include "sim/sweep/output.h"
+#include "sim/sweep/runner.h"
 
 namespace loopscope {
 namespace {

@@ -31,15 +31,15 @@
 #include <vector>
 
 #include "bench/bench_network.h"
-#include "render/font.h"
-#include "render/frame_pngs.h"
-#include "render/frame_sequence.h"
-#include "render/frame_video.h"
-#include "render/video_encoder.h"
+#include "render/draw/font.h"
+#include "render/frames/frame_pngs.h"
+#include "render/frames/frame_sequence.h"
+#include "render/frames/frame_video.h"
+#include "render/video/video_encoder.h"
 #include "replay/timeline.h"
 #include "sim/engine.h"
 #include "sim/scenario.h"
-#include "sim/trace_writer.h"
+#include "sim/io/trace_writer.h"
 
 extern char** environ;
 

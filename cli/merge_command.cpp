@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "cli/assets.h"
-#include "sim/sweep_merge.h"
+#include "sim/sweep/merge.h"
 
 namespace loopscope {
 

@@ -7,8 +7,8 @@
 
 #include "cli/assets.h"
 #include "cli/seed_option.h"
-#include "sim/network_generator.h"
-#include "sim/network_io.h"
+#include "sim/io/network_generator.h"
+#include "sim/io/network_io.h"
 #include "sim/router.h"
 #include "sim/scenario.h"
 

@@ -5,10 +5,10 @@
 #include <vector>
 
 #include "cli/assets.h"
-#include "render/cairo_canvas.h"
-#include "render/figure_file.h"
-#include "render/sweep_chart_data.h"
-#include "sim/sweep_grid.h"
+#include "render/cairo/cairo_canvas.h"
+#include "render/cairo/figure_file.h"
+#include "render/charts/sweep_chart_data.h"
+#include "sim/sweep/grid.h"
 
 namespace loopscope {
 

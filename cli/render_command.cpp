@@ -11,12 +11,12 @@
 
 #include "cli/assets.h"
 #include "cli/progress_line.h"
-#include "render/cairo_canvas.h"
-#include "render/figure_file.h"
-#include "render/font.h"
-#include "render/frame_pngs.h"
-#include "render/frame_video.h"
-#include "render/paper_figures.h"
+#include "render/cairo/cairo_canvas.h"
+#include "render/cairo/figure_file.h"
+#include "render/draw/font.h"
+#include "render/frames/frame_pngs.h"
+#include "render/frames/frame_video.h"
+#include "render/scene/paper_figures.h"
 #include "replay/timeline.h"
 
 namespace loopscope {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/engine.h"
-#include "sim/trace_writer.h"
+#include "sim/io/trace_writer.h"
 
 namespace loopscope {
 

@@ -4,8 +4,8 @@
 
 #include "cli/assets.h"
 #include "cli/seed_option.h"
-#include "sim/input_limits.h"
-#include "sim/network_io.h"
+#include "sim/base/input_limits.h"
+#include "sim/io/network_io.h"
 
 namespace loopscope {
 

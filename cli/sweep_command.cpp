@@ -18,10 +18,10 @@
 
 #include "cli/assets.h"
 #include "cli/seed_option.h"
-#include "sim/input_limits.h"
-#include "sim/network_io.h"
-#include "sim/sweep_checkpoint.h"
-#include "sim/sweep_output.h"
+#include "sim/base/input_limits.h"
+#include "sim/io/network_io.h"
+#include "sim/sweep/checkpoint.h"
+#include "sim/sweep/output.h"
 
 namespace loopscope {
 

@@ -12,7 +12,7 @@
 #include "replay/metrics_recorder.h"
 #include "replay/trace_reader.h"
 #include "replay/trace_summary.h"
-#include "sim/trace_format.h"
+#include "sim/io/trace_format.h"
 
 namespace loopscope {
 

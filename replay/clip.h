@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/status.h"
+#include "sim/base/status.h"
 
 namespace loopscope {
 

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/input_limits.h"
+#include "sim/base/input_limits.h"
 
 namespace loopscope {
 

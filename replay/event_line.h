@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "sim/event.h"
-#include "sim/status.h"
+#include "sim/base/status.h"
 
 namespace loopscope {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/trace_format.h"
+#include "sim/io/trace_format.h"
 
 namespace loopscope {
 

@@ -11,7 +11,7 @@
 
 #include "replay/trace_header.h"
 #include "sim/event.h"
-#include "sim/status.h"
+#include "sim/base/status.h"
 
 namespace loopscope {
 

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/status.h"
+#include "sim/base/status.h"
 
 namespace loopscope::json_fields {
 

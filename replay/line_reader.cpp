@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "sim/input_limits.h"
+#include "sim/base/input_limits.h"
 
 namespace loopscope {
 

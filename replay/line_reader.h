@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/status.h"
+#include "sim/base/status.h"
 
 namespace loopscope {
 

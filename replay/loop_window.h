@@ -10,7 +10,7 @@
 
 #include "replay/loop_finder.h"
 #include "replay/timeline.h"
-#include "sim/status.h"
+#include "sim/base/status.h"
 
 namespace loopscope {
 

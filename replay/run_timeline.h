@@ -10,7 +10,7 @@
 #include "sim/metrics.h"
 #include "sim/network.h"
 #include "sim/scenario.h"
-#include "sim/trace_format.h"
+#include "sim/io/trace_format.h"
 
 namespace loopscope {
 

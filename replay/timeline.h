@@ -17,7 +17,7 @@
 #include "replay/trace_header.h"
 #include "replay/trace_summary.h"
 #include "sim/event.h"
-#include "sim/status.h"
+#include "sim/base/status.h"
 
 namespace loopscope {
 

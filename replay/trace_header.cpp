@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "replay/json_fields.h"
-#include "sim/input_limits.h"
-#include "sim/trace_format.h"
+#include "sim/base/input_limits.h"
+#include "sim/io/trace_format.h"
 
 namespace loopscope {
 

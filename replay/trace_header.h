@@ -12,7 +12,7 @@
 #include "sim/config.h"
 #include "sim/network.h"
 #include "sim/scenario.h"
-#include "sim/status.h"
+#include "sim/base/status.h"
 
 namespace loopscope {
 

@@ -3,8 +3,8 @@
 #include "replay/event_line.h"
 #include "replay/event_rules.h"
 #include "replay/line_reader.h"
-#include "sim/input_limits.h"
-#include "sim/trace_format.h"
+#include "sim/base/input_limits.h"
+#include "sim/io/trace_format.h"
 
 namespace loopscope {
 

@@ -1,8 +1,8 @@
 #include "replay/trace_summary.h"
 
 #include "replay/json_fields.h"
-#include "sim/input_limits.h"
-#include "sim/trace_format.h"
+#include "sim/base/input_limits.h"
+#include "sim/io/trace_format.h"
 
 namespace loopscope {
 

@@ -9,8 +9,8 @@
 #include "replay/metrics_recorder.h"
 #include "replay/trace_reader.h"
 #include "sim/engine.h"
-#include "sim/trace_format.h"
-#include "sim/trace_writer.h"
+#include "sim/io/trace_format.h"
+#include "sim/io/trace_writer.h"
 
 namespace loopscope {
 

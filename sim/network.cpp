@@ -1,6 +1,6 @@
 #include "sim/network.h"
 
-#include "sim/input_limits.h"
+#include "sim/base/input_limits.h"
 
 #include <algorithm>
 #include <cmath>

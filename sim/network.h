@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/status.h"
+#include "sim/base/status.h"
 
 namespace loopscope {
 

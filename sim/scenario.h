@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "sim/network.h"
-#include "sim/status.h"
+#include "sim/base/status.h"
 
 namespace loopscope {
 

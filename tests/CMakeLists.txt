@@ -1,42 +1,51 @@
-# One GoogleTest binary per library. Tests find fixtures through LOOPSCOPE_TEST_DATA.
-file(GLOB LOOPSCOPE_SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cpp)
-add_executable(sim_tests ${LOOPSCOPE_SIM_TESTS})
-target_link_libraries(sim_tests PRIVATE loopscope_sim GTest::gtest GTest::gtest_main
-                                        loopscope_options)
-target_compile_definitions(sim_tests PRIVATE
-  LOOPSCOPE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
+# One GoogleTest binary per library, its sources mirroring the library's folder
+# (tests/sim/io/ tests sim/io/). Tests find fixtures through LOOPSCOPE_TEST_DATA.
 include(GoogleTest)
-gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
-# One more test binary per library folder that has tests (replay/, render/, ...).
-foreach(lib replay render)
-  file(GLOB lib_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/*_test.cpp)
-  if(lib_tests AND TARGET loopscope_${lib})
-    add_executable(${lib}_tests ${lib_tests})
-    target_link_libraries(${lib}_tests PRIVATE loopscope_${lib} GTest::gtest GTest::gtest_main
-                                               loopscope_options)
-    target_compile_definitions(${lib}_tests PRIVATE
-      LOOPSCOPE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-      LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}"
-      LOOPSCOPE_TEST_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-    gtest_discover_tests(${lib}_tests DISCOVERY_TIMEOUT 60)
-  endif()
-endforeach()
+# Where tests find fixtures, assets and a place for their failure artifacts.
+add_library(loopscope_test_paths INTERFACE)
+target_compile_definitions(loopscope_test_paths INTERFACE
+  LOOPSCOPE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}"
+  LOOPSCOPE_TEST_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
-# The command line, tested as a user runs it (exit codes, messages, files).
-file(GLOB LOOPSCOPE_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
-if(LOOPSCOPE_CLI_TESTS)
-  add_executable(cli_tests ${LOOPSCOPE_CLI_TESTS})
-  target_link_libraries(cli_tests PRIVATE loopscope_sim GTest::gtest GTest::gtest_main
-                                          loopscope_options)
-  target_compile_definitions(cli_tests PRIVATE
-    LOOPSCOPE_BIN="$<TARGET_FILE:loopscope>"
-    LOOPSCOPE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
-  add_dependencies(cli_tests loopscope)
-  if(TARGET loopscope_render)  # decodes the videos `render` writes (render/video_decoder.h)
-    target_link_libraries(cli_tests PRIVATE loopscope_render)
-  endif()
-  gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
-endif()
+# loopscope_add_tests(NAME DIR LIBS...): NAME from every DIR/*_test.cpp, linked to LIBS.
+function(loopscope_add_tests name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main loopscope_options
+                                        loopscope_test_paths)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+loopscope_add_tests(base_tests sim/base loopscope_base)
+loopscope_add_tests(sim_tests sim loopscope_sim loopscope_sim_io)  # fixtures from the generator
+loopscope_add_tests(sim_io_tests sim/io loopscope_sim_io)
+loopscope_add_tests(sweep_tests sim/sweep loopscope_sweep loopscope_sim_io)
+loopscope_add_tests(replay_tests replay loopscope_replay)
+
+# The golden-image harness and the shared render fixtures (tests/render/*.h) serve every
+# render test binary.
+find_package(ZLIB REQUIRED)
+add_library(render_test_support STATIC render/golden_image.cpp)
+target_link_libraries(render_test_support PUBLIC loopscope_png GTest::gtest
+                                          PRIVATE loopscope_options loopscope_test_paths)
+loopscope_add_tests(draw_tests render/draw loopscope_draw loopscope_charts loopscope_cairo
+                    render_test_support)
+loopscope_add_tests(png_tests render/png loopscope_png loopscope_charts loopscope_cairo
+                    render_test_support ZLIB::ZLIB)  # draws a chart to encode
+loopscope_add_tests(charts_tests render/charts loopscope_charts loopscope_cairo
+                    render_test_support)
+loopscope_add_tests(cairo_tests render/cairo loopscope_cairo loopscope_charts render_test_support
+                    pugixml::pugixml)
+loopscope_add_tests(scene_tests render/scene loopscope_scene loopscope_cairo loopscope_sim_io
+                    render_test_support)
+loopscope_add_tests(gl_tests render/gl loopscope_gl loopscope_frames render_test_support)
+loopscope_add_tests(video_tests render/video loopscope_video render_test_support)
+loopscope_add_tests(frames_tests render/frames loopscope_frames render_test_support)
+
+# The command line, tested as a user runs it (exit codes, messages, files); it decodes the
+# videos `render` writes (render/video/video_decoder.h).
+loopscope_add_tests(cli_tests cli loopscope_sim_io loopscope_sweep loopscope_video loopscope_png)
+target_compile_definitions(cli_tests PRIVATE LOOPSCOPE_BIN="$<TARGET_FILE:loopscope>")
+add_dependencies(cli_tests loopscope)

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "render/png_io.h"
-#include "render/video_decoder.h"
-#include "render/video_encoder.h"
+#include "render/png/png_io.h"
+#include "render/video/video_decoder.h"
+#include "render/video/video_encoder.h"
 #include "tests/cli/cli_support.h"
 
 namespace loopscope {

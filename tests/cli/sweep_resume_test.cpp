@@ -15,8 +15,8 @@
 #include <thread>
 #include <vector>
 
-#include "sim/csv.h"
-#include "sim/sweep_csv.h"
+#include "sim/base/csv.h"
+#include "sim/sweep/records.h"
 #include "tests/cli/cli_support.h"
 
 namespace loopscope {

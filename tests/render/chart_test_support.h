@@ -11,11 +11,11 @@
 
 #include <gtest/gtest.h>
 
-#include "render/boxplot_chart.h"
-#include "render/font.h"
-#include "render/line_chart.h"
-#include "render/palette.h"
-#include "render/sweep_chart_data.h"
+#include "render/charts/boxplot_chart.h"
+#include "render/draw/font.h"
+#include "render/charts/line_chart.h"
+#include "render/draw/palette.h"
+#include "render/charts/sweep_chart_data.h"
 
 namespace loopscope::testing {
 

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "render/png_io.h"
+#include "render/png/png_io.h"
 
 namespace loopscope::testing {
 

@@ -23,7 +23,7 @@
 
 #include <gtest/gtest.h>
 
-#include "render/image.h"
+#include "render/draw/image.h"
 
 namespace loopscope::testing {
 

@@ -17,8 +17,8 @@
 #include "sim/engine.h"
 #include "sim/network.h"
 #include "sim/scenario.h"
-#include "sim/status.h"
-#include "sim/trace_writer.h"
+#include "sim/base/status.h"
+#include "sim/io/trace_writer.h"
 #include "tests/sim/test_support.h"
 
 namespace loopscope::testing {

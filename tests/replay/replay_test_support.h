@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "sim/engine.h"
-#include "sim/network_generator.h"
-#include "sim/network_io.h"
-#include "sim/trace_writer.h"
+#include "sim/io/network_generator.h"
+#include "sim/io/network_io.h"
+#include "sim/io/trace_writer.h"
 #include "tests/sim/test_support.h"
 
 namespace loopscope::testing {

@@ -6,7 +6,7 @@
 #include <map>
 #include <set>
 
-#include "sim/network_generator.h"
+#include "sim/io/network_generator.h"
 #include "tests/sim/test_support.h"
 
 namespace loopscope {

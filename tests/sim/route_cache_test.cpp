@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/network_generator.h"
+#include "sim/io/network_generator.h"
 #include "sim/rng.h"
 
 namespace loopscope {

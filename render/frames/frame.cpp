@@ -1,0 +1,57 @@
+#include "render/frames/frame.h"
+
+#include <algorithm>
+#include <utility>
+
+#include "render/scene/scene_draw_list.h"
+
+namespace loopscope {
+
+namespace {
+constexpr double kMapMargin = 24.0;  // style units round the fitted network
+}  // namespace
+
+Camera frame_camera(const Scene& scene, const TraceState& state, const FrameOptions& options,
+                    const SceneStyle& style) {
+  const FrameLayout layout = frame_layout(options.width, options.height, style, options.hud);
+  CameraOptions c;
+  c.viewport = layout.map;
+  c.margin = std::min(style.u(kMapMargin), 0.2 * std::min(layout.map.width, layout.map.height));
+  c.zoom = options.zoom;
+  if (options.follow >= 0 && options.follow < static_cast<int>(state.vehicles.size())) {
+    const VehicleState& v = state.vehicles[static_cast<size_t>(options.follow)];
+    c.centered = true;
+    c.center_x = v.x;
+    c.center_y = v.y;
+  }
+  return Camera::fit({scene.min_x, scene.min_y, scene.max_x, scene.max_y}, c);
+}
+
+FrameBuilder::FrameBuilder(const Timeline& timeline, FontSet fonts)
+    : timeline_(timeline), fonts_(std::move(fonts)), scenes_(timeline) {}
+
+void FrameBuilder::build(double t, const FrameOptions& options, FrameLayers* out) {
+  const double w = options.width, h = options.height;
+  style_ = scene_style_for_page(w, h);
+  SceneOptions scene_options = options.scene;
+  if (options.follow >= 0 && std::find(scene_options.focus.begin(), scene_options.focus.end(),
+                                       options.follow) == scene_options.focus.end()) {
+    scene_options.focus.push_back(options.follow);  // the followed vehicle is in focus
+  }
+  scenes_.build(t, scene_options, &scene_);
+  camera_ = frame_camera(scene_, scenes_.state(), options, style_);
+
+  for (DrawList* list : {&out->shapes, &out->text}) {
+    list->width = w;
+    list->height = h;
+    list->commands.clear();
+  }
+  out->shapes.background = style_.background;
+  out->text.background = kNoColor;
+  append_scene_map(scene_, camera_, style_, &out->shapes);
+  append_scene_labels(scene_, camera_, style_, &out->text);
+  const FrameLayout layout = frame_layout(w, h, style_, options.hud);
+  append_hud(scene_, layout, style_, fonts_, &out->shapes, &out->text);
+}
+
+}  // namespace loopscope

@@ -1,0 +1,60 @@
+#pragma once
+// One frame of a trace, as the two layers every backend draws: the shapes (the map, the
+// HUD's panels and legend symbols) and the text over them (labels, HUD text). The page is
+// the frame: one point a pixel.
+
+#include <memory>
+
+#include "render/scene/camera.h"
+#include "render/draw/draw_list.h"
+#include "render/draw/font.h"
+#include "render/scene/hud.h"
+#include "render/scene/scene.h"
+#include "render/scene/scene_style.h"
+#include "replay/timeline.h"
+
+namespace loopscope {
+
+struct FrameOptions {
+  int width = 1920, height = 1080;  // pixels
+  SceneOptions scene;
+  bool hud = true;
+  int follow = -1;    // vehicle the camera stays centred on; -1: the whole network
+  double zoom = 1.0;  // 1: the network fits; about the followed vehicle when following
+};
+
+struct FrameLayers {
+  DrawList shapes;  // shapes only: what GL draws
+  DrawList text;    // text only, on a transparent page of the same size
+};
+
+// Builds the frames of one trace. Keeps its scene and buffers: one builder per thread.
+class FrameBuilder {
+ public:
+  // `timeline` must outlive the builder.
+  FrameBuilder(const Timeline& timeline, FontSet fonts);
+
+  void build(double t, const FrameOptions& options, FrameLayers* out);
+
+  // What the last build drew, and through which camera.
+  const Scene& scene() const { return scene_; }
+  const Camera& camera() const { return camera_; }
+  const SceneStyle& style() const { return style_; }
+  const TraceState& state() const { return scenes_.state(); }
+
+ private:
+  const Timeline& timeline_;
+  FontSet fonts_;
+  SceneBuilder scenes_;
+  Scene scene_;
+  Camera camera_;
+  SceneStyle style_;
+};
+
+// The camera of a frame of `width` x `height` pixels looking at `scene` (the map area of
+// frame_layout, with a margin), centred on the followed vehicle if it has one. Exposed so
+// tests can check a vehicle lands where the camera puts it.
+Camera frame_camera(const Scene& scene, const TraceState& state, const FrameOptions& options,
+                    const SceneStyle& style);
+
+}  // namespace loopscope

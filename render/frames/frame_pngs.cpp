@@ -1,0 +1,39 @@
+#include "render/frames/frame_pngs.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include "render/png/png_io.h"
+
+namespace loopscope {
+
+std::string frame_file_name(int index, int count) {
+  int digits = 5;
+  for (int n = count - 1; n >= 100000; n /= 10) ++digits;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "frame_%0*d.png", digits, index);
+  return buf;
+}
+
+Status write_frame_pngs(const Timeline& timeline, const FontSet& fonts,
+                        const FrameSequenceOptions& options, const FramePlan& plan, int workers,
+                        const std::string& dir,
+                        const std::function<void(int written, int total)>& progress) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    return Status::Error(dir + ": cannot create the output directory" +
+                         (ec ? ": " + ec.message() : std::string()));
+  }
+  return render_frame_sequence(
+      timeline, fonts, options, plan, workers, [&](int index, const RgbaImage& image) {
+        const std::string path =
+            (std::filesystem::path(dir) / frame_file_name(index, plan.count)).string();
+        if (Status s = write_png(image, path); !s.ok()) return s;
+        if (progress) progress(index + 1, plan.count);
+        return Status::Ok();
+      });
+}
+
+}  // namespace loopscope

@@ -1,0 +1,24 @@
+#pragma once
+// A frame sequence as numbered PNG files: DIR/frame_00000.png, frame_00001.png, ...
+// Frames are drawn on worker threads and written in order on the calling thread; each
+// file appears whole or not at all (render/atomic_output.h), and the bytes are the same
+// on any thread count.
+
+#include <functional>
+#include <string>
+
+#include "render/frames/frame_sequence.h"
+
+namespace loopscope {
+
+// "frame_00042.png": five digits, more when the sequence needs them.
+std::string frame_file_name(int index, int count);
+
+// Creates `dir` if needed and writes every frame of `plan` there. `progress` (optional)
+// is called after each file with the number written so far. Errors name the file.
+Status write_frame_pngs(const Timeline& timeline, const FontSet& fonts,
+                        const FrameSequenceOptions& options, const FramePlan& plan, int workers,
+                        const std::string& dir,
+                        const std::function<void(int written, int total)>& progress = {});
+
+}  // namespace loopscope

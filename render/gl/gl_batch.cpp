@@ -1,0 +1,297 @@
+#include "render/gl/gl_batch.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace loopscope {
+
+namespace {
+
+// Quads reach this far (pixels) beyond a shape: the box filter of the shader reaches half
+// a pixel, and the rest is slack for rounding. Every pixel of the quad is shaded, so the
+// fringe is kept small: thin strokes are mostly fringe.
+constexpr double kFringe = 0.6;
+
+class BatchBuilder {
+ public:
+  BatchBuilder(GlBatch* out, double scale) : out_(out), scale_(scale) {}
+
+  void stroke_path(const PathShape& p);
+  void fill_convex(const std::vector<Point>& points, Color color, bool feather);
+  void rect(const RectShape& r);
+  void circle(const CircleShape& c);
+  void push_clip(const Rect& rect);
+  void pop_clip();
+  void finish_range();
+
+ private:
+  struct Px {
+    double x, y;
+  };
+  Px px(Point p) const { return {p.x * scale_, p.y * scale_}; }
+  void segment(Px a, Px b, double half_width, bool round, Color color, double dash_on,
+               double dash_off, double dash_offset);
+  void circle_quad(Px c, double radius, double ring_half_width, Color color);
+  // Corners with their (u, v) in the shape's frame.
+  void quad(const Px corners[4], const Px local[4], const GlVertex& shared);
+  void vertex(Px at, const GlVertex& shared, float coverage);
+
+  struct Clip {
+    int x0, y0, x1, y1;
+  };
+  GlBatch* out_;
+  double scale_;
+  std::vector<Clip> clips_;
+};
+
+void BatchBuilder::vertex(Px at, const GlVertex& shared, float coverage) {
+  GlVertex v = shared;
+  v.x = static_cast<float>(at.x);
+  v.y = static_cast<float>(at.y);
+  v.u = coverage;
+  out_->vertices.push_back(v);
+}
+
+void BatchBuilder::quad(const Px c[4], const Px local[4], const GlVertex& shared) {
+  // Corners in order round the quad: two triangles 0-1-2 and 0-2-3.
+  for (int k : {0, 1, 2, 0, 2, 3}) {
+    GlVertex v = shared;
+    v.x = static_cast<float>(c[k].x);
+    v.y = static_cast<float>(c[k].y);
+    v.u = static_cast<float>(local[k].x);
+    v.v = static_cast<float>(local[k].y);
+    out_->vertices.push_back(v);
+  }
+}
+
+GlVertex shape_vertex(GlShapeKind kind, Color color) {
+  GlVertex v;
+  v.kind = static_cast<float>(kind);
+  v.r = color.r;
+  v.g = color.g;
+  v.bl = color.b;
+  v.al = color.a;
+  return v;
+}
+
+void BatchBuilder::segment(Px a, Px b, double half_width, bool round, Color color, double dash_on,
+                           double dash_off, double dash_offset) {
+  GlVertex v = shape_vertex(round ? GlShapeKind::kRoundSegment : GlShapeKind::kButtSegment, color);
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len = std::hypot(dx, dy);
+  v.a = static_cast<float>(len);
+  v.b = static_cast<float>(half_width);
+  v.dash_on = static_cast<float>(dash_on);
+  v.dash_off = static_cast<float>(dash_off);
+  v.dash_offset = static_cast<float>(dash_offset);
+  const double ux = len > 0 ? dx / len : 1.0, uy = len > 0 ? dy / len : 0.0;
+  // Butt caps end at the segment's ends: only the filter's half pixel lies beyond them.
+  const double e_along = (round ? half_width : 0.0) + kFringe;
+  const double e_across = half_width + kFringe;
+  const Px along{ux * e_along, uy * e_along}, across{-uy * e_across, ux * e_across};
+  const Px corners[4] = {{a.x - along.x - across.x, a.y - along.y - across.y},
+                         {b.x + along.x - across.x, b.y + along.y - across.y},
+                         {b.x + along.x + across.x, b.y + along.y + across.y},
+                         {a.x - along.x + across.x, a.y - along.y + across.y}};
+  const Px local[4] = {{-e_along, -e_across},
+                       {len + e_along, -e_across},
+                       {len + e_along, e_across},
+                       {-e_along, e_across}};
+  quad(corners, local, v);
+}
+
+void BatchBuilder::circle_quad(Px c, double radius, double ring_half_width, Color color) {
+  GlVertex v = shape_vertex(GlShapeKind::kCircle, color);
+  v.a = static_cast<float>(radius);
+  v.b = static_cast<float>(ring_half_width);
+  const double e = radius + ring_half_width + kFringe;
+  const Px corners[4] = {
+      {c.x - e, c.y - e}, {c.x + e, c.y - e}, {c.x + e, c.y + e}, {c.x - e, c.y + e}};
+  const Px local[4] = {{-e, -e}, {e, -e}, {e, e}, {-e, e}};
+  quad(corners, local, v);
+}
+
+void BatchBuilder::stroke_path(const PathShape& p) {
+  const Stroke& s = p.stroke;
+  if (!s.color.visible() || s.width <= 0.0 || p.points.empty()) return;
+  // One on/off pair: the patterns the scenes use. Longer patterns use their first pair.
+  double on = 0.0, off = 0.0;
+  if (s.dash.size() >= 2 && s.dash[0] > 0.0 && s.dash[1] > 0.0) {
+    on = s.dash[0] * scale_;
+    off = s.dash[1] * scale_;
+  }
+  const double half_width = 0.5 * s.width * scale_;
+  const size_t n = p.points.size();
+  if (n == 1) {
+    if (s.round_caps) segment(px(p.points[0]), px(p.points[0]), half_width, true, s.color, 0, 0, 0);
+    return;
+  }
+  const size_t segments = p.closed ? n : n - 1;
+  double along = 0.0;
+  for (size_t i = 0; i < segments; ++i) {
+    const Px a = px(p.points[i]);
+    const Px b = px(p.points[(i + 1) % n]);
+    segment(a, b, half_width, s.round_caps, s.color, on, off, along);
+    along += std::hypot(b.x - a.x, b.y - a.y);
+  }
+}
+
+void BatchBuilder::fill_convex(const std::vector<Point>& points, Color color, bool feather) {
+  const size_t n = points.size();
+  if (n < 3 || !color.visible()) return;
+  std::vector<Px> p(n);
+  for (size_t i = 0; i < n; ++i) p[i] = px(points[i]);
+  double area2 = 0.0;  // twice the signed area: its sign says which way the outline turns
+  for (size_t i = 0; i < n; ++i) {
+    const Px& u = p[i];
+    const Px& w = p[(i + 1) % n];
+    area2 += u.x * w.y - w.x * u.y;
+  }
+  if (area2 == 0.0) return;
+  const double outward = area2 > 0 ? 1.0 : -1.0;
+  // Per vertex: the average of its two edges' outward normals, scaled so the rim is half a
+  // pixel wide along both edges (as Dear ImGui feathers its fills).
+  std::vector<Px> inner(n), outer(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Px& prev = p[(i + n - 1) % n];
+    const Px& cur = p[i];
+    const Px& next = p[(i + 1) % n];
+    const auto normal = [&](Px u, Px w) {
+      const double dx = w.x - u.x, dy = w.y - u.y;
+      const double len = std::hypot(dx, dy);
+      return len > 0 ? Px{outward * dy / len, -outward * dx / len} : Px{0, 0};
+    };
+    const Px n0 = normal(prev, cur), n1 = normal(cur, next);
+    Px m{0.5 * (n0.x + n1.x), 0.5 * (n0.y + n1.y)};
+    const double len2 = m.x * m.x + m.y * m.y;
+    const double k = len2 > 1e-6 ? std::min(1.0 / len2, 16.0) : 0.0;
+    m = {m.x * k * 0.5, m.y * k * 0.5};
+    inner[i] = {cur.x - m.x, cur.y - m.y};
+    outer[i] = {cur.x + m.x, cur.y + m.y};
+  }
+  const GlVertex v = shape_vertex(GlShapeKind::kFill, color);
+  // Without the rim, the fan covers the outline itself (a stroke will hide its edge).
+  const std::vector<Px>& fan = feather ? inner : p;
+  for (size_t i = 1; i + 1 < n; ++i) {
+    vertex(fan[0], v, 1.0f);
+    vertex(fan[i], v, 1.0f);
+    vertex(fan[i + 1], v, 1.0f);
+  }
+  if (!feather) return;
+  for (size_t i = 0; i < n; ++i) {
+    const size_t j = (i + 1) % n;
+    vertex(inner[i], v, 1.0f);
+    vertex(inner[j], v, 1.0f);
+    vertex(outer[j], v, 0.0f);
+    vertex(inner[i], v, 1.0f);
+    vertex(outer[j], v, 0.0f);
+    vertex(outer[i], v, 0.0f);
+  }
+}
+
+void BatchBuilder::rect(const RectShape& r) {
+  const Px a = px({r.rect.x, r.rect.y});
+  const Px b = px({r.rect.right(), r.rect.bottom()});
+  if (r.fill.visible() && b.x > a.x && b.y > a.y) {
+    // A butt-capped segment along the middle is the rectangle, with exact coverage.
+    const double cy = 0.5 * (a.y + b.y);
+    segment({a.x, cy}, {b.x, cy}, 0.5 * (b.y - a.y), false, r.fill, 0, 0, 0);
+  }
+  if (r.stroke.color.visible() && r.stroke.width > 0.0) {
+    const double hw = 0.5 * r.stroke.width * scale_;
+    // Each side extended by the half width: square corners, as Cairo's mitres.
+    segment({a.x - hw, a.y}, {b.x + hw, a.y}, hw, false, r.stroke.color, 0, 0, 0);
+    segment({a.x - hw, b.y}, {b.x + hw, b.y}, hw, false, r.stroke.color, 0, 0, 0);
+    segment({a.x, a.y + hw}, {a.x, b.y - hw}, hw, false, r.stroke.color, 0, 0, 0);
+    segment({b.x, a.y + hw}, {b.x, b.y - hw}, hw, false, r.stroke.color, 0, 0, 0);
+  }
+}
+
+void BatchBuilder::circle(const CircleShape& c) {
+  const Px centre = px(c.center);
+  const double radius = c.radius * scale_;
+  if (c.fill.visible()) circle_quad(centre, radius, 0.0, c.fill);
+  if (c.stroke.color.visible() && c.stroke.width > 0.0) {
+    circle_quad(centre, radius, 0.5 * c.stroke.width * scale_, c.stroke.color);
+  }
+}
+
+void BatchBuilder::finish_range() {
+  GlDrawRange& last = out_->ranges.back();
+  last.count = out_->vertices.size() - last.first;
+}
+
+void BatchBuilder::push_clip(const Rect& rect) {
+  finish_range();
+  Clip c{static_cast<int>(std::floor(rect.x * scale_ + 0.5)),
+         static_cast<int>(std::floor(rect.y * scale_ + 0.5)),
+         static_cast<int>(std::floor(rect.right() * scale_ + 0.5)),
+         static_cast<int>(std::floor(rect.bottom() * scale_ + 0.5))};
+  if (!clips_.empty()) {  // intersected with the enclosing clip
+    const Clip& e = clips_.back();
+    c = {std::max(c.x0, e.x0), std::max(c.y0, e.y0), std::min(c.x1, e.x1), std::min(c.y1, e.y1)};
+  }
+  clips_.push_back(c);
+  GlDrawRange range;
+  range.first = out_->vertices.size();
+  range.clipped = true;
+  range.clip_x = c.x0;
+  range.clip_y = c.y0;
+  range.clip_width = std::max(0, c.x1 - c.x0);
+  range.clip_height = std::max(0, c.y1 - c.y0);
+  out_->ranges.push_back(range);
+}
+
+void BatchBuilder::pop_clip() {
+  if (clips_.empty()) return;
+  finish_range();
+  clips_.pop_back();
+  GlDrawRange range;
+  range.first = out_->vertices.size();
+  if (!clips_.empty()) {
+    const Clip& c = clips_.back();
+    range.clipped = true;
+    range.clip_x = c.x0;
+    range.clip_y = c.y0;
+    range.clip_width = std::max(0, c.x1 - c.x0);
+    range.clip_height = std::max(0, c.y1 - c.y0);
+  }
+  out_->ranges.push_back(range);
+}
+
+}  // namespace
+
+void build_gl_batch(const DrawList& list, double scale, GlBatch* out) {
+  out->width = std::max(1, static_cast<int>(std::lround(list.width * scale)));
+  out->height = std::max(1, static_cast<int>(std::lround(list.height * scale)));
+  out->background = list.background;
+  out->vertices.clear();
+  out->ranges.assign(1, GlDrawRange{});
+  out->skipped_text = 0;
+  BatchBuilder b(out, scale);
+  for (const DrawCommand& command : list.commands) {
+    if (const auto* p = std::get_if<PathShape>(&command)) {
+      if (p->closed && p->fill.visible()) {
+        // An opaque outline at least a pixel wide hides the fill's edge: no rim needed.
+        const bool outlined =
+            p->stroke.color.a == 255 && p->stroke.width * scale >= 1.0 && p->stroke.dash.empty();
+        b.fill_convex(p->points, p->fill, !outlined);
+      }
+      b.stroke_path(*p);
+    } else if (const auto* r = std::get_if<RectShape>(&command)) {
+      b.rect(*r);
+    } else if (const auto* c = std::get_if<CircleShape>(&command)) {
+      b.circle(*c);
+    } else if (std::holds_alternative<TextShape>(command)) {
+      ++out->skipped_text;
+    } else if (const auto* clip = std::get_if<PushClip>(&command)) {
+      b.push_clip(clip->rect);
+    } else if (std::holds_alternative<PopClip>(command)) {
+      b.pop_clip();
+    }
+  }
+  b.finish_range();
+  std::erase_if(out->ranges, [](const GlDrawRange& r) { return r.count == 0; });
+}
+
+}  // namespace loopscope

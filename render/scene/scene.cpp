@@ -1,0 +1,142 @@
+#include "render/scene/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "render/scene/scene_style.h"
+
+namespace loopscope {
+
+namespace {
+
+bool on_the_road(VehicleStatus s) {
+  return s == VehicleStatus::kMoving || s == VehicleStatus::kBacktracking ||
+         s == VehicleStatus::kBlocked || s == VehicleStatus::kAtNode;
+}
+
+bool contains(const std::vector<int>& list, int value) {
+  return std::find(list.begin(), list.end(), value) != list.end();
+}
+
+}  // namespace
+
+SceneBuilder::SceneBuilder(const Timeline& timeline) : timeline_(timeline) {
+  const Network& g = timeline.header().network;
+  nodes_.reserve(static_cast<size_t>(g.node_count()));
+  for (const Node& n : g.nodes()) nodes_.push_back({n.x, n.y});
+  // Each road once, in the order of its first arc; two-way when both directions exist.
+  std::map<std::pair<int, int>, size_t> seen;
+  for (const Arc& arc : g.arcs()) {
+    if (arc.from == arc.to) continue;
+    const std::pair<int, int> key{std::min(arc.from, arc.to), std::max(arc.from, arc.to)};
+    auto [it, inserted] = seen.try_emplace(key, roads_.size());
+    if (inserted) {
+      roads_.push_back({arc.from, arc.to, false});
+    } else if (roads_[it->second].a != arc.from) {
+      roads_[it->second].two_way = true;
+    }
+  }
+}
+
+void SceneBuilder::build(double t, const SceneOptions& options, Scene* out) {
+  const TraceHeader& h = timeline_.header();
+  const Network& g = h.network;
+  state_at(timeline_, t, &state_);
+
+  out->t_s = t;
+  out->min_x = g.min_x();
+  out->min_y = g.min_y();
+  out->max_x = g.max_x();
+  out->max_y = g.max_y();
+  out->nodes = nodes_;
+  out->roads = roads_;
+  out->trail_s = options.trail_s;
+  out->fade_trails = options.fade_trails;
+  out->node_labels = options.node_labels;
+  out->vehicle_labels = options.vehicle_labels;
+
+  // Obstacles: active when a window is open at t; cleared when one has closed and none is
+  // open. Windows still to come are not drawn.
+  out->obstacles.clear();
+  {
+    std::map<int, bool> looks;  // node -> active
+    for (const ObstacleSpec& o : h.scenario.obstacles) {
+      if (o.appear_s <= t) looks.try_emplace(o.node, false);
+    }
+    for (int node : state_.active_obstacles) looks[node] = true;
+    for (const auto& [node, active] : looks) out->obstacles.push_back({node, active});
+  }
+
+  const auto focus_index = [&](int vehicle) -> int {
+    const auto it = std::find(options.focus.begin(), options.focus.end(), vehicle);
+    return it == options.focus.end() ? -1 : static_cast<int>(it - options.focus.begin());
+  };
+  const auto color_of = [&](int vehicle) {
+    const int k = focus_index(vehicle);
+    if (k >= 0 && k < static_cast<int>(options.focus_colors.size())) {
+      return options.focus_colors[static_cast<size_t>(k)];
+    }
+    return vehicle_color(vehicle);
+  };
+
+  out->vehicles.clear();
+  out->trails.clear();
+  const int n = static_cast<int>(state_.vehicles.size());
+  for (int i = 0; i < n; ++i) {
+    const VehicleState& v = state_.vehicles[static_cast<size_t>(i)];
+    const bool focused = focus_index(i) >= 0;
+    const bool muted = options.mute_unfocused && !focused;
+    if (options.trail_s > 0 && !muted &&
+        (options.trail_vehicles.empty() || contains(options.trail_vehicles, i))) {
+      SceneTrail trail;
+      trail.vehicle = i;
+      trail.color = color_of(i);
+      // Pieces of a sixteenth of the trail let its colour fade smoothly along one long arc.
+      const double step = options.fade_trails ? options.trail_s / 16.0 : INFINITY;
+      vehicle_path(timeline_, i, t - options.trail_s, t, step, &trail.points);
+      if (trail.points.size() >= 2) out->trails.push_back(std::move(trail));
+    }
+    if (!on_the_road(v.status)) continue;
+    SceneVehicle sv;
+    sv.id = i;
+    sv.x = v.x;
+    sv.y = v.y;
+    sv.heading = v.heading;
+    sv.status = v.status;
+    sv.color = color_of(i);  // muted ones are drawn in the style's grey
+    sv.focused = focused;
+    sv.muted = muted;
+    out->vehicles.push_back(sv);
+  }
+
+  out->routes.clear();
+  out->memories.clear();
+  for (int vehicle : options.focus) {
+    if (vehicle < 0 || vehicle >= n) continue;
+    const VehicleState& v = state_.vehicles[static_cast<size_t>(vehicle)];
+    if (on_the_road(v.status) && !v.route.empty()) {
+      SceneRoute route;
+      route.vehicle = vehicle;
+      route.color = color_of(vehicle);
+      route.nodes = v.route;
+      route.from_x = v.x;
+      route.from_y = v.y;
+      out->routes.push_back(std::move(route));
+    }
+    if (!v.memory.empty() && v.status != VehicleStatus::kFinished) {
+      out->memories.push_back({vehicle, color_of(vehicle), v.memory});
+    }
+  }
+
+  SceneHud& hud = out->hud;
+  hud.t_s = t;
+  hud.end_s = timeline_.end_s();
+  hud.config_id = h.config.id;
+  hud.config_name = h.config.name;
+  hud.vehicle_count = n;
+  hud.counters = state_.counters;
+}
+
+}  // namespace loopscope

@@ -1,0 +1,397 @@
+#include "sim/sweep/checkpoint.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/base/csv.h"
+#include "sim/sweep/records.h"
+
+namespace loopscope {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr auto kSyncInterval = std::chrono::seconds(1);
+
+std::string join(const std::string& dir, const char* name) {
+  return (fs::path(dir) / name).string();
+}
+
+Status write_error(const std::string& path, int err) {
+  return Status::Error("cannot write " + path + ": " + std::strerror(err));
+}
+
+// Writes all of `data` (write() may write less, or be interrupted by a signal).
+Status write_all(int fd, std::string_view data, const std::string& path) {
+  while (!data.empty()) {
+    const ssize_t n = ::write(fd, data.data(), data.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return write_error(path, errno);
+    }
+    data.remove_prefix(static_cast<size_t>(n));
+  }
+  return Status::Ok();
+}
+
+// A whole small file, in place only once complete and on disk.
+Status write_file_synced(const std::string& path, std::string_view content) {
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return write_error(path, errno);
+  Status s = write_all(fd, content, path);
+  if (s.ok() && ::fsync(fd) != 0) s = write_error(path, errno);
+  if (::close(fd) != 0 && s.ok()) s = write_error(path, errno);
+  if (s.ok() && std::rename(tmp.c_str(), path.c_str()) != 0) s = write_error(path, errno);
+  if (!s.ok()) std::remove(tmp.c_str());
+  return s;
+}
+
+Status read_whole(const std::string& path, std::string* out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::Error("cannot read " + path + ": " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  *out = text.str();
+  return Status::Ok();
+}
+
+int64_t shard_slot(const ShardSpec& shard, int64_t cell) { return cell / shard.count; }
+
+// Whether `rows` (nconf lines, each with its "\n") are exactly cell `cell`'s runs as the
+// grid defines them, all fields valid.
+bool valid_cell_runs(const SweepManifest& m, int64_t cell, std::string_view rows) {
+  std::vector<RunRecord> records;
+  if (!parse_runs_csv(runs_csv_header() + std::string(rows), "checkpoint", &records).ok()) {
+    return false;
+  }
+  const auto nconf = static_cast<int64_t>(m.grid.configs.size());
+  if (static_cast<int64_t>(records.size()) != nconf) return false;
+  const SweepCell c = sweep_cell(m.grid, cell);
+  const uint64_t seed = cell_seed(m.seed, c.spec, c.trial);
+  for (int64_t k = 0; k < nconf; ++k) {
+    const RunRecord& r = records[static_cast<size_t>(k)];
+    if (r.run != cell * nconf + k || r.cell != cell || r.vehicles != c.spec.vehicles ||
+        r.obstacles != c.spec.obstacles || r.pattern != c.spec.pattern || r.trial != c.trial ||
+        r.config != m.grid.configs[static_cast<size_t>(k)] || r.seed != seed) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string checkpoint_dir(const std::string& out_dir) {
+  return join(out_dir.empty() ? "." : out_dir, kCheckpointDirName);
+}
+
+Status check_checkpoint_use(const std::string& out_dir, const SweepManifest& manifest,
+                            bool resume) {
+  const std::string dir = checkpoint_dir(out_dir);
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return Status::Ok();
+  if (!resume) {
+    return Status::Error(dir + " holds the finished runs of an interrupted sweep: continue it " +
+                         "with --resume, or remove " + dir + " to start over");
+  }
+  const std::string name = join(dir, "manifest.json");
+  std::string text;
+  if (Status s = read_whole(name, &text); !s.ok()) {
+    return Status::Error("cannot resume: " + s.message() + " (remove " + dir + " to start over)");
+  }
+  SweepManifest theirs;
+  if (Status s = parse_sweep_manifest(text, name, &theirs); !s.ok()) {
+    return Status::Error("cannot resume: " + s.message() + " (remove " + dir + " to start over)");
+  }
+  std::string what = sweep_difference(manifest, theirs);
+  if (what.empty() && theirs.shard.index != manifest.shard.index) {
+    what = "the shard (" + theirs.shard.str() + " vs " + manifest.shard.str() + ")";
+  }
+  if (!what.empty()) {
+    return Status::Error("cannot resume: " + name + ": " + what +
+                         " differs from this sweep's: the checkpoint is another sweep's (give " +
+                         "the same flags as the interrupted sweep, or remove " + dir +
+                         " to start over)");
+  }
+  return Status::Ok();
+}
+
+SweepCheckpoint::SweepCheckpoint(std::string dir, const SweepManifest& manifest)
+    : dir_(std::move(dir)),
+      manifest_(manifest),
+      cells_(static_cast<size_t>(manifest.shard.cells_in(manifest.grid.cell_count()))),
+      last_sync_(std::chrono::steady_clock::now()) {}
+
+SweepCheckpoint::~SweepCheckpoint() {
+  if (runs_fd_ >= 0) ::close(runs_fd_);
+  if (vehicles_fd_ >= 0) ::close(vehicles_fd_);
+}
+
+SweepCheckpoint::Cell& SweepCheckpoint::cell_slot(int64_t cell) {
+  return cells_[static_cast<size_t>(shard_slot(manifest_.shard, cell))];
+}
+const SweepCheckpoint::Cell& SweepCheckpoint::cell_slot(int64_t cell) const {
+  return cells_[static_cast<size_t>(shard_slot(manifest_.shard, cell))];
+}
+
+bool SweepCheckpoint::has_cell(int64_t cell) const {
+  return manifest_.shard.contains_cell(cell) && cell < manifest_.grid.cell_count() &&
+         cell_slot(cell).done;
+}
+
+int64_t SweepCheckpoint::runs_done() const {
+  return cells_done_ * static_cast<int64_t>(manifest_.grid.configs.size());
+}
+
+Status SweepCheckpoint::open_files(int64_t runs_size, int64_t vehicles_size) {
+  const std::string runs = join(dir_, "runs.csv"), vehicles = join(dir_, "vehicles.csv");
+  runs_fd_ = ::open(runs.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (runs_fd_ < 0) return write_error(runs, errno);
+  vehicles_fd_ = ::open(vehicles.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (vehicles_fd_ < 0) return write_error(vehicles, errno);
+  // Cut off what follows the last whole cell (nothing, for a new checkpoint).
+  if (::ftruncate(runs_fd_, runs_size) != 0) return write_error(runs, errno);
+  if (::ftruncate(vehicles_fd_, vehicles_size) != 0) return write_error(vehicles, errno);
+  runs_size_ = runs_size;
+  vehicles_size_ = vehicles_size;
+  return Status::Ok();
+}
+
+Status SweepCheckpoint::create(const std::string& out_dir, const SweepManifest& manifest,
+                               std::unique_ptr<SweepCheckpoint>* out) {
+  const std::string dir = checkpoint_dir(out_dir);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  if (ec) return Status::Error("cannot write " + dir + ": " + ec.message());
+  fs::create_directories(dir, ec);
+  if (ec) return Status::Error(dir + ": cannot create the directory: " + ec.message());
+  std::unique_ptr<SweepCheckpoint> cp(new SweepCheckpoint(dir, manifest));
+  if (Status s = write_file_synced(join(dir, "manifest.json"), sweep_manifest_json(manifest));
+      !s.ok()) {
+    return s;
+  }
+  if (Status s = cp->open_files(0, 0); !s.ok()) return s;
+  const std::string runs_header = runs_csv_header(), vehicles_header = vehicles_csv_header();
+  if (Status s = write_all(cp->vehicles_fd_, vehicles_header, join(dir, "vehicles.csv")); !s.ok()) {
+    return s;
+  }
+  if (Status s = write_all(cp->runs_fd_, runs_header, join(dir, "runs.csv")); !s.ok()) return s;
+  cp->runs_size_ = static_cast<int64_t>(runs_header.size());
+  cp->vehicles_size_ = static_cast<int64_t>(vehicles_header.size());
+  *out = std::move(cp);
+  return Status::Ok();
+}
+
+Status SweepCheckpoint::reopen(const std::string& out_dir, const SweepManifest& manifest,
+                               std::unique_ptr<SweepCheckpoint>* out) {
+  const std::string dir = checkpoint_dir(out_dir);
+  const std::string runs_path = join(dir, "runs.csv"), vehicles_path = join(dir, "vehicles.csv");
+  const std::string runs_header = runs_csv_header(), vehicles_header = vehicles_csv_header();
+  std::unique_ptr<SweepCheckpoint> cp(new SweepCheckpoint(dir, manifest));
+  const auto nconf = static_cast<int64_t>(manifest.grid.configs.size());
+
+  // runs.csv: whole cells of valid rows, up to the first that is not.
+  std::string text;
+  if (!fs::exists(runs_path))
+    text.clear();
+  else if (Status s = read_whole(runs_path, &text); !s.ok())
+    return s;
+  struct Found {
+    int64_t cell;
+    size_t begin, end;  // its rows in `text`
+  };
+  std::vector<Found> found;
+  std::vector<char> seen(cp->cells_.size(), 0);
+  bool runs_torn = false;
+  size_t pos = 0;
+  if (text.compare(0, runs_header.size(), runs_header) == 0) {
+    pos = runs_header.size();
+    while (pos < text.size()) {
+      size_t end = pos;
+      bool whole = true;
+      for (int64_t k = 0; k < nconf && whole; ++k) {
+        const size_t nl = text.find('\n', end);
+        if (nl == std::string::npos)
+          whole = false;
+        else
+          end = nl + 1;
+      }
+      int64_t cell = -1;
+      if (whole) {
+        const auto fields = split_csv_line(std::string_view(text).substr(pos, end - pos));
+        whole = fields.size() > 1 && csv_int(fields[1], "", 0, "cell", &cell).ok() && cell >= 0 &&
+                cell < manifest.grid.cell_count() && manifest.shard.contains_cell(cell) &&
+                !seen[static_cast<size_t>(shard_slot(manifest.shard, cell))] &&
+                valid_cell_runs(manifest, cell, std::string_view(text).substr(pos, end - pos));
+      }
+      if (!whole) {
+        runs_torn = true;
+        break;
+      }
+      seen[static_cast<size_t>(shard_slot(manifest.shard, cell))] = 1;
+      found.push_back({cell, pos, end});
+      pos = end;
+    }
+  } else {
+    runs_torn = !text.empty();
+  }
+
+  // vehicles.csv: each found cell's rows, in the same order, up to the first that is short.
+  std::ifstream in(vehicles_path, std::ios::binary);
+  std::string line;
+  int64_t offset = 0;
+  size_t kept = 0;
+  bool header_ok = false;
+  if (in && std::getline(in, line) && !in.eof() && line + "\n" == vehicles_header) {
+    header_ok = true;
+    offset = static_cast<int64_t>(vehicles_header.size());
+    const size_t columns =
+        split_csv_line(vehicles_header.substr(0, vehicles_header.size() - 1)).size();
+    for (; kept < found.size(); ++kept) {
+      const int64_t cell = found[kept].cell;
+      const int vehicles = sweep_cell(manifest.grid, cell).spec.vehicles;
+      const int64_t begin = offset;
+      bool whole = true;
+      for (int64_t k = 0; k < nconf && whole; ++k) {
+        for (int v = 0; v < vehicles && whole; ++v) {
+          int64_t run = -1, vehicle = -1;
+          whole = static_cast<bool>(std::getline(in, line)) && !in.eof();
+          if (!whole) break;
+          const auto fields = split_csv_line(line);
+          whole = fields.size() == columns &&
+                  csv_int(fields[kVehiclesCsvRunColumn], "", 0, "run", &run).ok() &&
+                  csv_int(fields[kVehiclesCsvVehicleColumn], "", 0, "vehicle", &vehicle).ok() &&
+                  run == cell * nconf + k && vehicle == v;
+          offset += static_cast<int64_t>(line.size()) + 1;
+        }
+      }
+      if (!whole) {
+        offset = begin;
+        break;
+      }
+      Cell& slot = cp->cell_slot(cell);
+      slot.done = true;
+      slot.runs_rows = text.substr(found[kept].begin, found[kept].end - found[kept].begin);
+      slot.vehicles_offset = begin;
+      slot.vehicles_bytes = offset - begin;
+      ++cp->cells_done_;
+    }
+  }
+  // Anything after the kept cells is cut off: a record torn by a kill, or cells whose rows
+  // did not all reach the disk.
+  std::error_code ec;
+  const auto vehicles_size = fs::exists(vehicles_path, ec)
+                                 ? static_cast<int64_t>(fs::file_size(vehicles_path, ec))
+                                 : int64_t{0};
+  cp->dropped_ = static_cast<int64_t>(found.size() - kept) + (runs_torn ? 1 : 0);
+  if (cp->dropped_ == 0 && header_ok && vehicles_size > offset) cp->dropped_ = 1;
+
+  const size_t runs_keep = kept > 0 ? found[kept - 1].end : runs_header.size();
+  if (!header_ok || text.compare(0, runs_header.size(), runs_header) != 0) {
+    // No usable header: start both files again (nothing was kept).
+    if (Status s = cp->open_files(0, 0); !s.ok()) return s;
+    if (Status s = write_all(cp->vehicles_fd_, vehicles_header, vehicles_path); !s.ok()) return s;
+    if (Status s = write_all(cp->runs_fd_, runs_header, runs_path); !s.ok()) return s;
+    cp->runs_size_ = static_cast<int64_t>(runs_header.size());
+    cp->vehicles_size_ = static_cast<int64_t>(vehicles_header.size());
+    cp->cells_done_ = 0;
+    for (Cell& c : cp->cells_) c = Cell{};
+  } else if (Status s = cp->open_files(static_cast<int64_t>(runs_keep), offset); !s.ok()) {
+    return s;
+  }
+  *out = std::move(cp);
+  return Status::Ok();
+}
+
+Status SweepCheckpoint::append(int64_t cell, std::string_view runs_rows,
+                               std::string_view vehicles_rows) {
+  const std::string runs = join(dir_, "runs.csv"), vehicles = join(dir_, "vehicles.csv");
+  Status s = write_all(vehicles_fd_, vehicles_rows, vehicles);
+  if (s.ok()) s = write_all(runs_fd_, runs_rows, runs);
+  if (!s.ok()) {
+    // Leave whole cells only (best effort: reopen() cuts off a torn record anyway).
+    (void)!::ftruncate(vehicles_fd_, vehicles_size_);
+    (void)!::ftruncate(runs_fd_, runs_size_);
+    return s;
+  }
+  Cell& slot = cell_slot(cell);
+  slot.done = true;
+  slot.runs_rows.assign(runs_rows);
+  slot.vehicles_offset = vehicles_size_;
+  slot.vehicles_bytes = static_cast<int64_t>(vehicles_rows.size());
+  vehicles_size_ += static_cast<int64_t>(vehicles_rows.size());
+  runs_size_ += static_cast<int64_t>(runs_rows.size());
+  ++cells_done_;
+  if (std::chrono::steady_clock::now() - last_sync_ >= kSyncInterval) return sync();
+  return Status::Ok();
+}
+
+Status SweepCheckpoint::sync() {
+  last_sync_ = std::chrono::steady_clock::now();
+  // Vehicles first: a cell's run rows on disk then imply its vehicle rows are.
+  if (vehicles_fd_ >= 0 && ::fsync(vehicles_fd_) != 0) {
+    return write_error(join(dir_, "vehicles.csv"), errno);
+  }
+  if (runs_fd_ >= 0 && ::fsync(runs_fd_) != 0) return write_error(join(dir_, "runs.csv"), errno);
+  return Status::Ok();
+}
+
+std::string SweepCheckpoint::runs_csv() const {
+  std::string text = runs_csv_header();
+  for (const Cell& c : cells_) text += c.runs_rows;
+  return text;
+}
+
+Status SweepCheckpoint::write_vehicles_csv(OutputStream* out, const std::atomic<bool>* stop,
+                                           bool* stopped) const {
+  *stopped = false;
+  const std::string path = join(dir_, "vehicles.csv");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return Status::Error("cannot read " + path + ": " + std::strerror(errno));
+  out->write(vehicles_csv_header());
+  std::string chunk;
+  Status status;
+  for (const Cell& c : cells_) {
+    if (stop && stop->load(std::memory_order_relaxed)) {
+      *stopped = true;
+      break;
+    }
+    chunk.resize(static_cast<size_t>(c.vehicles_bytes));
+    size_t got = 0;
+    while (got < chunk.size()) {
+      const ssize_t n = ::pread(fd, chunk.data() + got, chunk.size() - got,
+                                static_cast<off_t>(c.vehicles_offset) + static_cast<off_t>(got));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        status = Status::Error("cannot read " + path + ": " +
+                               (n < 0 ? std::strerror(errno) : "the file is shorter than written"));
+        break;
+      }
+      got += static_cast<size_t>(n);
+    }
+    if (!status.ok()) break;
+    out->write(chunk);
+  }
+  ::close(fd);
+  return status;
+}
+
+Status SweepCheckpoint::remove() {
+  if (runs_fd_ >= 0) ::close(runs_fd_);
+  if (vehicles_fd_ >= 0) ::close(vehicles_fd_);
+  runs_fd_ = vehicles_fd_ = -1;
+  std::error_code ec;
+  fs::remove_all(dir_, ec);
+  if (ec) return Status::Error("cannot remove " + dir_ + ": " + ec.message());
+  return Status::Ok();
+}
+
+}  // namespace loopscope

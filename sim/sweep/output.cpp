@@ -1,0 +1,122 @@
+#include "sim/sweep/output.h"
+
+#include <filesystem>
+#include <memory>
+
+#include "sim/sweep/checkpoint.h"
+#include "sim/sweep/comparison.h"
+
+namespace loopscope {
+
+Status add_sweep_reports(OutputFileSet* files, const SweepManifest& manifest,
+                         std::span<const RunRecord> records, const PaperData& paper,
+                         SweepTables* tables_out) {
+  SweepTables tables;
+  if (Status s = build_sweep_tables(manifest.grid, records, &tables); !s.ok()) return s;
+  SweepDescription desc;
+  desc.seed = manifest.seed;
+  desc.network = manifest.network_name + " (" + std::to_string(manifest.network_nodes) +
+                 " nodes, " + std::to_string(manifest.network_arcs) + " arcs)";
+  Status s;
+  if (s = files->add("summary.csv", summary_csv(tables)); !s.ok()) return s;
+  if (s = files->add("summary.md", summary_md(tables)); !s.ok()) return s;
+  if (s = files->add("table1.csv", table1_csv(tables)); !s.ok()) return s;
+  if (s = files->add("table1.md", table1_md(tables)); !s.ok()) return s;
+  if (s = files->add("table1.tex", table1_tex(tables)); !s.ok()) return s;
+  if (s = files->add("paper-comparison.md", paper_comparison_md(tables, paper, desc)); !s.ok()) {
+    return s;
+  }
+  if (tables_out) *tables_out = std::move(tables);
+  return Status::Ok();
+}
+
+Status write_sweep(const Network& network, const SweepGrid& grid, const SweepRunOptions& options,
+                   const PaperData& paper, const std::string& dir, SweepTables* tables,
+                   const SweepWriteOptions& write_options, SweepWriteReport* report_out) {
+  SweepWriteReport scratch;
+  SweepWriteReport& report = report_out ? *report_out : scratch;
+  report = SweepWriteReport{};
+  const SweepManifest manifest = make_sweep_manifest(network, grid, options.seed, options.shard);
+  report.runs =
+      options.shard.cells_in(grid.cell_count()) * static_cast<int64_t>(grid.configs.size());
+  if (Status s = check_checkpoint_use(dir, manifest, write_options.resume); !s.ok()) return s;
+
+  std::unique_ptr<SweepCheckpoint> checkpoint;
+  std::error_code ec;
+  if (write_options.resume && std::filesystem::exists(checkpoint_dir(dir), ec)) {
+    if (Status s = SweepCheckpoint::reopen(dir, manifest, &checkpoint); !s.ok()) return s;
+    report.resumed = true;
+    report.runs_resumed = checkpoint->runs_done();
+    report.dropped_records = checkpoint->dropped_records();
+  } else {
+    std::filesystem::create_directories(dir.empty() ? "." : dir, ec);
+    if (ec) return Status::Error(dir + ": cannot create the directory: " + ec.message());
+    if (Status s = SweepCheckpoint::create(dir, manifest, &checkpoint); !s.ok()) return s;
+  }
+  if (options.runs_done) options.runs_done->fetch_add(checkpoint->runs_done());
+
+  SweepRunOptions run_options = options;
+  // Formatting the rows is most of the writing work: it happens on the worker threads, and
+  // the per-vehicle values are dropped before a cell waits for its turn.
+  run_options.prepare = [&grid](CellResult& cell) {
+    std::string runs_text, vehicles_text;
+    const std::vector<RunRecord> cell_runs = cell_records(grid, cell);
+    for (size_t k = 0; k < cell_runs.size(); ++k) {
+      append_runs_csv_row(cell_runs[k], &runs_text);
+      append_vehicles_csv_rows(cell_runs[k], cell.runs[k].vehicles, &vehicles_text);
+      std::vector<VehicleMetrics>().swap(cell.runs[k].vehicles);
+    }
+    cell.prepared = {std::move(runs_text), std::move(vehicles_text)};
+  };
+  run_options.skip_cell = [&checkpoint](int64_t cell) { return checkpoint->has_cell(cell); };
+  // The checkpoint records each row's cell, so cells go there as they finish: a stop loses
+  // none. The final files are written in grid order from it.
+  run_options.any_order = true;
+  Status s = run_sweep(network, grid, run_options, [&](CellResult&& cell) {
+    if (Status a = checkpoint->append(cell.cell.index, cell.prepared[0], cell.prepared[1]);
+        !a.ok()) {
+      return a;
+    }
+    if (write_options.on_checkpoint) write_options.on_checkpoint(checkpoint->cells_done());
+    return Status::Ok();
+  });
+  report.runs_finished = checkpoint->runs_done();
+  const bool complete = report.runs_finished == report.runs;
+  const bool stopped = options.stop && options.stop->load();
+  if (!s.ok() || (stopped && !complete)) {
+    const Status synced = checkpoint->sync();
+    if (s.ok()) s = synced;
+    if (!s.ok() && report.runs_finished == 0 && !report.resumed) {
+      (void)checkpoint->remove();  // nothing worth keeping
+    }
+    report.interrupted = s.ok();
+    return s;
+  }
+
+  OutputFileSet files(dir);
+  const std::string runs_text = checkpoint->runs_csv();
+  std::vector<RunRecord> records;
+  if (s = parse_runs_csv(runs_text, checkpoint_dir(dir) + "/runs.csv", &records); !s.ok()) {
+    return s;
+  }
+  if (s = files.add("runs.csv", runs_text); !s.ok()) return s;
+  OutputStream* vehicles = nullptr;
+  if (s = files.open_stream("vehicles.csv", &vehicles); !s.ok()) return s;
+  bool interrupted = false;
+  if (s = checkpoint->write_vehicles_csv(vehicles, options.stop, &interrupted); !s.ok()) return s;
+  if (interrupted) {
+    report.interrupted = true;
+    return Status::Ok();  // `files` removes its temporaries; the checkpoint is whole
+  }
+  if (options.shard.whole()) {
+    if (s = add_sweep_reports(&files, manifest, records, paper, tables); !s.ok()) return s;
+  }
+  // The manifest goes last: a directory whose manifest is in place is complete.
+  if (s = files.add("manifest.json", sweep_manifest_json(manifest)); !s.ok()) return s;
+  if (s = files.commit(); !s.ok()) return s;
+  // The final files are in place: the checkpoint has served (a failure to remove it only
+  // leaves a complete checkpoint, which --resume would turn into the same files).
+  return checkpoint->remove();
+}
+
+}  // namespace loopscope

@@ -1,0 +1,161 @@
+#include "sim/sweep/records.h"
+
+#include "sim/config.h"
+#include "sim/base/csv.h"
+
+namespace loopscope {
+
+namespace {
+constexpr const char* kRunsColumns[] = {"run",
+                                        "cell",
+                                        "vehicles",
+                                        "obstacles",
+                                        "pattern",
+                                        "trial",
+                                        "config",
+                                        "config_name",
+                                        "seed",
+                                        "end_s",
+                                        "mean_travel_s",
+                                        "mean_wait_s",
+                                        "mean_recalculations",
+                                        "mean_encounters",
+                                        "mean_repeat_encounters",
+                                        "mean_backtracks",
+                                        "mean_distance_m",
+                                        "success_rate",
+                                        "messages",
+                                        "message_bytes"};
+constexpr const char* kVehicleColumns[] = {
+    "run",        "vehicles",          "obstacles",  "pattern",    "trial",
+    "config",     "vehicle",           "travel_s",   "wait_s",     "recalculations",
+    "encounters", "repeat_encounters", "backtracks", "distance_m", "finished"};
+
+template <size_t N>
+std::string header_of(const char* const (&columns)[N]) {
+  CsvLine line;
+  for (const char* c : columns) line.add(c);
+  return line.str();
+}
+}  // namespace
+
+std::vector<RunRecord> cell_records(const SweepGrid& grid, const CellResult& result) {
+  std::vector<RunRecord> records;
+  const auto configs = static_cast<int64_t>(grid.configs.size());
+  for (size_t k = 0; k < result.runs.size(); ++k) {
+    RunRecord r;
+    r.run = result.cell.index * configs + static_cast<int64_t>(k);
+    r.cell = result.cell.index;
+    r.vehicles = result.cell.spec.vehicles;
+    r.obstacles = result.cell.spec.obstacles;
+    r.pattern = result.cell.spec.pattern;
+    r.trial = result.cell.trial;
+    r.config = grid.configs[k];
+    r.seed = result.seed;
+    r.metrics = result.runs[k];
+    // Release the per-vehicle values (clear() would keep their storage): a 100,000-run sweep
+    // keeps its records for the tables, and only vehicles.csv needs the vehicles.
+    std::vector<VehicleMetrics>().swap(r.metrics.vehicles);
+    records.push_back(std::move(r));
+  }
+  return records;
+}
+
+std::string runs_csv_header() { return header_of(kRunsColumns); }
+std::string vehicles_csv_header() { return header_of(kVehicleColumns); }
+
+void append_runs_csv_row(const RunRecord& r, std::string* out) {
+  const RunMetrics& m = r.metrics;
+  CsvLine line;
+  line.add(r.run).add(r.cell).add(r.vehicles).add(r.obstacles).add(pattern_name(r.pattern));
+  line.add(r.trial).add(r.config).add(config_by_id(r.config).name).add(r.seed);
+  line.add(m.end_s).add(m.mean_travel_s).add(m.mean_wait_s).add(m.mean_recalculations);
+  line.add(m.mean_encounters).add(m.mean_repeat_encounters).add(m.mean_backtracks);
+  line.add(m.mean_distance_m).add(m.success_rate).add(m.messages).add(m.message_bytes);
+  out->append(line.str());
+}
+
+void append_vehicles_csv_rows(const RunRecord& r, std::span<const VehicleMetrics> vehicles,
+                              std::string* out) {
+  for (size_t i = 0; i < vehicles.size(); ++i) {
+    const VehicleMetrics& v = vehicles[i];
+    CsvLine line;
+    line.add(r.run).add(r.vehicles).add(r.obstacles).add(pattern_name(r.pattern)).add(r.trial);
+    line.add(r.config).add(static_cast<int64_t>(i)).add(v.travel_s).add(v.wait_s);
+    line.add(v.recalculations).add(v.encounters).add(v.repeat_encounters).add(v.backtracks);
+    line.add(v.distance_m).add(v.finished ? 1 : 0);
+    out->append(line.str());
+  }
+}
+
+Status parse_runs_csv(std::string_view text, const std::string& name, std::vector<RunRecord>* out) {
+  CsvTable table;
+  if (Status s = parse_csv(text, name, &table); !s.ok()) return s;
+  const std::string header = runs_csv_header();
+  const std::vector<std::string_view> expected =
+      split_csv_line(std::string_view(header).substr(0, header.size() - 1));
+  if (table.header.size() != expected.size()) {
+    return Status::Error(name + ":1: not a runs.csv header (" +
+                         std::to_string(table.header.size()) + " columns, expected " +
+                         std::to_string(expected.size()) + ")");
+  }
+  for (size_t c = 0; c < expected.size(); ++c) {
+    if (table.header[c] != expected[c]) {
+      return Status::Error(name + ":1: column " + std::to_string(c + 1) + " is '" +
+                           table.header[c] + "', expected '" + std::string(expected[c]) + "'");
+    }
+  }
+  std::vector<RunRecord> records;
+  records.reserve(table.rows.size());
+  for (size_t i = 0; i < table.rows.size(); ++i) {
+    const auto& f = table.rows[i];
+    const int line = table.row_lines[i];
+    RunRecord r;
+    RunMetrics& m = r.metrics;
+    int64_t v = 0;
+    auto int_field = [&](size_t col, auto* target) {
+      Status s = csv_int(f[col], name, line, expected[col], &v);
+      if (s.ok()) {
+        if (v < INT32_MIN || v > INT32_MAX) {
+          return Status::Error(name + ":" + std::to_string(line) + ": field '" +
+                               std::string(expected[col]) + "': out of range");
+        }
+        *target = static_cast<std::remove_pointer_t<decltype(target)>>(v);
+      }
+      return s;
+    };
+    auto num = [&](size_t col, double* target) {
+      return csv_double(f[col], name, line, expected[col], target);
+    };
+    Status s;
+    if (s = csv_int(f[0], name, line, expected[0], &r.run); !s.ok()) return s;
+    if (s = csv_int(f[1], name, line, expected[1], &r.cell); !s.ok()) return s;
+    if (s = int_field(2, &r.vehicles); !s.ok()) return s;
+    if (s = int_field(3, &r.obstacles); !s.ok()) return s;
+    if (!parse_pattern(f[4], &r.pattern)) {
+      return Status::Error(name + ":" + std::to_string(line) + ": field 'pattern': '" + f[4] +
+                           "' is not left-right or random");
+    }
+    if (s = int_field(5, &r.trial); !s.ok()) return s;
+    if (s = int_field(6, &r.config); !s.ok()) return s;
+    if (r.config < 1 || r.config > kConfigCount || f[7] != config_by_id(r.config).name) {
+      return Status::Error(name + ":" + std::to_string(line) + ": field 'config_name': '" + f[7] +
+                           "' does not name configuration '" + f[6] + "'");
+    }
+    if (s = csv_uint(f[8], name, line, expected[8], &r.seed); !s.ok()) return s;
+    double* doubles[] = {
+        &m.end_s,           &m.mean_travel_s,          &m.mean_wait_s,     &m.mean_recalculations,
+        &m.mean_encounters, &m.mean_repeat_encounters, &m.mean_backtracks, &m.mean_distance_m,
+        &m.success_rate};
+    for (size_t k = 0; k < std::size(doubles); ++k) {
+      if (s = num(9 + k, doubles[k]); !s.ok()) return s;
+    }
+    if (s = int_field(18, &m.messages); !s.ok()) return s;
+    if (s = int_field(19, &m.message_bytes); !s.ok()) return s;
+    records.push_back(std::move(r));
+  }
+  *out = std::move(records);
+  return Status::Ok();
+}
+
+}  // namespace loopscope

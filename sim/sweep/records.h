@@ -1,0 +1,51 @@
+#pragma once
+// The sweep's two data files (docs/sweep.md lists every column):
+//   runs.csv      one row per run: the cell, configuration, trial, cell seed, run metrics;
+//   vehicles.csv  one row per vehicle per run: the per-vehicle metrics (boxplots).
+// Rows come in run index order (grid order, sim/sweep_grid.h).
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/metrics.h"
+#include "sim/scenario.h"
+#include "sim/base/status.h"
+#include "sim/sweep/grid.h"
+#include "sim/sweep/runner.h"
+
+namespace loopscope {
+
+// One run as runs.csv holds it. `metrics.vehicles` is left empty: the per-run means are what
+// the tables need, and they are exactly what the row stores.
+struct RunRecord {
+  int64_t run = 0;
+  int64_t cell = 0;
+  int vehicles = 0;
+  int obstacles = 0;
+  Pattern pattern = Pattern::kLeftRight;
+  int trial = 0;
+  int config = 0;
+  uint64_t seed = 0;
+  RunMetrics metrics;
+};
+
+// The records of one finished cell, in configuration order (metrics without vehicles).
+std::vector<RunRecord> cell_records(const SweepGrid& grid, const CellResult& result);
+
+std::string runs_csv_header();
+void append_runs_csv_row(const RunRecord& record, std::string* out);
+std::string vehicles_csv_header();
+void append_vehicles_csv_rows(const RunRecord& record, std::span<const VehicleMetrics> vehicles,
+                              std::string* out);
+
+// Parses runs.csv; the header must be runs_csv_header(). Messages name the file, line and
+// field.
+Status parse_runs_csv(std::string_view text, const std::string& name, std::vector<RunRecord>* out);
+// Where a vehicles.csv row's run and vehicle index are (for checks that need no full parse).
+inline constexpr int kVehiclesCsvRunColumn = 0;
+inline constexpr int kVehiclesCsvVehicleColumn = 6;
+
+}  // namespace loopscope

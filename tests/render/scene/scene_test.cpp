@@ -1,0 +1,115 @@
+#include "render/scene/scene.h"
+
+#include <gtest/gtest.h>
+
+#include "render/scene/scene_style.h"
+#include "tests/render/render_fixtures.h"
+
+namespace loopscope {
+namespace {
+
+Timeline load(const std::string& name) {
+  Timeline t;
+  const Status s = Timeline::load(testing::render_trace_path(name), &t);
+  EXPECT_TRUE(s.ok()) << s.message();
+  return t;
+}
+
+TEST(Scene, VehiclesAreWhereTheReplayStateSaysWithTheirColoursAndHeadings) {
+  const Timeline timeline = load("render_loop");
+  SceneBuilder builder(timeline);
+  Scene scene;
+  builder.build(13.5, SceneOptions(), &scene);
+  ASSERT_EQ(scene.vehicles.size(), 2u);
+  const TraceState& state = builder.state();
+  for (const SceneVehicle& v : scene.vehicles) {
+    EXPECT_EQ(v.x, state.vehicles[v.id].x);
+    EXPECT_EQ(v.y, state.vehicles[v.id].y);
+    EXPECT_EQ(v.heading, state.vehicles[v.id].heading);
+    EXPECT_EQ(v.color, vehicle_color(v.id));
+  }
+  // At 13.5 s both back off from A (20,5) to P (10,0): they left A at 12 and 13 s.
+  EXPECT_EQ(scene.vehicles[0].status, VehicleStatus::kBacktracking);
+  EXPECT_EQ(scene.vehicles[1].status, VehicleStatus::kBacktracking);
+  EXPECT_EQ(scene.hud.config_id, 4);
+  EXPECT_EQ(scene.hud.config_name, "reroute-no-memory");
+  EXPECT_EQ(scene.hud.vehicle_count, 2);
+}
+
+TEST(Scene, RoadsAreEachTwoWaySegmentOnceAndObstaclesAreActive) {
+  const Timeline timeline = load("render_loop");
+  SceneBuilder builder(timeline);
+  Scene scene;
+  builder.build(5.0, SceneOptions(), &scene);
+  EXPECT_EQ(scene.nodes.size(), 6u);
+  ASSERT_EQ(scene.roads.size(), 7u);
+  for (const SceneRoad& r : scene.roads) EXPECT_TRUE(r.two_way);
+  ASSERT_EQ(scene.obstacles.size(), 2u);
+  EXPECT_EQ(scene.obstacles[0], (SceneObstacle{testing::kRenderLoopA, true}));
+  EXPECT_EQ(scene.obstacles[1], (SceneObstacle{testing::kRenderLoopB, true}));
+  EXPECT_EQ(scene.hud.counters.blocked, 2);
+}
+
+TEST(Scene, FocusedVehiclesGetTheirRouteAndOthersCanBeMuted) {
+  const Timeline timeline = load("render_loop");
+  SceneBuilder builder(timeline);
+  SceneOptions options;
+  options.focus = {1};
+  options.focus_colors = {kHighlightColors[1]};
+  options.mute_unfocused = true;
+  Scene scene;
+  builder.build(13.5, options, &scene);
+  ASSERT_EQ(scene.routes.size(), 1u);
+  EXPECT_EQ(scene.routes[0].vehicle, 1);
+  EXPECT_EQ(scene.routes[0].nodes, builder.state().vehicles[1].route);
+  EXPECT_EQ(scene.routes[0].color, kHighlightColors[1]);
+  ASSERT_EQ(scene.trails.size(), 1u) << "muted vehicles have no trail";
+  EXPECT_EQ(scene.trails[0].vehicle, 1);
+  EXPECT_TRUE(scene.vehicles[0].muted);
+  EXPECT_TRUE(scene.vehicles[1].focused);
+  EXPECT_TRUE(scene.memories.empty()) << "Config 4 keeps no memory";
+}
+
+TEST(Scene, ObstaclesArePendingThenActiveThenClearedAndMemoryIsShown) {
+  const Timeline timeline = load("render_grid");
+  SceneBuilder builder(timeline);
+  SceneOptions options;
+  options.focus = {0, 1, 2, 3, 4, 5, 6, 7};
+  Scene scene;
+  const auto look_of = [&](int node) {
+    for (const SceneObstacle& o : scene.obstacles) {
+      if (o.node == node) return o.active ? 1 : 0;
+    }
+    return -1;  // not drawn
+  };
+  builder.build(2.0, options, &scene);
+  EXPECT_EQ(look_of(9), -1) << "its window opens at 5 s";
+  EXPECT_EQ(look_of(8), 1);
+  builder.build(10.0, options, &scene);
+  EXPECT_EQ(look_of(9), 1);
+  builder.build(25.0, options, &scene);
+  EXPECT_EQ(look_of(9), 0) << "cleared at 20 s";
+  builder.build(15.0, options, &scene);
+  ASSERT_FALSE(scene.memories.empty()) << "Config 6 vehicles remember broadcast obstacles";
+  for (const SceneMemory& m : scene.memories) {
+    EXPECT_EQ(m.nodes, builder.state().vehicles[m.vehicle].memory);
+  }
+}
+
+TEST(Scene, TheSameMomentGivesTheSameScene) {
+  const Timeline timeline = load("render_grid");
+  SceneBuilder a(timeline), b(timeline);
+  SceneOptions options;
+  options.focus = {2};
+  Scene x, y;
+  a.build(17.25, options, &x);
+  b.build(3.0, options, &y);  // a builder reused for another moment first
+  b.build(17.25, options, &y);
+  EXPECT_EQ(x.vehicles, y.vehicles);
+  EXPECT_EQ(x.trails, y.trails);
+  EXPECT_EQ(x.routes, y.routes);
+  EXPECT_EQ(x.obstacles, y.obstacles);
+}
+
+}  // namespace
+}  // namespace loopscope
