@@ -18,6 +18,7 @@
 
 #include "cli/assets.h"
 #include "cli/seed_option.h"
+#include "sim/base/file_io.h"
 #include "sim/base/input_limits.h"
 #include "sim/io/network_io.h"
 #include "sim/sweep/checkpoint.h"
@@ -205,7 +206,7 @@ int sweep_command(const SweepCommandOptions& o) {
   if (!o.grid.empty()) {
     std::string text;  // at most 1 MiB, refused before it is read
     if (Status s =
-            limits::read_file_limited(o.grid, limits::kMaxGridFileBytes, "the grid file", &text);
+            read_file(o.grid, limits::kMaxGridFileBytes, "the grid file", &text);
         !s.ok()) {
       std::cerr << me << s.message() << "\n";
       return 1;

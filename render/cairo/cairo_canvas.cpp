@@ -13,7 +13,7 @@
 #include <numbers>
 #include <vector>
 
-#include "sim/base/atomic_output.h"
+#include "sim/base/file_io.h"
 
 namespace loopscope {
 

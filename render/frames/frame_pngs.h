@@ -1,7 +1,7 @@
 #pragma once
 // A frame sequence as numbered PNG files: DIR/frame_00000.png, frame_00001.png, ...
 // Frames are drawn on worker threads and written in order on the calling thread; each
-// file appears whole or not at all (render/atomic_output.h), and the bytes are the same
+// file appears whole or not at all (sim/base/file_io.h), and the bytes are the same
 // on any thread count.
 
 #include <functional>

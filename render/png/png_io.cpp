@@ -11,7 +11,7 @@
 #include <png.h>
 #include <zlib.h>
 
-#include "sim/base/atomic_output.h"
+#include "sim/base/file_io.h"
 #include "render/png/png_deflate.h"
 
 namespace loopscope {

@@ -3,7 +3,7 @@
 // images whose rows repeat, on up to four threads), unfiltered, 8-bit RGB when opaque:
 // a 1600x1000 figure in 2-4 ms, where libpng at zlib level 1 (4x faster than Cairo's own
 // writer, FACTS.md) took 9-14. Same pixels, same bytes, for any thread count. Written
-// atomically (render/atomic_output.h). Reading goes through libpng.
+// atomically (sim/base/file_io.h). Reading goes through libpng.
 
 #include <cstdint>
 #include <string>

@@ -12,7 +12,7 @@ extern "C" {
 #include <libavutil/opt.h>
 }
 
-#include "sim/base/atomic_output.h"
+#include "sim/base/file_io.h"
 
 namespace loopscope {
 

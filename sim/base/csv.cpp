@@ -8,27 +8,6 @@
 
 namespace loopscope {
 
-std::string csv_number(double value) {
-  if (std::isnan(value)) return "";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  std::array<char, 32> buf;
-  const auto result = std::to_chars(buf.data(), buf.data() + buf.size(), value);
-  return std::string(buf.data(), result.ptr);
-}
-
-std::string fixed_number(double value, int decimals) {
-  if (std::isnan(value)) return "";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  std::array<char, 64> buf;
-  auto result =
-      std::to_chars(buf.data(), buf.data() + buf.size(), value, std::chars_format::fixed, decimals);
-  if (result.ec != std::errc()) return csv_number(value);
-  std::string text(buf.data(), result.ptr);
-  // "-0.0" reads as a sign where there is no value; print it as "0.0".
-  if (text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
-  return text;
-}
-
 CsvLine& CsvLine::add(std::string_view text) {
   // The dialect has no quoting; a field with a separator would shift every later column.
   assert(text.find_first_of(",\"\n\r") == std::string_view::npos &&

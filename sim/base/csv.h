@@ -10,21 +10,16 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/base/number_text.h"
 #include "sim/base/status.h"
 
 namespace loopscope {
-
-// Shortest text that reads back to the same double; "" for NaN; "inf"/"-inf" for infinities.
-std::string csv_number(double value);
-// Fixed-point with `decimals` digits (for tables meant for people), locale-independent.
-// "" for NaN.
-std::string fixed_number(double value, int decimals);
 
 // Builds one line of fields.
 class CsvLine {
  public:
   CsvLine& add(std::string_view text);
-  CsvLine& add(double value) { return add(std::string_view(csv_number(value))); }
+  CsvLine& add(double value) { return add(std::string_view(shortest_number(value))); }
   CsvLine& add(int value) { return add(static_cast<int64_t>(value)); }
   CsvLine& add(int64_t value);
   CsvLine& add(uint64_t value);

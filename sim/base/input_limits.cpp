@@ -42,37 +42,5 @@ int json_too_deep_line(std::string_view text, int max_depth) {
   return 0;
 }
 
-Status read_file_limited(const std::string& path, int64_t max_bytes, const char* what,
-                         std::string* out) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    const int err = errno;  // before building the message, which may allocate
-    return Status::Error("cannot open '" + path + "': " + std::strerror(err));
-  }
-  // A regular file's size is known up front; a pipe or device is counted as it is read.
-  struct stat st {};
-  if (::fstat(::fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > max_bytes) {
-    std::fclose(f);
-    return Status::Error(path + ": " + what + " is " + std::to_string(st.st_size) +
-                         " bytes, larger than the limit (limit " + byte_text(max_bytes) + ")");
-  }
-  std::string text;
-  std::array<char, 1 << 16> buf;
-  size_t got = 0;
-  while ((got = std::fread(buf.data(), 1, buf.size(), f)) > 0) {
-    if (static_cast<int64_t>(text.size() + got) > max_bytes) {
-      std::fclose(f);
-      return Status::Error(path + ": " + what + " is larger than the limit (limit " +
-                           byte_text(max_bytes) + ")");
-    }
-    text.append(buf.data(), got);
-  }
-  const bool failed = std::ferror(f) != 0;
-  const int err = errno;
-  std::fclose(f);
-  if (failed) return Status::Error("cannot read '" + path + "': " + std::strerror(err));
-  *out = std::move(text);
-  return Status::Ok();
-}
 
 }  // namespace loopscope::limits

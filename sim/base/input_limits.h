@@ -52,9 +52,5 @@ std::string byte_text(int64_t bytes);
 // on any input before a recursive parser sees it.
 int json_too_deep_line(std::string_view text, int max_depth = kMaxJsonDepth);
 
-// Reads a whole file of at most `max_bytes`; a larger one is refused before it is read:
-// "<path>: <what> is 300 MiB, larger than the limit (limit 256 MiB)".
-Status read_file_limited(const std::string& path, int64_t max_bytes, const char* what,
-                         std::string* out);
 
 }  // namespace loopscope::limits

@@ -21,6 +21,7 @@
 
 #include <pugixml.hpp>
 
+#include "sim/base/file_io.h"
 #include "sim/base/input_limits.h"
 
 namespace loopscope {
@@ -105,8 +106,8 @@ NumberParse parse_number(std::string_view s, double* value) {
   return NumberParse::kOk;
 }
 
-Status read_file(const std::string& path, std::string* out) {
-  return limits::read_file_limited(path, limits::kMaxNetworkFileBytes, "the network file", out);
+Status read_network_file(const std::string& path, std::string* out) {
+  return read_file(path, limits::kMaxNetworkFileBytes, "the network file", out);
 }
 
 // Readers of `path` (the simulator, a concurrent render) see the old file or the new one,
@@ -1068,19 +1069,19 @@ Status parse_network_json(std::string_view text, const std::string& name, Networ
 
 Status load_graphml(const std::string& path, Network* out, const NetworkLoadOptions& options) {
   std::string text;
-  if (Status s = read_file(path, &text); !s.ok()) return s;
+  if (Status s = read_network_file(path, &text); !s.ok()) return s;
   return parse_graphml(text, path, out, options);
 }
 
 Status load_network_json(const std::string& path, Network* out) {
   std::string text;
-  if (Status s = read_file(path, &text); !s.ok()) return s;
+  if (Status s = read_network_file(path, &text); !s.ok()) return s;
   return parse_network_json(text, path, out);
 }
 
 Status load_network(const std::string& path, Network* out, const NetworkLoadOptions& options) {
   std::string text;
-  if (Status s = read_file(path, &text); !s.ok()) return s;
+  if (Status s = read_network_file(path, &text); !s.ok()) return s;
   const std::string_view body = strip_bom(text);
   const size_t start = first_non_space(body);
   if (start < body.size() && body[start] == '<') return parse_graphml(body, path, out, options);

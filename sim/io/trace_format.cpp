@@ -82,15 +82,4 @@ ojson trace_summary(const RunMetrics& m) {
   return s;
 }
 
-void append_json_number(std::string* out, double value) {
-  if (!std::isfinite(value)) {
-    out->append("null");
-    return;
-  }
-  char buf[64];
-  // nlohmann's own formatter, so hand-written event lines match its dump() byte for byte.
-  char* end = nlohmann::detail::to_chars(buf, buf + sizeof(buf), value);
-  out->append(buf, end);
-}
-
 }  // namespace loopscope

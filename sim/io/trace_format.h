@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/base/number_text.h"
 #include "sim/config.h"
 #include "sim/metrics.h"
 #include "sim/network.h"
@@ -31,9 +32,5 @@ nlohmann::ordered_json trace_header(const Network& network, const Scenario& scen
                                     const Config& config, const TraceHeaderInfo& info);
 // The last line.
 nlohmann::ordered_json trace_summary(const RunMetrics& metrics);
-
-// Appends a double exactly as nlohmann::json writes it (shortest form that reads back to
-// the same double; "2.0" for integral values; null for non-finite values).
-void append_json_number(std::string* out, double value);
 
 }  // namespace loopscope

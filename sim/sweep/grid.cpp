@@ -6,6 +6,7 @@
 #include <set>
 
 #include "sim/config.h"
+#include "sim/base/file_io.h"
 #include "sim/base/input_limits.h"
 
 namespace loopscope {
@@ -187,7 +188,7 @@ Status parse_grid_json(std::string_view text, const std::string& name, SweepGrid
 
 Status load_grid_json(const std::string& path, SweepGrid* out) {
   std::string text;
-  if (Status s = limits::read_file_limited(path, limits::kMaxGridFileBytes, "the grid file", &text);
+  if (Status s = read_file(path, limits::kMaxGridFileBytes, "the grid file", &text);
       !s.ok())
     return s;
   return parse_grid_json(text, path, out);

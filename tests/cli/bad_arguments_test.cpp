@@ -77,7 +77,7 @@ const BadArguments kBadArguments[] = {
      "--seed: abc is not a seed"},
     {"run_trial_negative", "run --trial -1", 2, "--trial: Value -1 not in range"},
     {"run_missing_network", "run --network /no/such/net.graphml --trace {out}", 1,
-     "loopscope run: cannot open '/no/such/net.graphml'"},
+     "loopscope run: cannot read /no/such/net.graphml: No such file or directory"},
     {"run_network_too_deep", "run --network {data}/networks/bad/limit_too_deep.json --trace {out}",
      1, "limit_too_deep.json:4: JSON nesting deeper than 64 (limit 64)"},
     {"run_too_many_obstacles", "run --obstacles 86 --trace {out}", 2, "86 obstacles"},
@@ -98,11 +98,11 @@ const BadArguments kBadArguments[] = {
     {"sweep_threads_over_limit", "sweep --threads 5000 --out {out}", 2,
      "--threads: Value 5000 not in range"},
     {"sweep_missing_grid", "sweep --grid /no/such/grid.json --out {out}", 1,
-     "cannot open '/no/such/grid.json'"},
+     "cannot read /no/such/grid.json: No such file or directory"},
     {"sweep_bad_grid", "sweep --grid {data}/grids/bad/vehicles_twice.json --out {out}", 2,
      "vehicles_twice.json: vehicles: 15 is listed twice"},
     {"sweep_grid_is_a_folder", "sweep --grid {data}/grids --out {out}", 1,
-     "grids': Is a directory"},
+     "grids: Is a directory"},
     // render
     {"render_no_subcommand", "render", 2, "A subcommand is required"},
     {"render_size_0x0", "render frames x.jsonl --size 0x0 -o {out}", 2,
@@ -130,7 +130,7 @@ const BadArguments kBadArguments[] = {
     {"replay_missing_trace", "replay info /no/such/trace.jsonl", 1,
      "/no/such/trace.jsonl: cannot open"},
     {"network_info_missing", "network info /no/such/net.graphml", 1,
-     "cannot open '/no/such/net.graphml'"},
+     "cannot read /no/such/net.graphml: No such file or directory"},
 };
 
 std::string CaseName(const ::testing::TestParamInfo<BadArguments>& info) { return info.param.name; }

@@ -108,7 +108,7 @@ TEST(SweepCommand, BadGridFileNamesFileAndField) {
       << r.err;
   r = run_loopscope("sweep --grid " + (dir / "missing.json").string());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("cannot open '" + (dir / "missing.json").string() + "'"), std::string::npos)
+  EXPECT_NE(r.err.find("cannot read " + (dir / "missing.json").string() + ": No such file"), std::string::npos)
       << r.err;
 }
 

@@ -15,12 +15,12 @@ TEST(SweepCsv, NumbersReadBackBitIdentical) {
   for (int i = 0; i < 2000; ++i) {
     const double v = (rng.uniform01() - 0.5) * std::pow(10.0, rng.uniform_int(-12, 12));
     double back = 0;
-    ASSERT_TRUE(csv_double(csv_number(v), "f", 2, "x", &back).ok());
-    EXPECT_EQ(std::memcmp(&v, &back, sizeof v), 0) << csv_number(v);
+    ASSERT_TRUE(csv_double(shortest_number(v), "f", 2, "x", &back).ok());
+    EXPECT_EQ(std::memcmp(&v, &back, sizeof v), 0) << shortest_number(v);
   }
-  EXPECT_EQ(csv_number(0.1), "0.1");
-  EXPECT_EQ(csv_number(300.0), "300");
-  EXPECT_EQ(csv_number(std::nan("")), "");
+  EXPECT_EQ(shortest_number(0.1), "0.1");
+  EXPECT_EQ(shortest_number(300.0), "300");
+  EXPECT_EQ(shortest_number(std::nan("")), "");
   double nan = 0;
   ASSERT_TRUE(csv_double("", "f", 2, "x", &nan).ok());
   EXPECT_TRUE(std::isnan(nan));

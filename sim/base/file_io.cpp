@@ -1,0 +1,189 @@
+#include "sim/base/file_io.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
+
+#include "sim/base/input_limits.h"
+
+namespace loopscope {
+
+namespace {
+
+constexpr size_t kFlushBytes = size_t{1} << 20;
+
+int last_error() { return errno != 0 ? errno : EIO; }
+
+// Writes all of `bytes` to `fd`, retrying short writes; 0 or the errno.
+int write_all(int fd, std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return last_error();
+    }
+    bytes.remove_prefix(static_cast<size_t>(n));
+  }
+  return 0;
+}
+
+// The folder holding `path`, so a rename into it can be made durable.
+std::string folder_of(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return parent.empty() ? std::string(".") : parent.string();
+}
+
+// A rename is durable once the folder's entry is on disk. Best effort: some file systems
+// refuse fsync on a directory, and the file's own bytes are already safe.
+void sync_folder(const std::string& path) {
+  const int fd = ::open(folder_of(path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+// fsync, rename, fsync the folder; removes `temporary` on failure.
+Status put_in_place(const std::string& temporary, const std::string& path) {
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int err = last_error();
+    std::remove(temporary.c_str());
+    return write_error(path, err);
+  }
+  sync_folder(path);
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status read_error(const std::string& path, int error_number) {
+  return Status::IoError("cannot read " + path + ": " + std::strerror(error_number));
+}
+
+Status write_error(const std::string& path, int error_number) {
+  return Status::IoError("cannot write " + path + ": " + std::strerror(error_number));
+}
+
+Status create_directories(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir.empty() ? "." : dir, ec);
+  if (ec) return Status::IoError("cannot create the directory " + dir + ": " + ec.message());
+  return Status::Ok();
+}
+
+Status read_file(const std::string& path, int64_t max_bytes, const char* what, std::string* out) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return read_error(path, last_error());
+  // A regular file's size is known up front; a pipe or device is counted as it is read.
+  struct stat st {};
+  if (::fstat(fd, &st) == 0) {
+    if (S_ISDIR(st.st_mode)) {
+      ::close(fd);
+      return read_error(path, EISDIR);
+    }
+    if (S_ISREG(st.st_mode) && st.st_size > max_bytes) {
+      ::close(fd);
+      return Status::LimitExceeded(path + ": " + what + " is " + std::to_string(st.st_size) +
+                                   " bytes, larger than the limit (limit " +
+                                   limits::byte_text(max_bytes) + ")");
+    }
+  }
+  std::string text;
+  if (S_ISREG(st.st_mode)) text.reserve(static_cast<size_t>(st.st_size));
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t got = ::read(fd, buf, sizeof(buf));
+    if (got == 0) break;
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      const int err = last_error();
+      ::close(fd);
+      return read_error(path, err);
+    }
+    if (static_cast<int64_t>(text.size()) + got > max_bytes) {
+      ::close(fd);
+      return Status::LimitExceeded(path + ": " + what + " is larger than the limit (limit " +
+                                   limits::byte_text(max_bytes) + ")");
+    }
+    text.append(buf, static_cast<size_t>(got));
+  }
+  ::close(fd);
+  *out = std::move(text);
+  return Status::Ok();
+}
+
+std::string temporary_path_for(const std::string& path) {
+  return path + ".tmp." + std::to_string(::getpid());
+}
+
+Status commit_temporary(const std::string& temporary, const std::string& path) {
+  // On disk before the rename, so a crash cannot leave an empty file under the final name.
+  const int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const int err = last_error();
+    if (fd >= 0) ::close(fd);
+    std::remove(temporary.c_str());
+    return write_error(path, err);
+  }
+  ::close(fd);
+  return put_in_place(temporary, path);
+}
+
+void discard_temporary(const std::string& temporary) { std::remove(temporary.c_str()); }
+
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), temporary_(temporary_path_for(path_)) {}
+
+AtomicFile::~AtomicFile() { discard(); }
+
+Status AtomicFile::open() {
+  fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) return write_error(path_, last_error());
+  return Status::Ok();
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  buffer_.append(bytes);
+  bytes_ += static_cast<int64_t>(bytes.size());
+  if (buffer_.size() >= kFlushBytes) drain();
+}
+
+void AtomicFile::drain() {
+  if (fd_ >= 0 && error_ == 0 && !buffer_.empty()) error_ = write_all(fd_, buffer_);
+  buffer_.clear();
+}
+
+Status AtomicFile::commit() {
+  if (fd_ < 0) return write_error(path_, error_ != 0 ? error_ : EBADF);
+  drain();
+  if (error_ == 0 && ::fsync(fd_) != 0) error_ = last_error();
+  if (::close(fd_) != 0 && error_ == 0) error_ = last_error();
+  fd_ = -1;
+  if (error_ != 0) {
+    std::remove(temporary_.c_str());
+    return write_error(path_, error_);
+  }
+  return put_in_place(temporary_, path_);
+}
+
+void AtomicFile::discard() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  fd_ = -1;
+  std::remove(temporary_.c_str());
+  buffer_.clear();
+}
+
+Status write_file(const std::string& path, std::string_view bytes) {
+  AtomicFile file(path);
+  if (Status s = file.open(); !s.ok()) return s;
+  file.write(bytes);
+  return file.commit();
+}
+
+}  // namespace loopscope

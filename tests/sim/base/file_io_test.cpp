@@ -1,0 +1,126 @@
+#include "sim/base/file_io.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace loopscope {
+namespace {
+
+namespace fs = std::filesystem;
+
+class FileIo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("loopscope_file_io_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  static std::string Slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  size_t EntryCount() const {
+    return static_cast<size_t>(std::distance(fs::directory_iterator(dir_), {}));
+  }
+  fs::path dir_;
+};
+
+TEST_F(FileIo, ReadsAFileUpToTheLimit) {
+  ASSERT_TRUE(write_file(Path("a"), std::string(1024, 'x')).ok());
+  std::string text = "old";
+  ASSERT_TRUE(read_file(Path("a"), 1024, "the file", &text).ok());
+  EXPECT_EQ(text, std::string(1024, 'x'));
+}
+
+TEST_F(FileIo, RefusesALargerFileNamingItAndTheLimit) {
+  ASSERT_TRUE(write_file(Path("a"), std::string(1025, 'x')).ok());
+  std::string text = "old";
+  const Status s = read_file(Path("a"), 1024, "the grid file", &text);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.kind(), StatusKind::kLimit);
+  EXPECT_EQ(s.message(),
+            Path("a") + ": the grid file is 1025 bytes, larger than the limit (limit 1 KiB)");
+  EXPECT_EQ(text, "old");
+}
+
+TEST_F(FileIo, CountsAStreamThatHasNoSize) {
+  // /dev/zero is endless: without the running count this would never return.
+  std::string text;
+  const Status s = read_file("/dev/zero", 1 << 20, "the network file", &text);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), "/dev/zero: the network file is larger than the limit (limit 1 MiB)");
+}
+
+TEST_F(FileIo, MissingFilesAndFoldersHaveOneWording) {
+  std::string text;
+  Status s = read_file("/no/such/file.json", 10, "the grid file", &text);
+  EXPECT_EQ(s.kind(), StatusKind::kIo);
+  EXPECT_EQ(s.message(), "cannot read /no/such/file.json: No such file or directory");
+  s = read_file(dir_.string(), 10, "the grid file", &text);
+  EXPECT_EQ(s.message(), "cannot read " + dir_.string() + ": Is a directory");
+  s = write_file("/no/such/dir/out.txt", "x");
+  EXPECT_EQ(s.kind(), StatusKind::kIo);
+  EXPECT_EQ(s.message(), "cannot write /no/such/dir/out.txt: No such file or directory");
+  s = create_directories("/proc/loopscope_no/dir");
+  EXPECT_EQ(s.message().rfind("cannot create the directory /proc/loopscope_no/dir: ", 0), 0u)
+      << s.message();
+}
+
+TEST_F(FileIo, AFileAppearsOnlyWhenCommittedAndReplacesTheOldOne) {
+  ASSERT_TRUE(write_file(Path("out"), "old").ok());
+  {
+    AtomicFile file(Path("out"));
+    ASSERT_TRUE(file.open().ok());
+    file.write("new ");
+    file.write(std::string(3 << 20, 'y'));  // past the buffer: some bytes reach the disk
+    EXPECT_EQ(Slurp(Path("out")), "old");
+    EXPECT_EQ(EntryCount(), 2u);  // the file and its temporary
+    EXPECT_EQ(file.bytes_written(), 4 + (3 << 20));
+    ASSERT_TRUE(file.commit().ok());
+  }
+  EXPECT_EQ(Slurp(Path("out")), "new " + std::string(3 << 20, 'y'));
+  EXPECT_EQ(EntryCount(), 1u);
+}
+
+TEST_F(FileIo, AnUnfinishedFileLeavesNothingBehind) {
+  {
+    AtomicFile file(Path("out"));
+    ASSERT_TRUE(file.open().ok());
+    file.write("partial");
+  }
+  EXPECT_EQ(EntryCount(), 0u);
+  AtomicFile discarded(Path("out2"));
+  ASSERT_TRUE(discarded.open().ok());
+  discarded.discard();
+  EXPECT_EQ(EntryCount(), 0u);
+  EXPECT_FALSE(discarded.commit().ok());
+}
+
+TEST_F(FileIo, TemporaryNamesAreBesideThePathAndPerProcess) {
+  EXPECT_EQ(temporary_path_for(Path("f.png")),
+            Path("f.png") + ".tmp." + std::to_string(::getpid()));
+  const std::string tmp = temporary_path_for(Path("f.png"));
+  { std::ofstream(tmp) << "pixels"; }
+  ASSERT_TRUE(commit_temporary(tmp, Path("f.png")).ok());
+  EXPECT_EQ(Slurp(Path("f.png")), "pixels");
+  EXPECT_FALSE(fs::exists(tmp));
+  // A temporary that cannot be put in place is removed, and the error names the path.
+  { std::ofstream(tmp) << "pixels"; }
+  const Status s = commit_temporary(tmp, Path("missing/f.png"));
+  EXPECT_EQ(s.message(), "cannot write " + Path("missing/f.png") + ": No such file or directory");
+  EXPECT_FALSE(fs::exists(tmp));
+}
+
+}  // namespace
+}  // namespace loopscope
