@@ -158,7 +158,8 @@ void AtomicFile::drain() {
   buffer_.clear();
 }
 
-Status AtomicFile::commit() {
+Status AtomicFile::finish() {
+  if (finished_) return Status::Ok();
   if (fd_ < 0) return write_error(path_, error_ != 0 ? error_ : EBADF);
   drain();
   if (error_ == 0 && ::fsync(fd_) != 0) error_ = last_error();
@@ -168,13 +169,21 @@ Status AtomicFile::commit() {
     std::remove(temporary_.c_str());
     return write_error(path_, error_);
   }
+  finished_ = true;
+  return Status::Ok();
+}
+
+Status AtomicFile::commit() {
+  if (Status s = finish(); !s.ok()) return s;
+  finished_ = false;
   return put_in_place(temporary_, path_);
 }
 
 void AtomicFile::discard() {
-  if (fd_ < 0) return;
-  ::close(fd_);
+  if (fd_ < 0 && !finished_) return;
+  if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
+  finished_ = false;
   std::remove(temporary_.c_str());
   buffer_.clear();
 }

@@ -53,7 +53,10 @@ class AtomicFile {
   // Creates the temporary file. Call once, before write().
   Status open();
   void write(std::string_view bytes);
-  // Writes what is buffered, closes, and puts the file in place (see commit_temporary).
+  // Writes what is buffered, fsyncs and closes: the file is whole under its temporary name.
+  // Sets of files that appear together finish every file before committing any.
+  Status finish();
+  // finish() if not done, then puts the file in place (see commit_temporary).
   Status commit();
   // Closes and removes the temporary file; the path is left as it was.
   void discard();
@@ -69,6 +72,7 @@ class AtomicFile {
   std::string path_;
   std::string temporary_;
   int fd_ = -1;
+  bool finished_ = false;  // closed whole, waiting under the temporary name
   std::string buffer_;
   int error_ = 0;  // errno of the first failed write, 0 if none
   int64_t bytes_ = 0;

@@ -10,6 +10,9 @@
 namespace loopscope::limits {
 
 std::string byte_text(int64_t bytes) {
+  if (bytes >= (int64_t{1} << 30) && bytes % (int64_t{1} << 30) == 0) {
+    return std::to_string(bytes >> 30) + " GiB";
+  }
   if (bytes >= (int64_t{1} << 20) && bytes % (int64_t{1} << 20) == 0) {
     return std::to_string(bytes >> 20) + " MiB";
   }

@@ -43,6 +43,9 @@ inline constexpr int kMaxObstacles = kMaxNodes;
 inline constexpr int64_t kMaxGridFileBytes = int64_t{1} << 20;  // 1 MiB
 inline constexpr int kMaxTrials = 1'000'000;
 inline constexpr int64_t kMaxSweepRuns = 10'000'000;
+// A shard's manifest.json or runs.csv read back whole by merge and resume (a runs.csv row
+// is about 200 bytes: 10 million runs fit).
+inline constexpr int64_t kMaxSweepFileBytes = int64_t{4} << 30;  // 4 GiB
 
 // "<bytes> bytes" with a readable unit when exact: "256 MiB".
 std::string byte_text(int64_t bytes);

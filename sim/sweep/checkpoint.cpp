@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "sim/base/csv.h"
+#include "sim/base/file_io.h"
+#include "sim/base/input_limits.h"
 #include "sim/sweep/records.h"
 
 namespace loopscope {
@@ -24,11 +26,8 @@ std::string join(const std::string& dir, const char* name) {
   return (fs::path(dir) / name).string();
 }
 
-Status write_error(const std::string& path, int err) {
-  return Status::Error("cannot write " + path + ": " + std::strerror(err));
-}
-
-// Writes all of `data` (write() may write less, or be interrupted by a signal).
+// Appends all of `data` to the open log `fd` (write() may write less, or be interrupted by a
+// signal). The checkpoint's two files are append logs, not files written whole.
 Status write_all(int fd, std::string_view data, const std::string& path) {
   while (!data.empty()) {
     const ssize_t n = ::write(fd, data.data(), data.size());
@@ -41,26 +40,8 @@ Status write_all(int fd, std::string_view data, const std::string& path) {
   return Status::Ok();
 }
 
-// A whole small file, in place only once complete and on disk.
-Status write_file_synced(const std::string& path, std::string_view content) {
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return write_error(path, errno);
-  Status s = write_all(fd, content, path);
-  if (s.ok() && ::fsync(fd) != 0) s = write_error(path, errno);
-  if (::close(fd) != 0 && s.ok()) s = write_error(path, errno);
-  if (s.ok() && std::rename(tmp.c_str(), path.c_str()) != 0) s = write_error(path, errno);
-  if (!s.ok()) std::remove(tmp.c_str());
-  return s;
-}
-
 Status read_whole(const std::string& path, std::string* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::Error("cannot read " + path + ": " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  *out = text.str();
-  return Status::Ok();
+  return read_file(path, limits::kMaxSweepFileBytes, "a checkpoint file", out);
 }
 
 int64_t shard_slot(const ShardSpec& shard, int64_t cell) { return cell / shard.count; }
@@ -171,119 +152,140 @@ Status SweepCheckpoint::create(const std::string& out_dir, const SweepManifest& 
   std::error_code ec;
   fs::remove_all(dir, ec);
   if (ec) return Status::Error("cannot write " + dir + ": " + ec.message());
-  fs::create_directories(dir, ec);
-  if (ec) return Status::Error(dir + ": cannot create the directory: " + ec.message());
+  if (Status s = create_directories(dir); !s.ok()) return s;
   std::unique_ptr<SweepCheckpoint> cp(new SweepCheckpoint(dir, manifest));
-  if (Status s = write_file_synced(join(dir, "manifest.json"), sweep_manifest_json(manifest));
-      !s.ok()) {
+  if (Status s = write_file(join(dir, "manifest.json"), sweep_manifest_json(manifest)); !s.ok()) {
     return s;
   }
-  if (Status s = cp->open_files(0, 0); !s.ok()) return s;
-  const std::string runs_header = runs_csv_header(), vehicles_header = vehicles_csv_header();
-  if (Status s = write_all(cp->vehicles_fd_, vehicles_header, join(dir, "vehicles.csv")); !s.ok()) {
-    return s;
-  }
-  if (Status s = write_all(cp->runs_fd_, runs_header, join(dir, "runs.csv")); !s.ok()) return s;
-  cp->runs_size_ = static_cast<int64_t>(runs_header.size());
-  cp->vehicles_size_ = static_cast<int64_t>(vehicles_header.size());
+  if (Status s = cp->start_files(); !s.ok()) return s;
   *out = std::move(cp);
   return Status::Ok();
 }
+
+namespace {
+
+// A cell whose runs.csv rows were found whole and valid: where they are in the text.
+struct FoundCell {
+  int64_t cell;
+  size_t begin, end;
+};
+
+// The cells of the checkpoint's runs.csv, whole cells of valid rows up to the first that is
+// not. *torn: something after them (a record cut by a kill, or not this sweep's rows).
+std::vector<FoundCell> scan_runs(const std::string& text, const SweepManifest& manifest,
+                                 size_t slots, bool* torn) {
+  const std::string header = runs_csv_header();
+  const auto nconf = static_cast<int64_t>(manifest.grid.configs.size());
+  std::vector<FoundCell> found;
+  *torn = false;
+  if (text.compare(0, header.size(), header) != 0) {
+    *torn = !text.empty();
+    return found;
+  }
+  std::vector<char> seen(slots, 0);
+  size_t pos = header.size();
+  while (pos < text.size()) {
+    size_t end = pos;
+    bool whole = true;
+    for (int64_t k = 0; k < nconf && whole; ++k) {
+      const size_t nl = text.find('\n', end);
+      whole = nl != std::string::npos;
+      if (whole) end = nl + 1;
+    }
+    int64_t cell = -1;
+    if (whole) {
+      const std::string_view rows = std::string_view(text).substr(pos, end - pos);
+      const auto fields = split_csv_line(rows);
+      whole = fields.size() > 1 && csv_int(fields[1], "", 0, "cell", &cell).ok() && cell >= 0 &&
+              cell < manifest.grid.cell_count() && manifest.shard.contains_cell(cell) &&
+              !seen[static_cast<size_t>(shard_slot(manifest.shard, cell))] &&
+              valid_cell_runs(manifest, cell, rows);
+    }
+    if (!whole) {
+      *torn = true;
+      break;
+    }
+    seen[static_cast<size_t>(shard_slot(manifest.shard, cell))] = 1;
+    found.push_back({cell, pos, end});
+    pos = end;
+  }
+  return found;
+}
+
+// What of the checkpoint's vehicles.csv matches the found cells, in the same order.
+struct VehiclesScan {
+  bool header_ok = false;
+  std::vector<int64_t> cell_end;  // for each kept cell, the offset just past its rows
+  int64_t offset = 0;             // where the kept part ends
+};
+
+// Whether the next lines of `in` are exactly cell `cell`'s vehicle rows; *bytes counts them.
+bool read_cell_vehicles(std::ifstream& in, const SweepManifest& manifest, int64_t cell,
+                        size_t columns, int64_t* bytes) {
+  const auto nconf = static_cast<int64_t>(manifest.grid.configs.size());
+  const int vehicles = sweep_cell(manifest.grid, cell).spec.vehicles;
+  std::string line;
+  for (int64_t k = 0; k < nconf; ++k) {
+    for (int v = 0; v < vehicles; ++v) {
+      int64_t run = -1, vehicle = -1;
+      if (!std::getline(in, line) || in.eof()) return false;
+      const auto fields = split_csv_line(line);
+      if (fields.size() != columns ||
+          !csv_int(fields[kVehiclesCsvRunColumn], "", 0, "run", &run).ok() ||
+          !csv_int(fields[kVehiclesCsvVehicleColumn], "", 0, "vehicle", &vehicle).ok() ||
+          run != cell * nconf + k || vehicle != v) {
+        return false;
+      }
+      *bytes += static_cast<int64_t>(line.size()) + 1;
+    }
+  }
+  return true;
+}
+
+VehiclesScan scan_vehicles(const std::string& path, const SweepManifest& manifest,
+                           const std::vector<FoundCell>& found) {
+  const std::string header = vehicles_csv_header();
+  VehiclesScan scan;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!in || !std::getline(in, line) || in.eof() || line + "\n" != header) return scan;
+  scan.header_ok = true;
+  scan.offset = static_cast<int64_t>(header.size());
+  const size_t columns = split_csv_line(header.substr(0, header.size() - 1)).size();
+  for (const FoundCell& f : found) {
+    int64_t bytes = 0;
+    if (!read_cell_vehicles(in, manifest, f.cell, columns, &bytes)) break;
+    scan.offset += bytes;
+    scan.cell_end.push_back(scan.offset);
+  }
+  return scan;
+}
+
+}  // namespace
 
 Status SweepCheckpoint::reopen(const std::string& out_dir, const SweepManifest& manifest,
                                std::unique_ptr<SweepCheckpoint>* out) {
   const std::string dir = checkpoint_dir(out_dir);
   const std::string runs_path = join(dir, "runs.csv"), vehicles_path = join(dir, "vehicles.csv");
-  const std::string runs_header = runs_csv_header(), vehicles_header = vehicles_csv_header();
+  const std::string runs_header = runs_csv_header();
   std::unique_ptr<SweepCheckpoint> cp(new SweepCheckpoint(dir, manifest));
-  const auto nconf = static_cast<int64_t>(manifest.grid.configs.size());
 
-  // runs.csv: whole cells of valid rows, up to the first that is not.
   std::string text;
-  if (!fs::exists(runs_path))
-    text.clear();
-  else if (Status s = read_whole(runs_path, &text); !s.ok())
-    return s;
-  struct Found {
-    int64_t cell;
-    size_t begin, end;  // its rows in `text`
-  };
-  std::vector<Found> found;
-  std::vector<char> seen(cp->cells_.size(), 0);
-  bool runs_torn = false;
-  size_t pos = 0;
-  if (text.compare(0, runs_header.size(), runs_header) == 0) {
-    pos = runs_header.size();
-    while (pos < text.size()) {
-      size_t end = pos;
-      bool whole = true;
-      for (int64_t k = 0; k < nconf && whole; ++k) {
-        const size_t nl = text.find('\n', end);
-        if (nl == std::string::npos)
-          whole = false;
-        else
-          end = nl + 1;
-      }
-      int64_t cell = -1;
-      if (whole) {
-        const auto fields = split_csv_line(std::string_view(text).substr(pos, end - pos));
-        whole = fields.size() > 1 && csv_int(fields[1], "", 0, "cell", &cell).ok() && cell >= 0 &&
-                cell < manifest.grid.cell_count() && manifest.shard.contains_cell(cell) &&
-                !seen[static_cast<size_t>(shard_slot(manifest.shard, cell))] &&
-                valid_cell_runs(manifest, cell, std::string_view(text).substr(pos, end - pos));
-      }
-      if (!whole) {
-        runs_torn = true;
-        break;
-      }
-      seen[static_cast<size_t>(shard_slot(manifest.shard, cell))] = 1;
-      found.push_back({cell, pos, end});
-      pos = end;
-    }
-  } else {
-    runs_torn = !text.empty();
+  if (fs::exists(runs_path)) {
+    if (Status s = read_whole(runs_path, &text); !s.ok()) return s;
   }
-
-  // vehicles.csv: each found cell's rows, in the same order, up to the first that is short.
-  std::ifstream in(vehicles_path, std::ios::binary);
-  std::string line;
-  int64_t offset = 0;
-  size_t kept = 0;
-  bool header_ok = false;
-  if (in && std::getline(in, line) && !in.eof() && line + "\n" == vehicles_header) {
-    header_ok = true;
-    offset = static_cast<int64_t>(vehicles_header.size());
-    const size_t columns =
-        split_csv_line(vehicles_header.substr(0, vehicles_header.size() - 1)).size();
-    for (; kept < found.size(); ++kept) {
-      const int64_t cell = found[kept].cell;
-      const int vehicles = sweep_cell(manifest.grid, cell).spec.vehicles;
-      const int64_t begin = offset;
-      bool whole = true;
-      for (int64_t k = 0; k < nconf && whole; ++k) {
-        for (int v = 0; v < vehicles && whole; ++v) {
-          int64_t run = -1, vehicle = -1;
-          whole = static_cast<bool>(std::getline(in, line)) && !in.eof();
-          if (!whole) break;
-          const auto fields = split_csv_line(line);
-          whole = fields.size() == columns &&
-                  csv_int(fields[kVehiclesCsvRunColumn], "", 0, "run", &run).ok() &&
-                  csv_int(fields[kVehiclesCsvVehicleColumn], "", 0, "vehicle", &vehicle).ok() &&
-                  run == cell * nconf + k && vehicle == v;
-          offset += static_cast<int64_t>(line.size()) + 1;
-        }
-      }
-      if (!whole) {
-        offset = begin;
-        break;
-      }
-      Cell& slot = cp->cell_slot(cell);
-      slot.done = true;
-      slot.runs_rows = text.substr(found[kept].begin, found[kept].end - found[kept].begin);
-      slot.vehicles_offset = begin;
-      slot.vehicles_bytes = offset - begin;
-      ++cp->cells_done_;
-    }
+  bool runs_torn = false;
+  const std::vector<FoundCell> found = scan_runs(text, manifest, cp->cells_.size(), &runs_torn);
+  const VehiclesScan vehicles = scan_vehicles(vehicles_path, manifest, found);
+  const size_t kept = vehicles.cell_end.size();
+  for (size_t k = 0; k < kept; ++k) {
+    Cell& slot = cp->cell_slot(found[k].cell);
+    slot.done = true;
+    slot.runs_rows = text.substr(found[k].begin, found[k].end - found[k].begin);
+    slot.vehicles_offset =
+        k == 0 ? static_cast<int64_t>(vehicles_csv_header().size()) : vehicles.cell_end[k - 1];
+    slot.vehicles_bytes = vehicles.cell_end[k] - slot.vehicles_offset;
+    ++cp->cells_done_;
   }
   // Anything after the kept cells is cut off: a record torn by a kill, or cells whose rows
   // did not all reach the disk.
@@ -292,22 +294,32 @@ Status SweepCheckpoint::reopen(const std::string& out_dir, const SweepManifest& 
                                  ? static_cast<int64_t>(fs::file_size(vehicles_path, ec))
                                  : int64_t{0};
   cp->dropped_ = static_cast<int64_t>(found.size() - kept) + (runs_torn ? 1 : 0);
-  if (cp->dropped_ == 0 && header_ok && vehicles_size > offset) cp->dropped_ = 1;
+  if (cp->dropped_ == 0 && vehicles.header_ok && vehicles_size > vehicles.offset) cp->dropped_ = 1;
 
-  const size_t runs_keep = kept > 0 ? found[kept - 1].end : runs_header.size();
-  if (!header_ok || text.compare(0, runs_header.size(), runs_header) != 0) {
+  if (!vehicles.header_ok || text.compare(0, runs_header.size(), runs_header) != 0) {
     // No usable header: start both files again (nothing was kept).
-    if (Status s = cp->open_files(0, 0); !s.ok()) return s;
-    if (Status s = write_all(cp->vehicles_fd_, vehicles_header, vehicles_path); !s.ok()) return s;
-    if (Status s = write_all(cp->runs_fd_, runs_header, runs_path); !s.ok()) return s;
-    cp->runs_size_ = static_cast<int64_t>(runs_header.size());
-    cp->vehicles_size_ = static_cast<int64_t>(vehicles_header.size());
-    cp->cells_done_ = 0;
     for (Cell& c : cp->cells_) c = Cell{};
-  } else if (Status s = cp->open_files(static_cast<int64_t>(runs_keep), offset); !s.ok()) {
-    return s;
+    cp->cells_done_ = 0;
+    if (Status s = cp->start_files(); !s.ok()) return s;
+  } else {
+    const size_t runs_keep = kept > 0 ? found[kept - 1].end : runs_header.size();
+    if (Status s = cp->open_files(static_cast<int64_t>(runs_keep), vehicles.offset); !s.ok()) {
+      return s;
+    }
   }
   *out = std::move(cp);
+  return Status::Ok();
+}
+
+Status SweepCheckpoint::start_files() {
+  if (Status s = open_files(0, 0); !s.ok()) return s;
+  const std::string runs_header = runs_csv_header(), vehicles_header = vehicles_csv_header();
+  if (Status s = write_all(vehicles_fd_, vehicles_header, join(dir_, "vehicles.csv")); !s.ok()) {
+    return s;
+  }
+  if (Status s = write_all(runs_fd_, runs_header, join(dir_, "runs.csv")); !s.ok()) return s;
+  runs_size_ = static_cast<int64_t>(runs_header.size());
+  vehicles_size_ = static_cast<int64_t>(vehicles_header.size());
   return Status::Ok();
 }
 

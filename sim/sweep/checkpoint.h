@@ -82,6 +82,8 @@ class SweepCheckpoint {
 
   SweepCheckpoint(std::string dir, const SweepManifest& manifest);
   Status open_files(int64_t runs_size, int64_t vehicles_size);
+  // Truncates both files to their headers (a new checkpoint, or one that cannot be used).
+  Status start_files();
   Cell& cell_slot(int64_t cell);
   const Cell& cell_slot(int64_t cell) const;
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "sim/config.h"
 #include "sim/base/csv.h"
+#include "sim/config.h"
 
 namespace loopscope {
 
@@ -80,28 +80,25 @@ std::string cells(const MeanCi& ours, const PaperValues* paper, int metric, int 
          (paper ? fixed_number(paper_value(*paper, metric), decimals) : std::string("-"));
 }
 
-}  // namespace
-
-std::string paper_comparison_md(const SweepTables& t, const PaperData& paper,
-                                const SweepDescription& desc) {
-  const std::vector<int> order = paper_column_order(t.grid.configs);
+std::string intro_md(const SweepTables& t, const SweepDescription& desc) {
   std::string patterns;
   for (Pattern p : t.grid.patterns)
     patterns += std::string(patterns.empty() ? "" : ", ") + pattern_name(p);
-  std::string out =
-      "# Our sweep beside the paper\n\n"
-      "Grid: vehicles {" +
-      join_ints(t.grid.vehicles) + "} x obstacles {" + join_ints(t.grid.obstacles) +
-      "} x patterns {" + patterns + "} x configurations {" + join_ints(t.grid.configs) + "}, " +
-      std::to_string(t.grid.trials) + " trials per cell, master seed " + std::to_string(desc.seed) +
-      ", network " + desc.network +
-      ".\n\n"
-      "Ours: the mean per vehicle over trials, then its 95% confidence interval over trials "
-      "(Student t; n/a with one trial). Paper: omm-routing-loops.tex, typed into "
-      "assets/paper/. The model is not tuned toward the paper's numbers; docs/sweep.md "
-      "discusses where and why they differ.\n\n";
+  return "# Our sweep beside the paper\n\n"
+         "Grid: vehicles {" +
+         join_ints(t.grid.vehicles) + "} x obstacles {" + join_ints(t.grid.obstacles) +
+         "} x patterns {" + patterns + "} x configurations {" + join_ints(t.grid.configs) + "}, " +
+         std::to_string(t.grid.trials) + " trials per cell, master seed " +
+         std::to_string(desc.seed) + ", network " + desc.network +
+         ".\n\n"
+         "Ours: the mean per vehicle over trials, then its 95% confidence interval over trials "
+         "(Student t; n/a with one trial). Paper: omm-routing-loops.tex, typed into "
+         "assets/paper/. The model is not tuned toward the paper's numbers; docs/sweep.md "
+         "discusses where and why they differ.\n\n";
+}
 
-  out +=
+std::string table2_md(const SweepTables& t, const PaperData& paper, const std::vector<int>& order) {
+  std::string out =
       "## Table II: over all conditions\n\n"
       "| Configuration | Travel (s) ours [95% CI] | paper | Wait (s) ours [95% CI] | paper | "
       "Recalc. ours [95% CI] | paper |\n|---|---:|---:|---:|---:|---:|---:|\n";
@@ -113,39 +110,43 @@ std::string paper_comparison_md(const SweepTables& t, const PaperData& paper,
            cells(s->metrics[kWait], p, kWait, 2) + " | " +
            cells(s->metrics[kRecalculations], p, kRecalculations, 2) + " |\n";
   }
-  if (!t.comparisons.empty()) {
-    out +=
-        "\n| Comparison | Travel ours | paper | Wait ours | paper | Recalc. ours | paper |\n"
-        "|---|---:|---:|---:|---:|---:|---:|\n";
-    for (const ConfigComparison& c : t.comparisons) {
-      const PaperValues& a = paper.table2[static_cast<size_t>(c.config - 1)];
-      const PaperValues& b = paper.table2[static_cast<size_t>(c.baseline - 1)];
-      out += "| Config " + std::to_string(c.config) + " vs Config " + std::to_string(c.baseline);
-      for (int m : {kTravel, kWait, kRecalculations}) {
-        out += " | " + pct(c.percent[static_cast<size_t>(m)]) + " | " +
-               pct(percent_change(paper_value(a, m), paper_value(b, m)));
-      }
-      out += " |\n";
-    }
-  }
-  // The paper's Table II is not the plain mean of its own Table I rows; say so, so that a
-  // reader comparing our summary with either knows which one we match by construction.
-  if (!paper.table1.empty()) {
-    out +=
-        "\nOur Table II is by construction the mean of our Table I rows. The paper's is not "
-        "the plain mean of its own Table I rows (travel time, s):\n\n"
-        "| Configuration | Table II | mean of Table I |\n|---|---:|---:|\n";
-    for (int id : {1, 2, 3, 5, 4, 6}) {
-      double total = 0.0;
-      for (const PaperRow& r : paper.table1)
-        total += r.configs[static_cast<size_t>(id - 1)].travel_s;
-      out += "| " + std::to_string(id) + " | " +
-             fixed_number(paper.table2[static_cast<size_t>(id - 1)].travel_s, 2) + " | " +
-             fixed_number(total / static_cast<double>(paper.table1.size()), 2) + " |\n";
-    }
-  }
-
+  if (t.comparisons.empty()) return out;
   out +=
+      "\n| Comparison | Travel ours | paper | Wait ours | paper | Recalc. ours | paper |\n"
+      "|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const ConfigComparison& c : t.comparisons) {
+    const PaperValues& a = paper.table2[static_cast<size_t>(c.config - 1)];
+    const PaperValues& b = paper.table2[static_cast<size_t>(c.baseline - 1)];
+    out += "| Config " + std::to_string(c.config) + " vs Config " + std::to_string(c.baseline);
+    for (int m : {kTravel, kWait, kRecalculations}) {
+      out += " | " + pct(c.percent[static_cast<size_t>(m)]) + " | " +
+             pct(percent_change(paper_value(a, m), paper_value(b, m)));
+    }
+    out += " |\n";
+  }
+  return out;
+}
+
+// The paper's Table II is not the plain mean of its own Table I rows; say so, so that a
+// reader comparing our summary with either knows which one we match by construction.
+std::string paper_table2_note_md(const PaperData& paper) {
+  if (paper.table1.empty()) return "";
+  std::string out =
+      "\nOur Table II is by construction the mean of our Table I rows. The paper's is not "
+      "the plain mean of its own Table I rows (travel time, s):\n\n"
+      "| Configuration | Table II | mean of Table I |\n|---|---:|---:|\n";
+  for (int id : {1, 2, 3, 5, 4, 6}) {
+    double total = 0.0;
+    for (const PaperRow& r : paper.table1) total += r.configs[static_cast<size_t>(id - 1)].travel_s;
+    out += "| " + std::to_string(id) + " | " +
+           fixed_number(paper.table2[static_cast<size_t>(id - 1)].travel_s, 2) + " | " +
+           fixed_number(total / static_cast<double>(paper.table1.size()), 2) + " |\n";
+  }
+  return out;
+}
+
+std::string table1_md(const SweepTables& t, const PaperData& paper, const std::vector<int>& order) {
+  std::string out =
       "\n## Table I: every condition\n\n"
       "| Cars | Obs | Pattern | Configuration | Travel (s) ours [95% CI] | paper | "
       "Wait (s) ours [95% CI] | paper | Recalc. ours [95% CI] | paper |\n"
@@ -165,7 +166,10 @@ std::string paper_comparison_md(const SweepTables& t, const PaperData& paper,
       }
     }
   }
+  return out;
+}
 
+std::string findings_md(const SweepTables& t, const PaperData& paper) {
   const std::vector<Finding> theirs = check_paper_findings(findings_data(paper));
   const std::vector<Finding> ours = check_paper_findings(findings_data(t));
   int held = 0, testable = 0;
@@ -173,18 +177,27 @@ std::string paper_comparison_md(const SweepTables& t, const PaperData& paper,
     if (f.verdict != Verdict::kNotTestable) ++testable;
     if (f.verdict == Verdict::kHolds) ++held;
   }
-  out += "\n## The paper's findings\n\nOn our data " + std::to_string(held) + " of " +
-         std::to_string(testable) +
-         " testable findings hold. Each is also checked on the paper's own numbers (its Table I "
-         "for per-row findings, its Table II for the others).\n\n"
-         "| # | Finding (where the paper says it) | On the paper's numbers | On ours |\n"
-         "|---|---|---|---|\n";
+  std::string out = "\n## The paper's findings\n\nOn our data " + std::to_string(held) + " of " +
+                    std::to_string(testable) +
+                    " testable findings hold. Each is also checked on the paper's own numbers (its "
+                    "Table I for per-row findings, its Table II for the others).\n\n"
+                    "| # | Finding (where the paper says it) | On the paper's numbers | On ours |\n"
+                    "|---|---|---|---|\n";
   for (size_t k = 0; k < ours.size(); ++k) {
     out += "| " + ours[k].id + " | " + ours[k].claim + " (" + ours[k].source + ") | **" +
            verdict_name(theirs[k].verdict) + "**: " + theirs[k].evidence + " | **" +
            verdict_name(ours[k].verdict) + "**: " + ours[k].evidence + " |\n";
   }
   return out;
+}
+
+}  // namespace
+
+std::string paper_comparison_md(const SweepTables& t, const PaperData& paper,
+                                const SweepDescription& desc) {
+  const std::vector<int> order = paper_column_order(t.grid.configs);
+  return intro_md(t, desc) + table2_md(t, paper, order) + paper_table2_note_md(paper) +
+         table1_md(t, paper, order) + findings_md(t, paper);
 }
 
 }  // namespace loopscope

@@ -1,14 +1,18 @@
 #include "sim/sweep/merge.h"
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include "sim/base/csv.h"
-#include "sim/sweep/records.h"
+#include "sim/base/file_io.h"
+#include "sim/base/input_limits.h"
 #include "sim/sweep/manifest.h"
 #include "sim/sweep/output.h"
+#include "sim/sweep/records.h"
 
 namespace loopscope {
 
@@ -18,13 +22,12 @@ std::string in_dir(const std::string& dir, const char* file) {
   return (std::filesystem::path(dir) / file).string();
 }
 
+// A shard's manifest.json or runs.csv, whole.
 Status read_text(const std::string& path, std::string* text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::Error(path + ": cannot open (is this a sweep output directory?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  *text = s.str();
-  return Status::Ok();
+  Status s = read_file(path, limits::kMaxSweepFileBytes, "a sweep file", text);
+  if (s.kind() == StatusKind::kIo)
+    return Status::IoError(s.message() + " (is this a sweep output directory?)");
+  return s;
 }
 
 // Checks that a shard's runs.csv holds exactly its runs, in order, as the grid defines them.
@@ -93,29 +96,30 @@ struct VehicleReader {
   }
 };
 
-}  // namespace
-
-Status merge_sweep(std::span<const std::string> dirs, const PaperData& paper,
-                   const std::string& out_dir, SweepTables* tables) {
-  if (dirs.empty()) return Status::Error("no shard directories given");
-  std::vector<SweepManifest> manifests(dirs.size());
+// Every shard's manifest, checked to belong to one sweep.
+Status read_manifests(std::span<const std::string> dirs, std::vector<SweepManifest>* out) {
+  out->assign(dirs.size(), SweepManifest{});
   for (size_t i = 0; i < dirs.size(); ++i) {
     std::string text;
     const std::string name = in_dir(dirs[i], "manifest.json");
     if (Status s = read_text(name, &text); !s.ok()) return s;
-    if (Status s = parse_sweep_manifest(text, name, &manifests[i]); !s.ok()) return s;
-    if (i > 0) {
-      if (Status s = same_sweep(manifests[0], in_dir(dirs[0], "manifest.json"), manifests[i], name);
-          !s.ok()) {
-        return s;
-      }
+    if (Status s = parse_sweep_manifest(text, name, &(*out)[i]); !s.ok()) return s;
+    if (i == 0) continue;
+    if (Status s = same_sweep((*out)[0], in_dir(dirs[0], "manifest.json"), (*out)[i], name);
+        !s.ok()) {
+      return s;
     }
   }
-  const SweepGrid& grid = manifests[0].grid;
+  return Status::Ok();
+}
+
+// (*dir_of_shard)[k]: the index into dirs of shard k + 1. Each shard exactly once.
+Status order_shards(std::span<const std::string> dirs, const std::vector<SweepManifest>& manifests,
+                    std::vector<int>* dir_of_shard) {
   const int count = manifests[0].shard.count;
-  std::vector<int> dir_of_shard(static_cast<size_t>(count), -1);
+  dir_of_shard->assign(static_cast<size_t>(count), -1);
   for (size_t i = 0; i < dirs.size(); ++i) {
-    int& slot = dir_of_shard[static_cast<size_t>(manifests[i].shard.index - 1)];
+    int& slot = (*dir_of_shard)[static_cast<size_t>(manifests[i].shard.index - 1)];
     if (slot >= 0) {
       return Status::Error("shard " + manifests[i].shard.str() + " is given twice: " +
                            dirs[static_cast<size_t>(slot)] + " and " + dirs[i]);
@@ -123,55 +127,60 @@ Status merge_sweep(std::span<const std::string> dirs, const PaperData& paper,
     slot = static_cast<int>(i);
   }
   for (int k = 0; k < count; ++k) {
-    if (dir_of_shard[static_cast<size_t>(k)] < 0) {
+    if ((*dir_of_shard)[static_cast<size_t>(k)] < 0) {
       return Status::Error("shard " + std::to_string(k + 1) + "/" + std::to_string(count) +
                            " is missing (" + std::to_string(dirs.size()) + " of " +
                            std::to_string(count) + " shards given)");
     }
   }
+  return Status::Ok();
+}
 
-  // runs.csv: parsed and checked per shard, then put in run order.
-  const auto nconf = static_cast<int64_t>(grid.configs.size());
-  std::vector<RunRecord> records(static_cast<size_t>(grid.run_count()));
-  for (int k = 0; k < count; ++k) {
-    const size_t i = static_cast<size_t>(dir_of_shard[static_cast<size_t>(k)]);
+// runs.csv of every shard, parsed and checked, then put in run order.
+Status read_runs(std::span<const std::string> dirs, const std::vector<SweepManifest>& manifests,
+                 const std::vector<int>& dir_of_shard, std::vector<RunRecord>* records) {
+  records->assign(static_cast<size_t>(manifests[0].grid.run_count()), RunRecord{});
+  for (int dir : dir_of_shard) {
+    const size_t i = static_cast<size_t>(dir);
     const std::string name = in_dir(dirs[i], "runs.csv");
     std::string text;
     std::vector<RunRecord> runs;
     if (Status s = read_text(name, &text); !s.ok()) return s;
     if (Status s = parse_runs_csv(text, name, &runs); !s.ok()) return s;
     if (Status s = check_shard_runs(manifests[i], name, runs); !s.ok()) return s;
-    for (RunRecord& r : runs) records[static_cast<size_t>(r.run)] = std::move(r);
+    for (RunRecord& r : runs) (*records)[static_cast<size_t>(r.run)] = std::move(r);
   }
+  return Status::Ok();
+}
 
-  OutputFileSet files(out_dir);
-  OutputStream* runs_out = nullptr;
-  OutputStream* vehicles_out = nullptr;
-  if (Status s = files.open_stream("runs.csv", &runs_out); !s.ok()) return s;
-  if (Status s = files.open_stream("vehicles.csv", &vehicles_out); !s.ok()) return s;
-  std::string text = runs_csv_header();
-  for (const RunRecord& r : records) append_runs_csv_row(r, &text);
-  runs_out->write(text);
-
-  // vehicles.csv: cell c comes from shard (c mod N) + 1, so reading the shards' files in turn
-  // gives grid order; every line is checked to be the vehicle and run expected there.
-  std::vector<std::unique_ptr<VehicleReader>> readers;
+// Opens every shard's vehicles.csv, in shard order, past its header.
+Status open_vehicle_readers(std::span<const std::string> dirs, const std::vector<int>& dir_of_shard,
+                            std::vector<std::unique_ptr<VehicleReader>>* readers) {
   const std::string header = vehicles_csv_header();
-  for (int k = 0; k < count; ++k) {
+  for (int dir : dir_of_shard) {
     auto reader = std::make_unique<VehicleReader>();
-    reader->path =
-        in_dir(dirs[static_cast<size_t>(dir_of_shard[static_cast<size_t>(k)])], "vehicles.csv");
+    reader->path = in_dir(dirs[static_cast<size_t>(dir)], "vehicles.csv");
     reader->in.open(reader->path, std::ios::binary);
-    if (!reader->in) return Status::Error(reader->path + ": cannot open");
+    if (!reader->in) return read_error(reader->path, errno);
     std::string first;
     if (!std::getline(reader->in, first) || first + "\n" != header) {
       return Status::Error(reader->path + ":1: not a vehicles.csv header");
     }
-    readers.push_back(std::move(reader));
+    readers->push_back(std::move(reader));
   }
-  vehicles_out->write(header);
+  return Status::Ok();
+}
+
+// vehicles.csv: cell c comes from shard (c mod N) + 1, so reading the shards' files in turn
+// gives grid order; every line is checked to be the vehicle and run expected there.
+Status copy_vehicles(const SweepGrid& grid, std::vector<std::unique_ptr<VehicleReader>>& readers,
+                     OutputStream* out) {
+  const std::string header = vehicles_csv_header();
+  out->write(header);
   const size_t columns =
       split_csv_line(std::string_view(header).substr(0, header.size() - 1)).size();
+  const auto nconf = static_cast<int64_t>(grid.configs.size());
+  const auto count = static_cast<int64_t>(readers.size());
   std::string chunk;
   for (int64_t c = 0; c < grid.cell_count(); ++c) {
     VehicleReader& in = *readers[static_cast<size_t>(c % count)];
@@ -198,11 +207,37 @@ Status merge_sweep(std::span<const std::string> dirs, const PaperData& paper,
         chunk += '\n';
       }
     }
-    vehicles_out->write(chunk);
+    out->write(chunk);
   }
   for (auto& reader : readers) {
     if (reader->next()) return reader->error("more rows than the shard's runs have vehicles");
   }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status merge_sweep(std::span<const std::string> dirs, const PaperData& paper,
+                   const std::string& out_dir, SweepTables* tables) {
+  if (dirs.empty()) return Status::Error("no shard directories given");
+  std::vector<SweepManifest> manifests;
+  if (Status s = read_manifests(dirs, &manifests); !s.ok()) return s;
+  std::vector<int> dir_of_shard;
+  if (Status s = order_shards(dirs, manifests, &dir_of_shard); !s.ok()) return s;
+  std::vector<RunRecord> records;
+  if (Status s = read_runs(dirs, manifests, dir_of_shard, &records); !s.ok()) return s;
+  std::vector<std::unique_ptr<VehicleReader>> readers;
+  if (Status s = open_vehicle_readers(dirs, dir_of_shard, &readers); !s.ok()) return s;
+
+  OutputFileSet files(out_dir);
+  OutputStream* runs_out = nullptr;
+  OutputStream* vehicles_out = nullptr;
+  if (Status s = files.open_stream("runs.csv", &runs_out); !s.ok()) return s;
+  if (Status s = files.open_stream("vehicles.csv", &vehicles_out); !s.ok()) return s;
+  std::string text = runs_csv_header();
+  for (const RunRecord& r : records) append_runs_csv_row(r, &text);
+  runs_out->write(text);
+  if (Status s = copy_vehicles(manifests[0].grid, readers, vehicles_out); !s.ok()) return s;
 
   SweepManifest merged = manifests[0];
   merged.shard = ShardSpec{};

@@ -1,8 +1,12 @@
 #include "sim/sweep/output.h"
 
+#include <atomic>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "sim/base/file_io.h"
 #include "sim/sweep/checkpoint.h"
 #include "sim/sweep/comparison.h"
 
@@ -30,6 +34,66 @@ Status add_sweep_reports(OutputFileSet* files, const SweepManifest& manifest,
   return Status::Ok();
 }
 
+namespace {
+
+// A fresh checkpoint, or the one an interrupted run of this sweep left (with --resume).
+Status open_checkpoint(const std::string& dir, const SweepManifest& manifest, bool resume,
+                       std::unique_ptr<SweepCheckpoint>* checkpoint, SweepWriteReport* report) {
+  std::error_code ec;
+  if (resume && std::filesystem::exists(checkpoint_dir(dir), ec)) {
+    if (Status s = SweepCheckpoint::reopen(dir, manifest, checkpoint); !s.ok()) return s;
+    report->resumed = true;
+    report->runs_resumed = (*checkpoint)->runs_done();
+    report->dropped_records = (*checkpoint)->dropped_records();
+    return Status::Ok();
+  }
+  if (Status s = create_directories(dir.empty() ? "." : dir); !s.ok()) return s;
+  return SweepCheckpoint::create(dir, manifest, checkpoint);
+}
+
+// Formatting the rows is most of the writing work: it happens on the worker threads, and
+// the per-vehicle values are dropped before a cell waits for its turn.
+void prepare_rows(const SweepGrid& grid, CellResult& cell) {
+  std::string runs_text, vehicles_text;
+  const std::vector<RunRecord> cell_runs = cell_records(grid, cell);
+  for (size_t k = 0; k < cell_runs.size(); ++k) {
+    append_runs_csv_row(cell_runs[k], &runs_text);
+    append_vehicles_csv_rows(cell_runs[k], cell.runs[k].vehicles, &vehicles_text);
+    std::vector<VehicleMetrics>().swap(cell.runs[k].vehicles);
+  }
+  cell.prepared = {std::move(runs_text), std::move(vehicles_text)};
+}
+
+// The final files from a checkpoint that holds every cell, in grid order; the manifest last,
+// so a directory whose manifest is in place is complete.
+Status write_final_files(const std::string& dir, const SweepManifest& manifest,
+                         const SweepCheckpoint& checkpoint, const PaperData& paper,
+                         const std::atomic<bool>* stop, SweepTables* tables,
+                         SweepWriteReport* report) {
+  OutputFileSet files(dir);
+  const std::string runs_text = checkpoint.runs_csv();
+  std::vector<RunRecord> records;
+  if (Status s = parse_runs_csv(runs_text, checkpoint_dir(dir) + "/runs.csv", &records); !s.ok()) {
+    return s;
+  }
+  if (Status s = files.add("runs.csv", runs_text); !s.ok()) return s;
+  OutputStream* vehicles = nullptr;
+  if (Status s = files.open_stream("vehicles.csv", &vehicles); !s.ok()) return s;
+  bool interrupted = false;
+  if (Status s = checkpoint.write_vehicles_csv(vehicles, stop, &interrupted); !s.ok()) return s;
+  if (interrupted) {
+    report->interrupted = true;
+    return Status::Ok();  // `files` removes its temporaries; the checkpoint is whole
+  }
+  if (manifest.shard.whole()) {
+    if (Status s = add_sweep_reports(&files, manifest, records, paper, tables); !s.ok()) return s;
+  }
+  if (Status s = files.add("manifest.json", sweep_manifest_json(manifest)); !s.ok()) return s;
+  return files.commit();
+}
+
+}  // namespace
+
 Status write_sweep(const Network& network, const SweepGrid& grid, const SweepRunOptions& options,
                    const PaperData& paper, const std::string& dir, SweepTables* tables,
                    const SweepWriteOptions& write_options, SweepWriteReport* report_out) {
@@ -40,34 +104,15 @@ Status write_sweep(const Network& network, const SweepGrid& grid, const SweepRun
   report.runs =
       options.shard.cells_in(grid.cell_count()) * static_cast<int64_t>(grid.configs.size());
   if (Status s = check_checkpoint_use(dir, manifest, write_options.resume); !s.ok()) return s;
-
   std::unique_ptr<SweepCheckpoint> checkpoint;
-  std::error_code ec;
-  if (write_options.resume && std::filesystem::exists(checkpoint_dir(dir), ec)) {
-    if (Status s = SweepCheckpoint::reopen(dir, manifest, &checkpoint); !s.ok()) return s;
-    report.resumed = true;
-    report.runs_resumed = checkpoint->runs_done();
-    report.dropped_records = checkpoint->dropped_records();
-  } else {
-    std::filesystem::create_directories(dir.empty() ? "." : dir, ec);
-    if (ec) return Status::Error(dir + ": cannot create the directory: " + ec.message());
-    if (Status s = SweepCheckpoint::create(dir, manifest, &checkpoint); !s.ok()) return s;
+  if (Status s = open_checkpoint(dir, manifest, write_options.resume, &checkpoint, &report);
+      !s.ok()) {
+    return s;
   }
   if (options.runs_done) options.runs_done->fetch_add(checkpoint->runs_done());
 
   SweepRunOptions run_options = options;
-  // Formatting the rows is most of the writing work: it happens on the worker threads, and
-  // the per-vehicle values are dropped before a cell waits for its turn.
-  run_options.prepare = [&grid](CellResult& cell) {
-    std::string runs_text, vehicles_text;
-    const std::vector<RunRecord> cell_runs = cell_records(grid, cell);
-    for (size_t k = 0; k < cell_runs.size(); ++k) {
-      append_runs_csv_row(cell_runs[k], &runs_text);
-      append_vehicles_csv_rows(cell_runs[k], cell.runs[k].vehicles, &vehicles_text);
-      std::vector<VehicleMetrics>().swap(cell.runs[k].vehicles);
-    }
-    cell.prepared = {std::move(runs_text), std::move(vehicles_text)};
-  };
+  run_options.prepare = [&grid](CellResult& cell) { prepare_rows(grid, cell); };
   run_options.skip_cell = [&checkpoint](int64_t cell) { return checkpoint->has_cell(cell); };
   // The checkpoint records each row's cell, so cells go there as they finish: a stop loses
   // none. The final files are written in grid order from it.
@@ -92,31 +137,10 @@ Status write_sweep(const Network& network, const SweepGrid& grid, const SweepRun
     report.interrupted = s.ok();
     return s;
   }
-
-  OutputFileSet files(dir);
-  const std::string runs_text = checkpoint->runs_csv();
-  std::vector<RunRecord> records;
-  if (s = parse_runs_csv(runs_text, checkpoint_dir(dir) + "/runs.csv", &records); !s.ok()) {
-    return s;
-  }
-  if (s = files.add("runs.csv", runs_text); !s.ok()) return s;
-  OutputStream* vehicles = nullptr;
-  if (s = files.open_stream("vehicles.csv", &vehicles); !s.ok()) return s;
-  bool interrupted = false;
-  if (s = checkpoint->write_vehicles_csv(vehicles, options.stop, &interrupted); !s.ok()) return s;
-  if (interrupted) {
-    report.interrupted = true;
-    return Status::Ok();  // `files` removes its temporaries; the checkpoint is whole
-  }
-  if (options.shard.whole()) {
-    if (s = add_sweep_reports(&files, manifest, records, paper, tables); !s.ok()) return s;
-  }
-  // The manifest goes last: a directory whose manifest is in place is complete.
-  if (s = files.add("manifest.json", sweep_manifest_json(manifest)); !s.ok()) return s;
-  if (s = files.commit(); !s.ok()) return s;
+  s = write_final_files(dir, manifest, *checkpoint, paper, options.stop, tables, &report);
+  if (!s.ok() || report.interrupted) return s;
   // The final files are in place: the checkpoint has served (a failure to remove it only
   // leaves a complete checkpoint, which --resume would turn into the same files).
   return checkpoint->remove();
 }
-
 }  // namespace loopscope

@@ -119,7 +119,8 @@ TEST(SweepCommand, UnwritableOutputIsARuntimeError) {
   const auto r =
       run_loopscope(std::string("sweep ") + kSmall + " --out " + (dir / "file").string());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("file: cannot create the directory"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot create the directory " + (dir / "file").string()), std::string::npos)
+      << r.err;
 }
 
 }  // namespace

@@ -274,15 +274,19 @@ TEST(FullDisk, SweepReportsItKeepsFinishedRunsAndResumes) {
 
 TEST(FullDisk, SweepFinalFileThatCannotBeWrittenLeavesNoTemporary) {
   const fs::path out = scratch("final_blocked");
-  fs::create_directories(out / "summary.md.tmp");  // where the sweep's temporary must go
+  // A folder where summary.md must go: every file is written whole, then they are put in
+  // place in order and summary.md cannot be. The manifest, which goes last and marks a
+  // complete folder, is not there; the checkpoint is kept for --resume.
+  fs::create_directories(out / "summary.md" / "occupied");
   auto r = run_loopscope("sweep" + grid_args() + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("cannot write " + (out / "summary.md").string() + ": Is a directory"),
             std::string::npos)
       << r.err;
-  EXPECT_EQ(files_in(out), (std::vector<std::string>{"checkpoint", "summary.md.tmp"}));
-  EXPECT_EQ(files_in(out / "summary.md.tmp"), std::vector<std::string>{});
-  fs::remove(out / "summary.md.tmp");
+  EXPECT_EQ(files_in(out), (std::vector<std::string>{"checkpoint", "runs.csv", "summary.csv",
+                                                     "summary.md", "vehicles.csv"}));
+  EXPECT_TRUE(temporaries_under(out).empty());
+  fs::remove_all(out / "summary.md");
   r = run_loopscope("sweep" + grid_args() + " --resume --quiet --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_files(out, uninterrupted());
@@ -292,7 +296,7 @@ TEST(FullDisk, SweepFolderThatCannotBeCreatedIsARuntimeError) {
   // /proc refuses new entries even to root.
   const auto r = run_loopscope("sweep" + grid_args() + " --out /proc/loopscope_no/out");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("/proc/loopscope_no/out: cannot create the directory"), std::string::npos)
+  EXPECT_NE(r.err.find("cannot create the directory /proc/loopscope_no/out"), std::string::npos)
       << r.err;
 }
 

@@ -107,6 +107,18 @@ TEST_F(FileIo, AnUnfinishedFileLeavesNothingBehind) {
   EXPECT_FALSE(discarded.commit().ok());
 }
 
+TEST_F(FileIo, AFinishedFileWaitsUnderItsTemporaryName) {
+  AtomicFile file(Path("out"));
+  ASSERT_TRUE(file.open().ok());
+  file.write("whole");
+  ASSERT_TRUE(file.finish().ok());
+  EXPECT_FALSE(fs::exists(Path("out")));
+  EXPECT_EQ(Slurp(temporary_path_for(Path("out"))), "whole");
+  ASSERT_TRUE(file.commit().ok());
+  EXPECT_EQ(Slurp(Path("out")), "whole");
+  EXPECT_EQ(EntryCount(), 1u);
+}
+
 TEST_F(FileIo, TemporaryNamesAreBesideThePathAndPerProcess) {
   EXPECT_EQ(temporary_path_for(Path("f.png")),
             Path("f.png") + ".tmp." + std::to_string(::getpid()));

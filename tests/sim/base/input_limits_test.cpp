@@ -24,6 +24,7 @@ TEST(InputLimits, JsonDepthIsTheLineOfTheFirstBracketPastTheLimit) {
 TEST(InputLimits, ByteTextUsesTheExactUnit) {
   EXPECT_EQ(limits::byte_text(int64_t{256} << 20), "256 MiB");
   EXPECT_EQ(limits::byte_text(2048), "2 KiB");
+  EXPECT_EQ(limits::byte_text(int64_t{4} << 30), "4 GiB");
   EXPECT_EQ(limits::byte_text(1000), "1000 bytes");
 }
 

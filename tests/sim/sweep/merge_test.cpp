@@ -85,7 +85,7 @@ TEST_F(SweepMergeErrors, ShardOfAnotherSweep) {
 }
 
 TEST_F(SweepMergeErrors, NotASweepDirectory) {
-  expect_refused({dirs_[0], scratch_dir("empty").string()}, "manifest.json: cannot open");
+  expect_refused({dirs_[0], scratch_dir("empty").string()}, "manifest.json: No such file or directory (is this a sweep output directory?)");
 }
 
 TEST_F(SweepMergeErrors, TamperedRunsNamesFileAndLine) {
