@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/assets.h"
+#include "cli/exit_code.h"
 #include "sim/sweep/merge.h"
 
 namespace loopscope {
@@ -21,13 +22,13 @@ CLI::App* add_merge_command(CLI::App& app, MergeCommandOptions* o) {
 int merge_command(const MergeCommandOptions& o) {
   PaperData paper;
   if (Status s = load_paper_data(asset_dir() + "/paper", &paper); !s.ok()) {
-    std::cerr << "loopscope merge: " << s.message() << "\n";
-    return 1;
+    return report_failure("merge", s);
   }
   SweepTables tables;
+  // Every shard problem is a runtime error: the shards are files, not arguments.
   if (Status s = merge_sweep(o.shards, paper, o.out, &tables); !s.ok()) {
     std::cerr << "loopscope merge: " << s.message() << "\n";
-    return 1;
+    return kExitRuntime;
   }
   if (!o.quiet) {
     std::printf("merged %zu shard%s (%lld runs) into %s/\n\n%s", o.shards.size(),

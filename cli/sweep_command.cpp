@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "cli/assets.h"
+#include "cli/exit_code.h"
 #include "cli/seed_option.h"
 #include "sim/base/file_io.h"
 #include "sim/base/input_limits.h"
@@ -70,7 +71,7 @@ Status apply_flags(const SweepCommandOptions& o, SweepGrid* grid) {
     int v = 0;
     const auto [end, ec] = std::from_chars(o.trials.data(), o.trials.data() + o.trials.size(), v);
     if (ec != std::errc() || end != o.trials.data() + o.trials.size()) {
-      return Status::Error("--trials: '" + o.trials + "' is not an integer");
+      return Status::InvalidArgument("--trials: '" + o.trials + "' is not an integer");
     }
     grid->trials = v;
   }
@@ -198,73 +199,101 @@ std::function<void(int64_t)> test_hold_hook() {
   };
 }
 
+// The grid the command line asks for: the paper's, or the grid file's, with the flags over it.
+Status read_grid(const SweepCommandOptions& o, SweepGrid* grid) {
+  if (!o.grid.empty()) {
+    std::string text;  // at most 1 MiB, refused before it is read
+    if (Status s = read_file(o.grid, limits::kMaxGridFileBytes, "the grid file", &text); !s.ok()) {
+      return s;
+    }
+    if (Status s = parse_grid_json(text, o.grid, grid); !s.ok()) return s;
+  }
+  if (Status s = apply_flags(o, grid); !s.ok()) return s;
+  if (Status s = check_grid(*grid); !s.ok()) return s.prefixed("impossible grid: ");
+  return Status::Ok();
+}
+
+// Everything a sweep needs before its first run, each checked up front: a grid the network
+// cannot hold, an unreadable file or a checkpoint of another sweep is refused before any run.
+struct SweepPlan {
+  SweepGrid grid;  // the paper's unless the command line says otherwise
+  SweepRunOptions run;
+  Network network;
+  PaperData paper;
+};
+
+Status plan_sweep(const SweepCommandOptions& o, SweepPlan* plan) {
+  if (Status s = read_grid(o, &plan->grid); !s.ok()) return s;
+  plan->run.seed = o.seed;
+  plan->run.threads = o.threads;
+  if (!o.shard.empty()) {
+    if (Status s = parse_shard(o.shard, &plan->run.shard); !s.ok()) return s.prefixed("--shard: ");
+  }
+  const std::string network_path = o.network.empty() ? default_network_path() : o.network;
+  if (Status s = load_network(network_path, &plan->network); !s.ok()) return s;
+  // Every cell of the grid is drawn before anything runs, so an impossible grid is refused
+  // up front, and the same way by every shard.
+  if (Status s = check_sweep_cells(plan->network, plan->grid, o.seed); !s.ok()) {
+    return s.prefixed("impossible grid on " + network_path + ": ");
+  }
+  if (Status s = load_paper_data(asset_dir() + "/paper", &plan->paper); !s.ok()) return s;
+  // A checkpoint left in --out is continued only with --resume, and only by the same sweep.
+  return check_checkpoint_use(
+      o.out, make_sweep_manifest(plan->network, plan->grid, o.seed, plan->run.shard), o.resume);
+}
+
+void print_resume_report(const SweepCommandOptions& o, const SweepWriteReport& report) {
+  const std::string checkpoint = checkpoint_dir(o.out);
+  if (!report.resumed) {
+    std::printf("resume: no checkpoint in %s, so the whole sweep ran\n", o.out.c_str());
+    return;
+  }
+  std::printf("resumed: %lld of %lld runs were in %s", static_cast<long long>(report.runs_resumed),
+              static_cast<long long>(report.runs), checkpoint.c_str());
+  if (report.dropped_records > 0) {
+    std::printf(" (%lld torn or invalid record%s dropped and recomputed)",
+                static_cast<long long>(report.dropped_records),
+                report.dropped_records == 1 ? "" : "s");
+  }
+  std::printf("\n");
+}
+
+void print_summary(const SweepCommandOptions& o, const SweepPlan& plan,
+                   const SweepWriteReport& report, const SweepTables& tables, double seconds) {
+  const SweepGrid& grid = plan.grid;
+  const ShardSpec& shard = plan.run.shard;
+  const int threads = sweep_thread_count(o.threads, shard.cells_in(grid.cell_count()));
+  std::printf(
+      "sweep: %lld runs (%s%lld cells x %zu configurations) on %d thread%s in %s (%.0f runs/s)\n",
+      static_cast<long long>(report.runs),
+      shard.whole() ? "" : ("shard " + shard.str() + ": ").c_str(),
+      static_cast<long long>(shard.cells_in(grid.cell_count())), grid.configs.size(), threads,
+      threads == 1 ? "" : "s", seconds_text(seconds).c_str(),
+      // The rate of this process's runs (not those a resume found done).
+      seconds > 0 ? static_cast<double>(report.runs - report.runs_resumed) / seconds : 0.0);
+  if (shard.whole()) {
+    std::printf(
+        "wrote %s/: runs.csv vehicles.csv summary.csv summary.md table1.csv table1.md "
+        "table1.tex paper-comparison.md manifest.json\n\n%s",
+        o.out.c_str(), summary_md(tables).c_str());
+  } else {
+    std::printf(
+        "wrote %s/: runs.csv vehicles.csv manifest.json (combine the shards with "
+        "loopscope merge)\n",
+        o.out.c_str());
+  }
+}
+
 }  // namespace
 
 int sweep_command(const SweepCommandOptions& o) {
-  const char* me = "loopscope sweep: ";
-  SweepGrid grid;  // the paper's
-  if (!o.grid.empty()) {
-    std::string text;  // at most 1 MiB, refused before it is read
-    if (Status s =
-            read_file(o.grid, limits::kMaxGridFileBytes, "the grid file", &text);
-        !s.ok()) {
-      std::cerr << me << s.message() << "\n";
-      return 1;
-    }
-    if (Status s = parse_grid_json(text, o.grid, &grid); !s.ok()) {
-      std::cerr << me << s.message() << "\n";
-      return 2;
-    }
-  }
-  if (Status s = apply_flags(o, &grid); !s.ok()) {
-    std::cerr << me << s.message() << "\n";
-    return 2;
-  }
-  if (Status s = check_grid(grid); !s.ok()) {
-    std::cerr << me << "impossible grid: " << s.message() << "\n";
-    return 2;
-  }
-  SweepRunOptions run;
-  run.seed = o.seed;
-  run.threads = o.threads;
-  if (!o.shard.empty()) {
-    if (Status s = parse_shard(o.shard, &run.shard); !s.ok()) {
-      std::cerr << me << s.message() << "\n";
-      return 2;
-    }
-  }
-
-  const std::string network_path = o.network.empty() ? default_network_path() : o.network;
-  Network network;
-  if (Status s = load_network(network_path, &network); !s.ok()) {
-    std::cerr << me << s.message() << "\n";
-    return 1;
-  }
-  // Every cell of the grid is drawn before anything runs, so an impossible grid is refused
-  // up front, and the same way by every shard.
-  if (Status s = check_sweep_cells(network, grid, o.seed); !s.ok()) {
-    std::cerr << me << "impossible grid on " << network_path << ": " << s.message() << "\n";
-    return 2;
-  }
-  PaperData paper;
-  if (Status s = load_paper_data(asset_dir() + "/paper", &paper); !s.ok()) {
-    std::cerr << me << s.message() << "\n";
-    return 1;
-  }
-  // A checkpoint left in --out is continued only with --resume, and only by the same sweep.
-  if (Status s = check_checkpoint_use(o.out, make_sweep_manifest(network, grid, o.seed, run.shard),
-                                      o.resume);
-      !s.ok()) {
-    std::cerr << me << s.message() << "\n";
-    return 2;
-  }
-
-  const int64_t runs =
-      run.shard.cells_in(grid.cell_count()) * static_cast<int64_t>(grid.configs.size());
-  const int threads = sweep_thread_count(o.threads, run.shard.cells_in(grid.cell_count()));
+  SweepPlan plan;
+  if (Status s = plan_sweep(o, &plan); !s.ok()) return report_failure("sweep", s);
+  const int64_t runs = plan.run.shard.cells_in(plan.grid.cell_count()) *
+                       static_cast<int64_t>(plan.grid.configs.size());
   std::atomic<int64_t> done{0};
-  run.runs_done = &done;
-  run.stop = &g_stop;
+  plan.run.runs_done = &done;
+  plan.run.stop = &g_stop;
   SweepWriteOptions write_options;
   write_options.resume = o.resume;
   write_options.on_checkpoint = test_hold_hook();
@@ -275,62 +304,29 @@ int sweep_command(const SweepCommandOptions& o) {
   install_stop_handlers();
   {
     ProgressLine progress(done, runs, !o.quiet);
-    s = write_sweep(network, grid, run, paper, o.out, &tables, write_options, &report);
+    s = write_sweep(plan.network, plan.grid, plan.run, plan.paper, o.out, &tables, write_options,
+                    &report);
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string checkpoint = checkpoint_dir(o.out);
   if (!s.ok()) {
-    std::cerr << me << s.message() << "\n";
+    const int code = report_failure("sweep", s);
     if (report.runs_finished > 0) {
-      std::cerr << me << report.runs_finished << " of " << report.runs
+      std::cerr << "loopscope sweep: " << report.runs_finished << " of " << report.runs
                 << " runs finished are kept in " << checkpoint
                 << "; once the cause is fixed, resume with: " << resume_command(o) << "\n";
     }
-    return 1;
+    return code;
   }
   if (report.interrupted) {
-    std::cerr << me << "interrupted: " << report.runs_finished << " of " << report.runs
+    std::cerr << "loopscope sweep: interrupted: " << report.runs_finished << " of " << report.runs
               << " runs finished (in " << checkpoint << "); resume with: " << resume_command(o)
               << "\n";
     return 128 + (g_signal ? static_cast<int>(g_signal) : SIGINT);
   }
-  if (!o.quiet && o.resume) {
-    if (report.resumed) {
-      std::printf("resumed: %lld of %lld runs were in %s",
-                  static_cast<long long>(report.runs_resumed), static_cast<long long>(report.runs),
-                  checkpoint.c_str());
-      if (report.dropped_records > 0) {
-        std::printf(" (%lld torn or invalid record%s dropped and recomputed)",
-                    static_cast<long long>(report.dropped_records),
-                    report.dropped_records == 1 ? "" : "s");
-      }
-      std::printf("\n");
-    } else {
-      std::printf("resume: no checkpoint in %s, so the whole sweep ran\n", o.out.c_str());
-    }
-  }
-  if (!o.quiet) {
-    std::printf(
-        "sweep: %lld runs (%s%lld cells x %zu configurations) on %d thread%s in %s (%.0f runs/s)\n",
-        static_cast<long long>(runs),
-        run.shard.whole() ? "" : ("shard " + run.shard.str() + ": ").c_str(),
-        static_cast<long long>(run.shard.cells_in(grid.cell_count())), grid.configs.size(), threads,
-        threads == 1 ? "" : "s", seconds_text(seconds).c_str(),
-        // The rate of this process's runs (not those a resume found done).
-        seconds > 0 ? static_cast<double>(runs - report.runs_resumed) / seconds : 0.0);
-    if (run.shard.whole()) {
-      std::printf(
-          "wrote %s/: runs.csv vehicles.csv summary.csv summary.md table1.csv table1.md "
-          "table1.tex paper-comparison.md manifest.json\n\n%s",
-          o.out.c_str(), summary_md(tables).c_str());
-    } else {
-      std::printf(
-          "wrote %s/: runs.csv vehicles.csv manifest.json (combine the shards with "
-          "loopscope merge)\n",
-          o.out.c_str());
-    }
-  }
+  if (!o.quiet && o.resume) print_resume_report(o, report);
+  if (!o.quiet) print_summary(o, plan, report, tables, seconds);
   return 0;
 }
 

@@ -75,26 +75,26 @@ std::vector<int> east_nodes(const Network& network) { return boundary(network, f
 Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint64_t seed,
                          Scenario* out) {
   const int n = network.node_count();
-  if (spec.vehicles < 1) return Status::Error("vehicles must be at least 1");
-  if (spec.obstacles < 0) return Status::Error("obstacles must not be negative");
-  if (!(spec.max_depart_s >= 0)) return Status::Error("departure window must be >= 0 s");
+  if (spec.vehicles < 1) return Status::InvalidArgument("vehicles must be at least 1");
+  if (spec.obstacles < 0) return Status::InvalidArgument("obstacles must not be negative");
+  if (!(spec.max_depart_s >= 0)) return Status::InvalidArgument("departure window must be >= 0 s");
   std::vector<int> sources, destinations;
   if (spec.pattern == Pattern::kLeftRight) {
     sources = west_nodes(network);
     destinations = east_nodes(network);
     if (sources.empty() || destinations.empty() || network.max_x() <= network.min_x()) {
-      return Status::Error("network '" + network.name() +
+      return Status::InvalidArgument("network '" + network.name() +
                            "' has no west/east boundary nodes for the left-right pattern");
     }
   } else {
-    if (n < 2) return Status::Error("the random pattern needs at least 2 nodes");
+    if (n < 2) return Status::InvalidArgument("the random pattern needs at least 2 nodes");
     for (int v = 0; v < n; ++v) sources.push_back(v);
     destinations = sources;
   }
   // Obstacles go on nodes that are no vehicle's source or destination: at least the
   // two endpoints of one trip are taken.
   if (spec.obstacles > n - 2) {
-    return Status::Error(std::to_string(spec.obstacles) + " obstacles cannot be placed on a " +
+    return Status::InvalidArgument(std::to_string(spec.obstacles) + " obstacles cannot be placed on a " +
                          std::to_string(n) + "-node network (at most " +
                          std::to_string(std::max(0, n - 2)) + " nodes are free)");
   }
@@ -114,7 +114,7 @@ Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint6
       int tries = 0;
       do {
         if (++tries > kMaxTripAttempts) {
-          return Status::Error("no source/destination pair with a route between them in '" +
+          return Status::InvalidArgument("no source/destination pair with a route between them in '" +
                                network.name() + "'");
         }
         v.source = pick(sources);
@@ -137,7 +137,7 @@ Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint6
     *out = std::move(s);
     return Status::Ok();
   }
-  return Status::Error(std::to_string(spec.obstacles) + " obstacles do not fit beside " +
+  return Status::InvalidArgument(std::to_string(spec.obstacles) + " obstacles do not fit beside " +
                        std::to_string(spec.vehicles) +
                        " vehicles' sources and destinations: too few free nodes");
 }

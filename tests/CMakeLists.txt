@@ -46,6 +46,7 @@ loopscope_add_tests(frames_tests render/frames loopscope_frames render_test_supp
 
 # The command line, tested as a user runs it (exit codes, messages, files); it decodes the
 # videos `render` writes (render/video/video_decoder.h).
-loopscope_add_tests(cli_tests cli loopscope_sim_io loopscope_sweep loopscope_video loopscope_png)
+loopscope_add_tests(cli_tests cli loopscope_cli_common loopscope_sim_io loopscope_sweep
+                    loopscope_video loopscope_png)
 target_compile_definitions(cli_tests PRIVATE LOOPSCOPE_BIN="$<TARGET_FILE:loopscope>")
 add_dependencies(cli_tests loopscope)

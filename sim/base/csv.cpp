@@ -57,7 +57,7 @@ Status parse_csv(std::string_view text, const std::string& name, CsvTable* out, 
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (comments && !line.empty() && line.front() == '#') continue;
     if (line.find('"') != std::string_view::npos) {
-      return Status::Error(name + ":" + std::to_string(line_no) +
+      return Status::Corrupt(name + ":" + std::to_string(line_no) +
                            ": quoted fields are not part of this CSV dialect");
     }
     std::vector<std::string> fields;
@@ -67,17 +67,17 @@ Status parse_csv(std::string_view text, const std::string& name, CsvTable* out, 
       continue;
     }
     if (line.empty()) {
-      return Status::Error(name + ":" + std::to_string(line_no) + ": empty line");
+      return Status::Corrupt(name + ":" + std::to_string(line_no) + ": empty line");
     }
     if (fields.size() != table.header.size()) {
-      return Status::Error(name + ":" + std::to_string(line_no) + ": " +
+      return Status::Corrupt(name + ":" + std::to_string(line_no) + ": " +
                            std::to_string(fields.size()) + " fields, the header has " +
                            std::to_string(table.header.size()));
     }
     table.rows.push_back(std::move(fields));
     table.row_lines.push_back(line_no);
   }
-  if (table.header.empty()) return Status::Error(name + ": empty file (no header line)");
+  if (table.header.empty()) return Status::Corrupt(name + ": empty file (no header line)");
   *out = std::move(table);
   return Status::Ok();
 }
@@ -85,7 +85,7 @@ Status parse_csv(std::string_view text, const std::string& name, CsvTable* out, 
 namespace {
 Status field_error(const std::string& name, int line, std::string_view column,
                    std::string_view field, const char* why) {
-  return Status::Error(name + ":" + std::to_string(line) + ": field '" + std::string(column) +
+  return Status::Corrupt(name + ":" + std::to_string(line) + ": field '" + std::string(column) +
                        "': '" + std::string(field) + "' " + why);
 }
 }  // namespace

@@ -80,24 +80,24 @@ Status check_checkpoint_use(const std::string& out_dir, const SweepManifest& man
   std::error_code ec;
   if (!fs::exists(dir, ec)) return Status::Ok();
   if (!resume) {
-    return Status::Error(dir + " holds the finished runs of an interrupted sweep: continue it " +
+    return Status::InvalidArgument(dir + " holds the finished runs of an interrupted sweep: continue it " +
                          "with --resume, or remove " + dir + " to start over");
   }
   const std::string name = join(dir, "manifest.json");
   std::string text;
   if (Status s = read_whole(name, &text); !s.ok()) {
-    return Status::Error("cannot resume: " + s.message() + " (remove " + dir + " to start over)");
+    return Status::InvalidArgument("cannot resume: " + s.message() + " (remove " + dir + " to start over)");
   }
   SweepManifest theirs;
   if (Status s = parse_sweep_manifest(text, name, &theirs); !s.ok()) {
-    return Status::Error("cannot resume: " + s.message() + " (remove " + dir + " to start over)");
+    return Status::InvalidArgument("cannot resume: " + s.message() + " (remove " + dir + " to start over)");
   }
   std::string what = sweep_difference(manifest, theirs);
   if (what.empty() && theirs.shard.index != manifest.shard.index) {
     what = "the shard (" + theirs.shard.str() + " vs " + manifest.shard.str() + ")";
   }
   if (!what.empty()) {
-    return Status::Error("cannot resume: " + name + ": " + what +
+    return Status::InvalidArgument("cannot resume: " + name + ": " + what +
                          " differs from this sweep's: the checkpoint is another sweep's (give " +
                          "the same flags as the interrupted sweep, or remove " + dir +
                          " to start over)");
@@ -151,7 +151,7 @@ Status SweepCheckpoint::create(const std::string& out_dir, const SweepManifest& 
   const std::string dir = checkpoint_dir(out_dir);
   std::error_code ec;
   fs::remove_all(dir, ec);
-  if (ec) return Status::Error("cannot write " + dir + ": " + ec.message());
+  if (ec) return Status::IoError("cannot write " + dir + ": " + ec.message());
   if (Status s = create_directories(dir); !s.ok()) return s;
   std::unique_ptr<SweepCheckpoint> cp(new SweepCheckpoint(dir, manifest));
   if (Status s = write_file(join(dir, "manifest.json"), sweep_manifest_json(manifest)); !s.ok()) {
@@ -367,7 +367,7 @@ Status SweepCheckpoint::write_vehicles_csv(OutputStream* out, const std::atomic<
   *stopped = false;
   const std::string path = join(dir_, "vehicles.csv");
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return Status::Error("cannot read " + path + ": " + std::strerror(errno));
+  if (fd < 0) return Status::IoError("cannot read " + path + ": " + std::strerror(errno));
   out->write(vehicles_csv_header());
   std::string chunk;
   Status status;
@@ -383,7 +383,7 @@ Status SweepCheckpoint::write_vehicles_csv(OutputStream* out, const std::atomic<
                                 static_cast<off_t>(c.vehicles_offset) + static_cast<off_t>(got));
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) {
-        status = Status::Error("cannot read " + path + ": " +
+        status = Status::IoError("cannot read " + path + ": " +
                                (n < 0 ? std::strerror(errno) : "the file is shorter than written"));
         break;
       }
@@ -402,7 +402,7 @@ Status SweepCheckpoint::remove() {
   runs_fd_ = vehicles_fd_ = -1;
   std::error_code ec;
   fs::remove_all(dir_, ec);
-  if (ec) return Status::Error("cannot remove " + dir_ + ": " + ec.message());
+  if (ec) return Status::IoError("cannot remove " + dir_ + ": " + ec.message());
   return Status::Ok();
 }
 

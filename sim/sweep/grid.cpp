@@ -39,16 +39,16 @@ namespace {
 
 template <typename T>
 Status check_list(const std::vector<T>& list, const char* field, T min, T max) {
-  if (list.empty()) return Status::Error(std::string(field) + ": must list at least one value");
+  if (list.empty()) return Status::InvalidArgument(std::string(field) + ": must list at least one value");
   std::set<T> seen;  // not a pairwise test: a 1 MiB grid can list 200,000 values
   for (size_t i = 0; i < list.size(); ++i) {
     if (list[i] < min || list[i] > max) {
-      return Status::Error(std::string(field) + ": " + std::to_string(list[i]) +
+      return Status::InvalidArgument(std::string(field) + ": " + std::to_string(list[i]) +
                            " is out of range [" + std::to_string(min) + ", " + std::to_string(max) +
                            "]");
     }
     if (!seen.insert(list[i]).second) {
-      return Status::Error(std::string(field) + ": " + std::to_string(list[i]) +
+      return Status::InvalidArgument(std::string(field) + ": " + std::to_string(list[i]) +
                            " is listed twice");
     }
   }
@@ -64,34 +64,34 @@ Status check_grid(const SweepGrid& g) {
   if (Status s = check_list(g.vehicles, "vehicles", 1, limits::kMaxVehicles); !s.ok()) return s;
   if (Status s = check_list(g.obstacles, "obstacles", 0, limits::kMaxObstacles); !s.ok()) return s;
   if (Status s = check_list(g.configs, "configs", 1, kConfigCount); !s.ok()) return s;
-  if (g.patterns.empty()) return Status::Error("patterns: must list at least one value");
+  if (g.patterns.empty()) return Status::InvalidArgument("patterns: must list at least one value");
   for (size_t i = 0; i < g.patterns.size(); ++i) {
     for (size_t j = 0; j < i; ++j) {
       if (g.patterns[i] == g.patterns[j]) {
-        return Status::Error(std::string("patterns: ") + pattern_name(g.patterns[i]) +
+        return Status::InvalidArgument(std::string("patterns: ") + pattern_name(g.patterns[i]) +
                              " is listed twice");
       }
     }
   }
   if (g.trials < 1) {
-    return Status::Error("trials: must be at least 1 (got " + std::to_string(g.trials) + ")");
+    return Status::InvalidArgument("trials: must be at least 1 (got " + std::to_string(g.trials) + ")");
   }
   if (g.trials > limits::kMaxTrials) {
-    return Status::Error("trials: " + std::to_string(g.trials) + " is too many (limit " +
+    return Status::InvalidArgument("trials: " + std::to_string(g.trials) + " is too many (limit " +
                          std::to_string(limits::kMaxTrials) + ")");
   }
   if (!std::isfinite(g.max_depart_s) || g.max_depart_s < 0) {
-    return Status::Error("max_depart_s: must be a finite number >= 0");
+    return Status::InvalidArgument("max_depart_s: must be a finite number >= 0");
   }
   if (g.max_depart_s > limits::kMaxSeconds) {
-    return Status::Error("max_depart_s: too large (limit " +
+    return Status::InvalidArgument("max_depart_s: too large (limit " +
                          std::to_string(static_cast<int64_t>(limits::kMaxSeconds)) + ")");
   }
   // Every run is kept in memory until the tables are written: refuse absurd grids up front.
   // The lists are at most 100,000 long each, so the product cannot overflow before the test.
   const int64_t per_trial = g.condition_count() * static_cast<int64_t>(g.configs.size());
   if (per_trial > limits::kMaxSweepRuns / g.trials) {
-    return Status::Error("the grid has more than " + std::to_string(limits::kMaxSweepRuns) +
+    return Status::InvalidArgument("the grid has more than " + std::to_string(limits::kMaxSweepRuns) +
                          " runs (limit " + std::to_string(limits::kMaxSweepRuns) + ")");
   }
   return Status::Ok();
@@ -100,7 +100,7 @@ Status check_grid(const SweepGrid& g) {
 namespace {
 
 Status field_error(const std::string& name, const std::string& field, const std::string& why) {
-  return Status::Error(name + ": field '" + field + "': " + why);
+  return Status::InvalidArgument(name + ": field '" + field + "': " + why);
 }
 
 Status read_int(const nlohmann::json& j, const std::string& name, const std::string& field,
@@ -131,11 +131,11 @@ Status read_int_list(const nlohmann::json& j, const std::string& name, const std
 
 Status parse_grid_json(std::string_view text, const std::string& name, SweepGrid* out) {
   if (static_cast<int64_t>(text.size()) > limits::kMaxGridFileBytes) {
-    return Status::Error(name + ": the grid is larger than the limit (limit " +
+    return Status::LimitExceeded(name + ": the grid is larger than the limit (limit " +
                          limits::byte_text(limits::kMaxGridFileBytes) + ")");
   }
   if (const int line = limits::json_too_deep_line(text); line > 0) {
-    return Status::Error(name + ":" + std::to_string(line) + ": JSON nesting deeper than " +
+    return Status::LimitExceeded(name + ":" + std::to_string(line) + ": JSON nesting deeper than " +
                          std::to_string(limits::kMaxJsonDepth) + " (limit " +
                          std::to_string(limits::kMaxJsonDepth) + ")");
   }
@@ -144,11 +144,11 @@ Status parse_grid_json(std::string_view text, const std::string& name, SweepGrid
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     // nlohmann's message carries the line and column.
-    return Status::Error(name + ": not valid JSON: " + e.what());
+    return Status::InvalidArgument(name + ": not valid JSON: " + e.what());
   } catch (const nlohmann::json::exception& e) {  // out_of_range: a number such as 1e999
-    return Status::Error(name + ": not valid JSON: a number overflows a double (" + e.what() + ")");
+    return Status::InvalidArgument(name + ": not valid JSON: a number overflows a double (" + e.what() + ")");
   }
-  if (!j.is_object()) return Status::Error(name + ": must be a JSON object");
+  if (!j.is_object()) return Status::InvalidArgument(name + ": must be a JSON object");
   SweepGrid g;
   for (const auto& [key, value] : j.items()) {
     Status s;
@@ -181,7 +181,7 @@ Status parse_grid_json(std::string_view text, const std::string& name, SweepGrid
     }
     if (!s.ok()) return s;
   }
-  if (Status s = check_grid(g); !s.ok()) return Status::Error(name + ": " + s.message());
+  if (Status s = check_grid(g); !s.ok()) return s.prefixed(name + ": ");
   *out = std::move(g);
   return Status::Ok();
 }
@@ -229,7 +229,7 @@ Status parse_int_list(std::string_view text, std::string_view field, std::vector
     int v = 0;
     const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
     if (part.empty() || ec != std::errc() || end != part.data() + part.size()) {
-      return Status::Error(
+      return Status::InvalidArgument(
           std::string(field) + ": '" + std::string(part) +
           "' is not an integer (expected a comma-separated list such as 15,35,55)");
     }
@@ -244,7 +244,7 @@ Status parse_pattern_list(std::string_view text, std::vector<Pattern>* out) {
   for (std::string_view part : split_commas(text)) {
     Pattern p;
     if (!parse_pattern(std::string(part), &p)) {
-      return Status::Error("patterns: '" + std::string(part) +
+      return Status::InvalidArgument("patterns: '" + std::string(part) +
                            "' is not a pattern (left-right, random)");
     }
     list.push_back(p);

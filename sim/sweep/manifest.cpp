@@ -82,10 +82,10 @@ Status parse_sweep_manifest(std::string_view text, const std::string& name, Swee
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    return Status::Error(name + ": not valid JSON: " + e.what());
+    return Status::Corrupt(name + ": not valid JSON: " + e.what());
   }
   auto bad = [&](const std::string& field, const std::string& why) {
-    return Status::Error(name + ": field '" + field + "': " + why);
+    return Status::Corrupt(name + ": field '" + field + "': " + why);
   };
   if (!j.is_object() || j.value("format", "") != kSweepFormat) {
     return bad("format", std::string("is not \"") + kSweepFormat + "\": not a sweep manifest");
@@ -106,7 +106,7 @@ Status parse_sweep_manifest(std::string_view text, const std::string& name, Swee
     m.shard.index = shard.at("index").get<int>();
     m.shard.count = shard.at("count").get<int>();
   } catch (const nlohmann::json::exception& e) {
-    return Status::Error(name + ": " + e.what());
+    return Status::Corrupt(name + ": " + e.what());
   }
   if (m.shard.count < 1 || m.shard.index < 1 || m.shard.index > m.shard.count) {
     return bad("shard", "index must be in 1..count");
@@ -139,7 +139,7 @@ std::string sweep_difference(const SweepManifest& a, const SweepManifest& b) {
 Status same_sweep(const SweepManifest& a, const std::string& a_name, const SweepManifest& b,
                   const std::string& b_name) {
   if (const std::string what = sweep_difference(a, b); !what.empty()) {
-    return Status::Error(b_name + ": " + what + " differs from " + a_name +
+    return Status::InvalidArgument(b_name + ": " + what + " differs from " + a_name +
                          ": not shards of the same sweep");
   }
   return Status::Ok();

@@ -36,7 +36,7 @@ Status check_shard_runs(const SweepManifest& m, const std::string& name,
   const auto nconf = static_cast<int64_t>(m.grid.configs.size());
   const int64_t expected = m.shard.cells_in(m.grid.cell_count()) * nconf;
   if (static_cast<int64_t>(runs.size()) != expected) {
-    return Status::Error(name + ": " + std::to_string(runs.size()) + " runs, but shard " +
+    return Status::Corrupt(name + ": " + std::to_string(runs.size()) + " runs, but shard " +
                          m.shard.str() + " of this grid has " + std::to_string(expected));
   }
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -69,7 +69,7 @@ Status check_shard_runs(const SweepManifest& m, const std::string& name,
     check("config", r.config, config);
     check("seed", r.seed, seed);
     if (!field.empty()) {
-      return Status::Error(name + ":" + std::to_string(i + 2) + ": field '" + field +
+      return Status::Corrupt(name + ":" + std::to_string(i + 2) + ": field '" + field +
                            "': " + found + ", but row " + std::to_string(i + 1) + " of shard " +
                            m.shard.str() + " is run " + std::to_string(run) + " (cell " +
                            std::to_string(cell.index) + ", config " + std::to_string(config) +
@@ -92,7 +92,7 @@ struct VehicleReader {
     return true;
   }
   Status error(const std::string& why) const {
-    return Status::Error(path + ":" + std::to_string(line) + ": " + why);
+    return Status::Corrupt(path + ":" + std::to_string(line) + ": " + why);
   }
 };
 
@@ -121,14 +121,14 @@ Status order_shards(std::span<const std::string> dirs, const std::vector<SweepMa
   for (size_t i = 0; i < dirs.size(); ++i) {
     int& slot = (*dir_of_shard)[static_cast<size_t>(manifests[i].shard.index - 1)];
     if (slot >= 0) {
-      return Status::Error("shard " + manifests[i].shard.str() + " is given twice: " +
+      return Status::InvalidArgument("shard " + manifests[i].shard.str() + " is given twice: " +
                            dirs[static_cast<size_t>(slot)] + " and " + dirs[i]);
     }
     slot = static_cast<int>(i);
   }
   for (int k = 0; k < count; ++k) {
     if ((*dir_of_shard)[static_cast<size_t>(k)] < 0) {
-      return Status::Error("shard " + std::to_string(k + 1) + "/" + std::to_string(count) +
+      return Status::NotFound("shard " + std::to_string(k + 1) + "/" + std::to_string(count) +
                            " is missing (" + std::to_string(dirs.size()) + " of " +
                            std::to_string(count) + " shards given)");
     }
@@ -164,7 +164,7 @@ Status open_vehicle_readers(std::span<const std::string> dirs, const std::vector
     if (!reader->in) return read_error(reader->path, errno);
     std::string first;
     if (!std::getline(reader->in, first) || first + "\n" != header) {
-      return Status::Error(reader->path + ":1: not a vehicles.csv header");
+      return Status::Corrupt(reader->path + ":1: not a vehicles.csv header");
     }
     readers->push_back(std::move(reader));
   }
@@ -219,7 +219,7 @@ Status copy_vehicles(const SweepGrid& grid, std::vector<std::unique_ptr<VehicleR
 
 Status merge_sweep(std::span<const std::string> dirs, const PaperData& paper,
                    const std::string& out_dir, SweepTables* tables) {
-  if (dirs.empty()) return Status::Error("no shard directories given");
+  if (dirs.empty()) return Status::InvalidArgument("no shard directories given");
   std::vector<SweepManifest> manifests;
   if (Status s = read_manifests(dirs, &manifests); !s.ok()) return s;
   std::vector<int> dir_of_shard;

@@ -21,7 +21,7 @@ Status check_header(const CsvTable& t, const std::string& name,
   if (t.header != expected) {
     std::string want;
     for (const std::string& c : expected) want += (want.empty() ? "" : ",") + c;
-    return Status::Error(name + ": the header must be " + want);
+    return Status::Corrupt(name + ": the header must be " + want);
   }
   return Status::Ok();
 }
@@ -37,7 +37,7 @@ Status read_config(const std::string& field, const std::string& name, int line, 
   int64_t v = 0;
   if (Status s = csv_int(field, name, line, "config", &v); !s.ok()) return s;
   if (v < 1 || v > 6) {
-    return Status::Error(name + ":" + std::to_string(line) + ": field 'config': " + field +
+    return Status::Corrupt(name + ":" + std::to_string(line) + ": field 'config': " + field +
                          " is not 1..6");
   }
   *id = static_cast<int>(v);
@@ -46,7 +46,7 @@ Status read_config(const std::string& field, const std::string& name, int line, 
 
 Status read_file(const std::string& path, std::string* text) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::Error(path + ": cannot open the paper's table");
+  if (!in) return Status::IoError(path + ": cannot open the paper's table");
   std::ostringstream s;
   s << in.rdbuf();
   *text = s.str();
@@ -75,7 +75,7 @@ Status parse_paper_table1(std::string_view text, const std::string& name, PaperD
     if (Status s = csv_int(f[0], name, line, "vehicles", &vehicles); !s.ok()) return s;
     if (Status s = csv_int(f[1], name, line, "obstacles", &obstacles); !s.ok()) return s;
     if (!parse_pattern(f[2], &pattern)) {
-      return Status::Error(name + ":" + std::to_string(line) + ": field 'pattern': '" + f[2] +
+      return Status::Corrupt(name + ":" + std::to_string(line) + ": field 'pattern': '" + f[2] +
                            "' is not left-right or random");
     }
     if (Status s = read_config(f[3], name, line, &id); !s.ok()) return s;
@@ -89,7 +89,7 @@ Status parse_paper_table1(std::string_view text, const std::string& name, PaperD
       seen.push_back({});
     }
     if (seen[r][static_cast<size_t>(id - 1)]) {
-      return Status::Error(name + ":" + std::to_string(line) + ": field 'config': config " + f[3] +
+      return Status::Corrupt(name + ":" + std::to_string(line) + ": field 'config': config " + f[3] +
                            " of this row is listed twice");
     }
     seen[r][static_cast<size_t>(id - 1)] = true;
@@ -101,7 +101,7 @@ Status parse_paper_table1(std::string_view text, const std::string& name, PaperD
   for (size_t r = 0; r < rows.size(); ++r) {
     for (int id = 1; id <= 6; ++id) {
       if (!seen[r][static_cast<size_t>(id - 1)]) {
-        return Status::Error(name + ": row " + std::to_string(rows[r].vehicles) + "," +
+        return Status::Corrupt(name + ": row " + std::to_string(rows[r].vehicles) + "," +
                              std::to_string(rows[r].obstacles) + "," +
                              pattern_name(rows[r].pattern) + " lacks config " + std::to_string(id));
       }
@@ -124,7 +124,7 @@ Status parse_paper_table2(std::string_view text, const std::string& name, PaperD
     int id = 0;
     if (Status s = read_config(t.rows[i][0], name, t.row_lines[i], &id); !s.ok()) return s;
     if (seen[static_cast<size_t>(id - 1)]) {
-      return Status::Error(name + ":" + std::to_string(t.row_lines[i]) +
+      return Status::Corrupt(name + ":" + std::to_string(t.row_lines[i]) +
                            ": field 'config': listed twice");
     }
     seen[static_cast<size_t>(id - 1)] = true;
@@ -136,7 +136,7 @@ Status parse_paper_table2(std::string_view text, const std::string& name, PaperD
   }
   for (int id = 1; id <= 6; ++id) {
     if (!seen[static_cast<size_t>(id - 1)]) {
-      return Status::Error(name + ": lacks config " + std::to_string(id));
+      return Status::Corrupt(name + ": lacks config " + std::to_string(id));
     }
   }
   out->table2 = values;

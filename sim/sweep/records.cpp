@@ -95,13 +95,13 @@ Status parse_runs_csv(std::string_view text, const std::string& name, std::vecto
   const std::vector<std::string_view> expected =
       split_csv_line(std::string_view(header).substr(0, header.size() - 1));
   if (table.header.size() != expected.size()) {
-    return Status::Error(name + ":1: not a runs.csv header (" +
+    return Status::Corrupt(name + ":1: not a runs.csv header (" +
                          std::to_string(table.header.size()) + " columns, expected " +
                          std::to_string(expected.size()) + ")");
   }
   for (size_t c = 0; c < expected.size(); ++c) {
     if (table.header[c] != expected[c]) {
-      return Status::Error(name + ":1: column " + std::to_string(c + 1) + " is '" +
+      return Status::Corrupt(name + ":1: column " + std::to_string(c + 1) + " is '" +
                            table.header[c] + "', expected '" + std::string(expected[c]) + "'");
     }
   }
@@ -117,7 +117,7 @@ Status parse_runs_csv(std::string_view text, const std::string& name, std::vecto
       Status s = csv_int(f[col], name, line, expected[col], &v);
       if (s.ok()) {
         if (v < INT32_MIN || v > INT32_MAX) {
-          return Status::Error(name + ":" + std::to_string(line) + ": field '" +
+          return Status::Corrupt(name + ":" + std::to_string(line) + ": field '" +
                                std::string(expected[col]) + "': out of range");
         }
         *target = static_cast<std::remove_pointer_t<decltype(target)>>(v);
@@ -133,13 +133,13 @@ Status parse_runs_csv(std::string_view text, const std::string& name, std::vecto
     if (s = int_field(2, &r.vehicles); !s.ok()) return s;
     if (s = int_field(3, &r.obstacles); !s.ok()) return s;
     if (!parse_pattern(f[4], &r.pattern)) {
-      return Status::Error(name + ":" + std::to_string(line) + ": field 'pattern': '" + f[4] +
+      return Status::Corrupt(name + ":" + std::to_string(line) + ": field 'pattern': '" + f[4] +
                            "' is not left-right or random");
     }
     if (s = int_field(5, &r.trial); !s.ok()) return s;
     if (s = int_field(6, &r.config); !s.ok()) return s;
     if (r.config < 1 || r.config > kConfigCount || f[7] != config_by_id(r.config).name) {
-      return Status::Error(name + ":" + std::to_string(line) + ": field 'config_name': '" + f[7] +
+      return Status::Corrupt(name + ":" + std::to_string(line) + ": field 'config_name': '" + f[7] +
                            "' does not name configuration '" + f[6] + "'");
     }
     if (s = csv_uint(f[8], name, line, expected[8], &r.seed); !s.ok()) return s;

@@ -86,7 +86,7 @@ Status check_sweep_cells(const Network& network, const SweepGrid& grid, uint64_t
     if (Status s =
             generate_scenario(network, cell.spec, cell_seed(seed, cell.spec, cell.trial), &scratch);
         !s.ok()) {
-      return Status::Error(cell_name(cell) + ": " + s.message());
+      return s.prefixed(cell_name(cell) + ": ");
     }
   }
   return Status::Ok();
@@ -132,7 +132,7 @@ Status run_sweep(const Network& network, const SweepGrid& grid, const SweepRunOp
       result.seed = cell_seed(options.seed, result.cell.spec, result.cell.trial);
       if (Status s = generate_scenario(network, result.cell.spec, result.seed, &scenario);
           !s.ok()) {
-        delivery.fail(Status::Error(cell_name(result.cell) + ": " + s.message()));
+        delivery.fail(s.prefixed(cell_name(result.cell) + ": "));
         return;
       }
       result.runs.reserve(configs.size());

@@ -18,10 +18,10 @@ Status parse_shard(std::string_view text, ShardSpec* out) {
   ShardSpec s;
   if (slash == std::string_view::npos || !parse(text.substr(0, slash), &s.index) ||
       !parse(text.substr(slash + 1), &s.count)) {
-    return Status::Error("--shard: '" + std::string(text) + "' is not K/N (for example 3/10)");
+    return Status::InvalidArgument("'" + std::string(text) + "' is not K/N (for example 3/10)");
   }
   if (s.count < 1 || s.index < 1 || s.index > s.count) {
-    return Status::Error("--shard: '" + std::string(text) + "' needs 1 <= K <= N");
+    return Status::InvalidArgument("'" + std::string(text) + "' needs 1 <= K <= N");
   }
   *out = s;
   return Status::Ok();

@@ -55,7 +55,7 @@ const ConfigSummary* SweepTables::find_summary(int config) const {
 Status build_sweep_tables(const SweepGrid& grid, std::span<const RunRecord> records,
                           SweepTables* out) {
   if (static_cast<int64_t>(records.size()) != grid.run_count()) {
-    return Status::Error("the tables need all " + std::to_string(grid.run_count()) +
+    return Status::InvalidArgument("the tables need all " + std::to_string(grid.run_count()) +
                          " runs of the grid, got " + std::to_string(records.size()));
   }
   const size_t nconf = grid.configs.size();
