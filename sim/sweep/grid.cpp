@@ -4,10 +4,14 @@
 #include <charconv>
 #include <cmath>
 #include <set>
+#include <string>
+#include <vector>
 
-#include "sim/config.h"
+#include <nlohmann/json.hpp>
+
 #include "sim/base/file_io.h"
 #include "sim/base/input_limits.h"
+#include "sim/config.h"
 
 namespace loopscope {
 
@@ -39,17 +43,18 @@ namespace {
 
 template <typename T>
 Status check_list(const std::vector<T>& list, const char* field, T min, T max) {
-  if (list.empty()) return Status::InvalidArgument(std::string(field) + ": must list at least one value");
+  if (list.empty())
+    return Status::InvalidArgument(std::string(field) + ": must list at least one value");
   std::set<T> seen;  // not a pairwise test: a 1 MiB grid can list 200,000 values
   for (size_t i = 0; i < list.size(); ++i) {
     if (list[i] < min || list[i] > max) {
       return Status::InvalidArgument(std::string(field) + ": " + std::to_string(list[i]) +
-                           " is out of range [" + std::to_string(min) + ", " + std::to_string(max) +
-                           "]");
+                                     " is out of range [" + std::to_string(min) + ", " +
+                                     std::to_string(max) + "]");
     }
     if (!seen.insert(list[i]).second) {
       return Status::InvalidArgument(std::string(field) + ": " + std::to_string(list[i]) +
-                           " is listed twice");
+                                     " is listed twice");
     }
   }
   return Status::Ok();
@@ -69,30 +74,32 @@ Status check_grid(const SweepGrid& g) {
     for (size_t j = 0; j < i; ++j) {
       if (g.patterns[i] == g.patterns[j]) {
         return Status::InvalidArgument(std::string("patterns: ") + pattern_name(g.patterns[i]) +
-                             " is listed twice");
+                                       " is listed twice");
       }
     }
   }
   if (g.trials < 1) {
-    return Status::InvalidArgument("trials: must be at least 1 (got " + std::to_string(g.trials) + ")");
+    return Status::InvalidArgument("trials: must be at least 1 (got " + std::to_string(g.trials) +
+                                   ")");
   }
   if (g.trials > limits::kMaxTrials) {
     return Status::InvalidArgument("trials: " + std::to_string(g.trials) + " is too many (limit " +
-                         std::to_string(limits::kMaxTrials) + ")");
+                                   std::to_string(limits::kMaxTrials) + ")");
   }
   if (!std::isfinite(g.max_depart_s) || g.max_depart_s < 0) {
     return Status::InvalidArgument("max_depart_s: must be a finite number >= 0");
   }
   if (g.max_depart_s > limits::kMaxSeconds) {
     return Status::InvalidArgument("max_depart_s: too large (limit " +
-                         std::to_string(static_cast<int64_t>(limits::kMaxSeconds)) + ")");
+                                   std::to_string(static_cast<int64_t>(limits::kMaxSeconds)) + ")");
   }
   // Every run is kept in memory until the tables are written: refuse absurd grids up front.
   // The lists are at most 100,000 long each, so the product cannot overflow before the test.
   const int64_t per_trial = g.condition_count() * static_cast<int64_t>(g.configs.size());
   if (per_trial > limits::kMaxSweepRuns / g.trials) {
-    return Status::InvalidArgument("the grid has more than " + std::to_string(limits::kMaxSweepRuns) +
-                         " runs (limit " + std::to_string(limits::kMaxSweepRuns) + ")");
+    return Status::InvalidArgument("the grid has more than " +
+                                   std::to_string(limits::kMaxSweepRuns) + " runs (limit " +
+                                   std::to_string(limits::kMaxSweepRuns) + ")");
   }
   return Status::Ok();
 }
@@ -132,12 +139,12 @@ Status read_int_list(const nlohmann::json& j, const std::string& name, const std
 Status parse_grid_json(std::string_view text, const std::string& name, SweepGrid* out) {
   if (static_cast<int64_t>(text.size()) > limits::kMaxGridFileBytes) {
     return Status::LimitExceeded(name + ": the grid is larger than the limit (limit " +
-                         limits::byte_text(limits::kMaxGridFileBytes) + ")");
+                                 limits::byte_text(limits::kMaxGridFileBytes) + ")");
   }
   if (const int line = limits::json_too_deep_line(text); line > 0) {
     return Status::LimitExceeded(name + ":" + std::to_string(line) + ": JSON nesting deeper than " +
-                         std::to_string(limits::kMaxJsonDepth) + " (limit " +
-                         std::to_string(limits::kMaxJsonDepth) + ")");
+                                 std::to_string(limits::kMaxJsonDepth) + " (limit " +
+                                 std::to_string(limits::kMaxJsonDepth) + ")");
   }
   nlohmann::json j;
   try {
@@ -146,7 +153,8 @@ Status parse_grid_json(std::string_view text, const std::string& name, SweepGrid
     // nlohmann's message carries the line and column.
     return Status::InvalidArgument(name + ": not valid JSON: " + e.what());
   } catch (const nlohmann::json::exception& e) {  // out_of_range: a number such as 1e999
-    return Status::InvalidArgument(name + ": not valid JSON: a number overflows a double (" + e.what() + ")");
+    return Status::InvalidArgument(name + ": not valid JSON: a number overflows a double (" +
+                                   e.what() + ")");
   }
   if (!j.is_object()) return Status::InvalidArgument(name + ": must be a JSON object");
   SweepGrid g;
@@ -188,8 +196,7 @@ Status parse_grid_json(std::string_view text, const std::string& name, SweepGrid
 
 Status load_grid_json(const std::string& path, SweepGrid* out) {
   std::string text;
-  if (Status s = read_file(path, limits::kMaxGridFileBytes, "the grid file", &text);
-      !s.ok())
+  if (Status s = read_file(path, limits::kMaxGridFileBytes, "the grid file", &text); !s.ok())
     return s;
   return parse_grid_json(text, path, out);
 }
@@ -245,7 +252,7 @@ Status parse_pattern_list(std::string_view text, std::vector<Pattern>* out) {
     Pattern p;
     if (!parse_pattern(std::string(part), &p)) {
       return Status::InvalidArgument("patterns: '" + std::string(part) +
-                           "' is not a pattern (left-right, random)");
+                                     "' is not a pattern (left-right, random)");
     }
     list.push_back(p);
   }

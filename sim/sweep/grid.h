@@ -11,10 +11,10 @@
 #include <string_view>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
-#include "sim/scenario.h"
 #include "sim/base/status.h"
+#include "sim/scenario.h"
 
 namespace loopscope {
 

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/base/json_text.h"
+
 namespace loopscope {
 
 namespace {
@@ -74,7 +76,7 @@ std::string sweep_manifest_json(const SweepManifest& m) {
                 {"cells", shard_cells},
                 {"runs", shard_cells * static_cast<int64_t>(m.grid.configs.size())},
                 {"assignment", "cell c belongs to shard (c mod count) + 1"}};
-  return j.dump(2) + "\n";
+  return json_text(j, 2) + "\n";
 }
 
 Status parse_sweep_manifest(std::string_view text, const std::string& name, SweepManifest* out) {
@@ -112,7 +114,8 @@ Status parse_sweep_manifest(std::string_view text, const std::string& name, Swee
     return bad("shard", "index must be in 1..count");
   }
   if (!j.contains("grid")) return bad("grid", "is missing");
-  if (Status s = parse_grid_json(j["grid"].dump(), name + " (grid)", &m.grid); !s.ok()) return s;
+  if (Status s = parse_grid_json(json_text(j["grid"]), name + " (grid)", &m.grid); !s.ok())
+    return s;
   *out = std::move(m);
   return Status::Ok();
 }
@@ -140,7 +143,7 @@ Status same_sweep(const SweepManifest& a, const std::string& a_name, const Sweep
                   const std::string& b_name) {
   if (const std::string what = sweep_difference(a, b); !what.empty()) {
     return Status::InvalidArgument(b_name + ": " + what + " differs from " + a_name +
-                         ": not shards of the same sweep");
+                                   ": not shards of the same sweep");
   }
   return Status::Ok();
 }
