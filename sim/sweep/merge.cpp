@@ -5,11 +5,13 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "sim/base/csv.h"
 #include "sim/base/file_io.h"
 #include "sim/base/input_limits.h"
+#include "sim/sweep/checkpoint.h"
 #include "sim/sweep/manifest.h"
 #include "sim/sweep/output.h"
 #include "sim/sweep/records.h"
@@ -96,12 +98,27 @@ struct VehicleReader {
   }
 };
 
+// A shard folder with a checkpoint but no manifest.json is a shard that was stopped before
+// its final files (a cluster task killed at its time limit, cancelled or failed): say that,
+// rather than only that manifest.json cannot be read.
+Status check_shard_finished(const std::string& dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(in_dir(dir, "manifest.json"), ec) ||
+      !std::filesystem::is_directory(checkpoint_dir(dir), ec)) {
+    return Status::Ok();
+  }
+  return Status::NotFound(dir + ": this shard has not finished (" + checkpoint_dir(dir) +
+                          " is there, its final files are not): run its sweep again with the "
+                          "same flags and --resume, then merge");
+}
+
 // Every shard's manifest, checked to belong to one sweep.
 Status read_manifests(std::span<const std::string> dirs, std::vector<SweepManifest>* out) {
   out->assign(dirs.size(), SweepManifest{});
   for (size_t i = 0; i < dirs.size(); ++i) {
     std::string text;
     const std::string name = in_dir(dirs[i], "manifest.json");
+    if (Status s = check_shard_finished(dirs[i]); !s.ok()) return s;
     if (Status s = read_text(name, &text); !s.ok()) return s;
     if (Status s = parse_sweep_manifest(text, name, &(*out)[i]); !s.ok()) return s;
     if (i == 0) continue;

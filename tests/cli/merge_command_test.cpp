@@ -57,6 +57,76 @@ TEST(MergeCommand, IncompleteShardSetIsARuntimeError) {
   EXPECT_FALSE(fs::exists(out / "runs.csv"));
 }
 
+// Shards 1-3 of kGrid into <name>/shard-K, as scripts/slurm/sweep.sbatch names them.
+fs::path shards_in(const std::string& name, const std::string& grid = kGrid) {
+  const fs::path root = scratch(name);
+  for (int k = 1; k <= 3; ++k) {
+    const fs::path shard = root / ("shard-" + std::to_string(k));
+    const auto r = run_loopscope("sweep " + grid + " --quiet --shard " + std::to_string(k) +
+                                 "/3 --out " + shard.string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+  return root;
+}
+
+std::string shard_args(const fs::path& root) {
+  return (root / "shard-1").string() + " " + (root / "shard-2").string() + " " +
+         (root / "shard-3").string();
+}
+
+TEST(MergeCommand, MissingShardFolderIsNamedAndNothingIsWritten) {
+  const fs::path root = shards_in("lost");
+  fs::remove_all(root / "shard-2");  // a task that never ran
+  const fs::path out = root / "merged";
+  const auto r = run_loopscope("merge " + shard_args(root) + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("loopscope merge: cannot read " + (root / "shard-2").string() +
+                       "/manifest.json: No such file or directory"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(MergeCommand, UnfinishedShardIsNamedAndNothingIsWritten) {
+  const fs::path root = shards_in("unfinished");
+  // Shard 2 stopped mid-run, as a cancelled or timed-out task leaves it: the test hook holds
+  // it after one cell (cli/sweep_command.cpp) until SIGTERM.
+  const fs::path shard = root / "shard-2";
+  fs::remove_all(shard);
+  const std::string checkpoint_runs = (shard / "checkpoint" / "runs.csv").string();
+  const auto stopped = testing::run_command(
+      "LOOPSCOPE_TEST_HOLD_AFTER_CELLS=1 " + std::string(LOOPSCOPE_BIN) + " sweep " + kGrid +
+      " --quiet --threads 1 --shard 2/3 --out " + shard.string() + " 2>/dev/null & pid=$!; " +
+      "for i in $(seq 1200); do [ \"$(cat " + checkpoint_runs +
+      " 2>/dev/null | wc -l)\" -ge 7 ] && break; sleep 0.05; done; kill -TERM $pid; wait $pid; "
+      "echo $?");
+  ASSERT_EQ(stopped.out, "143\n") << stopped.err;
+  ASSERT_TRUE(fs::is_directory(shard / "checkpoint"));
+  const fs::path out = root / "merged";
+  const auto r = run_loopscope("merge " + shard_args(root) + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("loopscope merge: " + shard.string() + ": this shard has not finished"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(MergeCommand, ForeignShardIsNamedAndNothingIsWritten) {
+  const fs::path mine = shards_in("mine");
+  const fs::path other = shards_in("other", "--vehicles 5,12 --obstacles 4 --trials 2 --seed 10");
+  const fs::path out = mine / "merged";
+  const std::string foreign = (other / "shard-2").string();
+  const auto r = run_loopscope("merge " + (mine / "shard-1").string() + " " + foreign + " " +
+                               (mine / "shard-3").string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(
+      r.err.find("loopscope merge: " + foreign + "/manifest.json: the seed (10 vs 9) differs"),
+      std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(MergeCommand, MissingArgumentsAreUsageErrors) {
   EXPECT_EQ(run_loopscope("merge --out x").exit_code, 2);
   EXPECT_EQ(run_loopscope("merge somedir").exit_code, 2);

@@ -80,6 +80,22 @@ TEST(SweepCommand, BadFlagsAreUsageErrors) {
   EXPECT_NE(r.err.find("trials: must be at least 1 (got 0)"), std::string::npos) << r.err;
 }
 
+// A job array's task index outside 1..N (an --array=0-3 or 1-5 for 4 shards) is refused
+// before anything is read or run: before the network, and before a checkpoint in --out.
+TEST(SweepCommand, ShardOutsideTheArrayIsRefusedUpFront) {
+  for (const char* shard : {"5/4", "0/4"}) {
+    const fs::path out = scratch("outside");
+    const auto r = run_loopscope(std::string("sweep --network /no/such/network.graphml --shard ") +
+                                 shard + " --resume --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << shard;
+    EXPECT_NE(
+        r.err.find(std::string("loopscope sweep: --shard: '") + shard + "' needs 1 <= K <= N"),
+        std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(out)) << shard;
+  }
+}
+
 TEST(SweepCommand, ImpossibleGridIsRefusedUpFrontAndWritesNothing) {
   const fs::path out = scratch("impossible");
   auto r = run_loopscope("sweep --obstacles 6,85 --out " + out.string());
@@ -108,7 +124,8 @@ TEST(SweepCommand, BadGridFileNamesFileAndField) {
       << r.err;
   r = run_loopscope("sweep --grid " + (dir / "missing.json").string());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("cannot read " + (dir / "missing.json").string() + ": No such file"), std::string::npos)
+  EXPECT_NE(r.err.find("cannot read " + (dir / "missing.json").string() + ": No such file"),
+            std::string::npos)
       << r.err;
 }
 

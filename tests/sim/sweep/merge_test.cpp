@@ -85,7 +85,17 @@ TEST_F(SweepMergeErrors, ShardOfAnotherSweep) {
 }
 
 TEST_F(SweepMergeErrors, NotASweepDirectory) {
-  expect_refused({dirs_[0], scratch_dir("empty").string()}, "manifest.json: No such file or directory (is this a sweep output directory?)");
+  expect_refused({dirs_[0], scratch_dir("empty").string()},
+                 "manifest.json: No such file or directory (is this a sweep output directory?)");
+}
+
+TEST_F(SweepMergeErrors, UnfinishedShardIsNamed) {
+  // What a stopped shard leaves: its checkpoint, no final files.
+  const fs::path shard = dirs_[1];
+  for (const char* f : {"manifest.json", "runs.csv", "vehicles.csv"}) fs::remove(shard / f);
+  fs::create_directories(shard / "checkpoint");
+  expect_refused(dirs_, dirs_[1] + ": this shard has not finished (" + dirs_[1] +
+                            "/checkpoint is there, its final files are not)");
 }
 
 TEST_F(SweepMergeErrors, TamperedRunsNamesFileAndLine) {
