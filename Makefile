@@ -4,13 +4,14 @@
 # And what CI (.ci/run) adds:
 #   make test-sanitize   the whole suite again, built by clang with ASan + UBSan
 #   make fuzz-smoke      a short bounded run of every libFuzzer target (FUZZ_SECONDS each)
+#   make test-slurm      the sharded sweep on a real one-node Slurm cluster and GNU parallel
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps configure build paper test test-sanitize fuzz-smoke bench clean format
+.PHONY: all deps configure build paper test test-sanitize fuzz-smoke test-slurm bench clean format
 
 all: build
 
@@ -40,6 +41,12 @@ test-sanitize: deps $(SANITIZE_BUILD)/CMakeCache.txt
 
 fuzz-smoke: deps $(SANITIZE_BUILD)/CMakeCache.txt
 	bash scripts/fuzz.sh $(FUZZ_SECONDS) $(SANITIZE_BUILD)
+
+# scripts/slurm/ and the GNU parallel recipe of docs/sweep.md, run for real: a one-node Slurm
+# cluster on localhost in a temporary folder, stopped again at the end (tests/slurm/test-slurm.sh).
+test-slurm: configure
+	cmake --build $(BUILD) -j $(JOBS) --target loopscope
+	bash tests/slurm/test-slurm.sh $(BUILD)/cli/loopscope
 
 # Every benchmark program; each prints its figures (docs/*.md say what they measure).
 bench: build

@@ -12,11 +12,14 @@ packages=(
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev
   ffmpeg poppler-utils
   clang libclang-rt-14-dev llvm
+  slurm-wlm munge parallel
 )
 # ffmpeg/ffprobe and pdftoppm are used only by tests, as independent checks. clang with
 # its sanitizer and libFuzzer runtimes (libclang-rt-14-dev) builds the ASan/UBSan suite
 # and the fuzzers that CI runs (make test-sanitize, make fuzz-smoke); llvm brings
-# llvm-symbolizer so their reports name files and lines.
+# llvm-symbolizer so their reports name files and lines. slurm-wlm (slurmctld, slurmd and the
+# client commands), munge and parallel run the cluster recipes in make test-slurm, which
+# starts its own daemons: the services the packages install are not used.
 
 missing=()
 for p in "${packages[@]}"; do
