@@ -1,5 +1,7 @@
 #include "render/scene/vehicle_path.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "replay/state.h"
