@@ -51,7 +51,7 @@ constexpr double kSpeedNoise = 0.2;
 constexpr double kXJitterOfSpacing = 0.1;
 constexpr double kXJitterOfWidth = 0.02;
 constexpr double kYJitterOfSpacing = 0.2;
-constexpr double kBoundaryFraction = 0.05;  // MODEL.md, Vehicles: the left-right pattern
+constexpr double kBoundaryFraction = 0.05;  // docs/model.md, Vehicles: the left-right pattern
 constexpr int kMaxColumns = 16;             // beyond this the 5% band spans two columns
 
 // One stream per step, so changing how much one step draws leaves the others unchanged.
@@ -169,89 +169,108 @@ Status check_generator_options(const NetworkGeneratorOptions& o) {
   return Status::Ok();
 }
 
-Network generate_network(const NetworkGeneratorOptions& o) {
-  if (Status status = check_generator_options(o); !status.ok()) {
-    throw std::invalid_argument(status.message());
-  }
-  const int cols = o.columns, rows = o.rows;
-  const Shape shape = shape_of(o);
-  auto grid = [rows](int c, int r) { return c * rows + r; };
+namespace {
 
-  // Every grid point draws its jitter, removed or not, so the removal draw cannot shift
-  // the positions of the points that stay.
-  const double width = (cols - 1) * o.spacing_m;
+// The grid, column-major: point (c, r) is c * rows + r.
+struct Grid {
+  int cols = 0, rows = 0;
+  int at(int c, int r) const { return c * rows + r; }
+  int size() const { return cols * rows; }
+};
+
+// Step 1. Every grid point draws its jitter, removed or not, so the removal draw cannot
+// shift the positions of the points that stay.
+void jitter_points(const NetworkGeneratorOptions& o, const Grid& grid, std::vector<double>* gx,
+                   std::vector<double>* gy) {
+  const double width = (grid.cols - 1) * o.spacing_m;
   const double jx = std::min(kXJitterOfSpacing * o.spacing_m, kXJitterOfWidth * width);
   const double jy = kYJitterOfSpacing * o.spacing_m;
   Rng jitter(derive_seed(o.seed, {kJitterStream}));
-  std::vector<double> gx(cols * rows), gy(cols * rows);
-  for (int c = 0; c < cols; ++c) {
-    for (int r = 0; r < rows; ++r) {
-      gx[grid(c, r)] = c * o.spacing_m + jitter.uniform(-jx, jx);
-      gy[grid(c, r)] = r * o.spacing_m + jitter.uniform(-jy, jy);
+  gx->assign(grid.size(), 0.0);
+  gy->assign(grid.size(), 0.0);
+  for (int c = 0; c < grid.cols; ++c) {
+    for (int r = 0; r < grid.rows; ++r) {
+      (*gx)[grid.at(c, r)] = c * o.spacing_m + jitter.uniform(-jx, jx);
+      (*gy)[grid.at(c, r)] = r * o.spacing_m + jitter.uniform(-jy, jy);
     }
   }
+}
 
+// Step 2. removed[g] for each grid point: interior points drawn in a seeded order, none
+// next to another.
+std::vector<char> remove_points(const NetworkGeneratorOptions& o, const Grid& grid, int count) {
   std::vector<int> candidates;
-  for (int c = 1; c < cols - 1; ++c) {
-    for (int r = 1; r < rows - 1; ++r) candidates.push_back(grid(c, r));
+  for (int c = 1; c < grid.cols - 1; ++c) {
+    for (int r = 1; r < grid.rows - 1; ++r) candidates.push_back(grid.at(c, r));
   }
   Rng removal(derive_seed(o.seed, {kRemovalStream}));
   shuffle(candidates, removal);
-  std::vector<char> removed(cols * rows, 0);
-  int to_remove = shape.removed;
+  std::vector<char> removed(grid.size(), 0);
+  int to_remove = count;
   for (int g : candidates) {
     if (to_remove == 0) break;
-    const int c = g / rows, r = g % rows;
+    const int c = g / grid.rows, r = g % grid.rows;
     bool near_removed = false;
     for (int dc = -1; dc <= 1; ++dc) {
-      for (int dr = -1; dr <= 1; ++dr) near_removed = near_removed || removed[grid(c + dc, r + dr)];
+      for (int dr = -1; dr <= 1; ++dr) {
+        near_removed = near_removed || removed[grid.at(c + dc, r + dr)];
+      }
     }
     if (near_removed) continue;
     removed[g] = 1;
     --to_remove;
   }
   if (to_remove != 0) throw std::logic_error("network generator: removal packing fell short");
+  return removed;
+}
 
-  std::vector<int> index(cols * rows, -1);
-  std::vector<Node> nodes;
-  for (int g = 0; g < cols * rows; ++g) {
-    if (removed[g]) continue;
-    index[g] = static_cast<int>(nodes.size());
-    // append, not "n" + ...: GCC 12 warns falsely (-Wrestrict) on that operator+.
-    nodes.push_back({std::string("n").append(std::to_string(nodes.size())), gx[g], gy[g]});
-  }
+// Step 3's input: the grid segments between the points that stay, and the cells with all
+// four corners, both in grid order. `index` maps a grid point to its node.
+struct GridEdges {
+  std::vector<std::pair<int, int>> segments;  // (lower node, higher node)
+  std::vector<std::pair<int, int>> cells;     // (column, row) of the lower-left corner
+};
 
-  std::vector<std::pair<int, int>> segments;
-  auto add_segment = [&](int g, int h) { segments.push_back(std::minmax(index[g], index[h])); };
-  auto present = [&](int c, int r) { return !removed[grid(c, r)]; };
-  std::vector<std::pair<int, int>> cells;
-  for (int c = 0; c < cols; ++c) {
-    for (int r = 0; r < rows; ++r) {
+GridEdges grid_edges(const Grid& grid, const std::vector<char>& removed,
+                     const std::vector<int>& index) {
+  GridEdges out;
+  auto add_segment = [&](int g, int h) { out.segments.push_back(std::minmax(index[g], index[h])); };
+  auto present = [&](int c, int r) { return !removed[grid.at(c, r)]; };
+  for (int c = 0; c < grid.cols; ++c) {
+    for (int r = 0; r < grid.rows; ++r) {
       if (!present(c, r)) continue;
-      if (r + 1 < rows && present(c, r + 1)) add_segment(grid(c, r), grid(c, r + 1));
-      if (c + 1 < cols && present(c + 1, r)) add_segment(grid(c, r), grid(c + 1, r));
-      if (c + 1 < cols && r + 1 < rows && present(c, r + 1) && present(c + 1, r) &&
-          present(c + 1, r + 1)) {
-        cells.push_back({c, r});
+      const bool up = r + 1 < grid.rows, right = c + 1 < grid.cols;
+      if (up && present(c, r + 1)) add_segment(grid.at(c, r), grid.at(c, r + 1));
+      if (right && present(c + 1, r)) add_segment(grid.at(c, r), grid.at(c + 1, r));
+      if (up && right && present(c, r + 1) && present(c + 1, r) && present(c + 1, r + 1)) {
+        out.cells.push_back({c, r});
       }
     }
   }
-  if (static_cast<int>(segments.size()) != shape.grid_segments ||
-      static_cast<int>(cells.size()) != shape.complete_cells) {
-    throw std::logic_error("network generator: grid after removal has an unexpected shape");
-  }
+  return out;
+}
+
+// Step 3. Diagonals of `count` distinct cells, cells and directions drawn from the seed.
+void add_diagonals(const NetworkGeneratorOptions& o, const Grid& grid,
+                   const std::vector<int>& index, int count, GridEdges* edges) {
   Rng diagonal(derive_seed(o.seed, {kDiagonalStream}));
-  shuffle(cells, diagonal);
-  for (int i = 0; i < shape.diagonals; ++i) {
-    const auto [c, r] = cells[i];
+  shuffle(edges->cells, diagonal);
+  auto add_segment = [&](int g, int h) {
+    edges->segments.push_back(std::minmax(index[g], index[h]));
+  };
+  for (int i = 0; i < count; ++i) {
+    const auto [c, r] = edges->cells[i];
     if (diagonal.next() >> 63) {
-      add_segment(grid(c, r), grid(c + 1, r + 1));
+      add_segment(grid.at(c, r), grid.at(c + 1, r + 1));
     } else {
-      add_segment(grid(c, r + 1), grid(c + 1, r));
+      add_segment(grid.at(c, r + 1), grid.at(c + 1, r));
     }
   }
-  std::sort(segments.begin(), segments.end());
+}
 
+// Step 4 before the scaling: two arcs of one travel time per segment.
+std::vector<Arc> segment_arcs(const NetworkGeneratorOptions& o, const std::vector<Node>& nodes,
+                              const std::vector<std::pair<int, int>>& segments) {
   Rng speed(derive_seed(o.seed, {kSpeedStream}));
   std::vector<Arc> arcs;
   arcs.reserve(2 * segments.size());
@@ -263,11 +282,43 @@ Network generate_network(const NetworkGeneratorOptions& o) {
     arcs.push_back({a, b, travel_s});
     arcs.push_back({b, a, travel_s});
   }
+  return arcs;
+}
+
+}  // namespace
+
+Network generate_network(const NetworkGeneratorOptions& o) {
+  if (Status status = check_generator_options(o); !status.ok()) {
+    throw std::invalid_argument(status.message());
+  }
+  const Grid grid{o.columns, o.rows};
+  const Shape shape = shape_of(o);
+  std::vector<double> gx, gy;
+  jitter_points(o, grid, &gx, &gy);
+  const std::vector<char> removed = remove_points(o, grid, shape.removed);
+
+  std::vector<int> index(grid.size(), -1);
+  std::vector<Node> nodes;
+  for (int g = 0; g < grid.size(); ++g) {
+    if (removed[g]) continue;
+    index[g] = static_cast<int>(nodes.size());
+    // append, not "n" + ...: GCC 12 warns falsely (-Wrestrict) on that operator+.
+    nodes.push_back({std::string("n").append(std::to_string(nodes.size())), gx[g], gy[g]});
+  }
+
+  GridEdges edges = grid_edges(grid, removed, index);
+  if (static_cast<int>(edges.segments.size()) != shape.grid_segments ||
+      static_cast<int>(edges.cells.size()) != shape.complete_cells) {
+    throw std::logic_error("network generator: grid after removal has an unexpected shape");
+  }
+  add_diagonals(o, grid, index, shape.diagonals, &edges);
+  std::sort(edges.segments.begin(), edges.segments.end());
+  std::vector<Arc> arcs = segment_arcs(o, nodes, edges.segments);
 
   const Network raw("paper86", nodes, arcs);
   const std::vector<int> west = west_boundary(raw), east = east_boundary(raw);
-  if (static_cast<int>(west.size()) != rows || west.back() != rows - 1 ||
-      static_cast<int>(east.size()) != rows || east.front() != raw.node_count() - rows) {
+  if (static_cast<int>(west.size()) != grid.rows || west.back() != grid.rows - 1 ||
+      static_cast<int>(east.size()) != grid.rows || east.front() != raw.node_count() - grid.rows) {
     throw std::logic_error("network generator: the boundary bands are not the outer columns");
   }
   const double scale = o.target_left_right_s / mean_left_right_s(raw);
