@@ -7,8 +7,10 @@
 
 #include "cli/assets.h"
 #include "cli/seed_option.h"
+#include "sim/io/graphml.h"
+#include "sim/io/network_files.h"
 #include "sim/io/network_generator.h"
-#include "sim/io/network_io.h"
+#include "sim/io/network_json.h"
 #include "sim/router.h"
 #include "sim/scenario.h"
 

@@ -5,7 +5,7 @@
 #include "cli/assets.h"
 #include "cli/seed_option.h"
 #include "sim/base/input_limits.h"
-#include "sim/io/network_io.h"
+#include "sim/io/network_files.h"
 
 namespace loopscope {
 

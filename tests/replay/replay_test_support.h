@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "sim/engine.h"
+#include "sim/io/network_files.h"
 #include "sim/io/network_generator.h"
-#include "sim/io/network_io.h"
 #include "sim/io/trace_writer.h"
 #include "tests/sim/test_support.h"
 

@@ -1,10 +1,10 @@
 // The shipped default network (assets/networks/paper86.graphml) is exactly what the
-// committed seeded generator makes, and has the counts MODEL.md fixes.
+// committed seeded generator makes, and has the counts docs/model.md gives ("The default network").
 
 #include <gtest/gtest.h>
 
+#include "sim/io/network_files.h"
 #include "sim/io/network_generator.h"
-#include "sim/io/network_io.h"
 #include "sim/scenario.h"
 
 namespace loopscope {
