@@ -13,6 +13,7 @@
 #include "replay/timeline.h"
 #include "replay/trace_reader.h"
 #include "replay/verify.h"
+#include "sim/vehicle_phase.h"
 
 namespace loopscope {
 
@@ -171,7 +172,7 @@ int state(const ReplayCommandOptions& o) {
     ojson vehicles = ojson::array();
     for (size_t i = 0; i < st.vehicles.size(); ++i) {
       const VehicleState& v = st.vehicles[i];
-      ojson jv = {{"id", i}, {"status", vehicle_status_name(v.status)}};
+      ojson jv = {{"id", i}, {"status", vehicle_phase_name(v.status)}};
       jv["x"] = v.x;
       jv["y"] = v.y;
       jv["heading"] = v.heading;
@@ -203,14 +204,14 @@ int state(const ReplayCommandOptions& o) {
               "heading", "where", "route");
   for (size_t i = 0; i < st.vehicles.size(); ++i) {
     const VehicleState& v = st.vehicles[i];
-    if (v.status == VehicleStatus::kNotInTrace) continue;
+    if (v.status == VehiclePhase::kNotInTrace) continue;
     char where[64];
     if (v.from >= 0) {
       std::snprintf(where, sizeof where, "%d->%d [%.2f, %.2f]", v.from, v.to, v.t0, v.t1);
     } else {
       std::snprintf(where, sizeof where, "node %d", v.node);
     }
-    std::printf("%-7zu %-13s %10.2f %10.2f %8.3f %-22s %s | %s\n", i, vehicle_status_name(v.status),
+    std::printf("%-7zu %-13s %10.2f %10.2f %8.3f %-22s %s | %s\n", i, vehicle_phase_name(v.status),
                 v.x, v.y, v.heading, where, nodes_text(v.route).c_str(),
                 nodes_text(v.memory).c_str());
   }

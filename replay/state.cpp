@@ -5,49 +5,7 @@
 
 namespace loopscope {
 
-const char* vehicle_status_name(VehicleStatus status) {
-  switch (status) {
-    case VehicleStatus::kNotDeparted:
-      return "not_departed";
-    case VehicleStatus::kAtNode:
-      return "at_node";
-    case VehicleStatus::kMoving:
-      return "moving";
-    case VehicleStatus::kBacktracking:
-      return "backtracking";
-    case VehicleStatus::kBlocked:
-      return "blocked";
-    case VehicleStatus::kFinished:
-      return "finished";
-    case VehicleStatus::kNotInTrace:
-      return "not_in_trace";
-  }
-  return "?";
-}
-
 namespace {
-
-VehicleStatus status_of(SegmentKind kind) {
-  switch (kind) {
-    case SegmentKind::kNotDeparted:
-      return VehicleStatus::kNotDeparted;
-    case SegmentKind::kAtNode:
-      return VehicleStatus::kAtNode;
-    case SegmentKind::kMoving:
-      return VehicleStatus::kMoving;
-    case SegmentKind::kBacktracking:
-      return VehicleStatus::kBacktracking;
-    case SegmentKind::kBlocked:
-      return VehicleStatus::kBlocked;
-    case SegmentKind::kFinished:
-      return VehicleStatus::kFinished;
-  }
-  return VehicleStatus::kNotDeparted;
-}
-
-bool moves(SegmentKind kind) {
-  return kind == SegmentKind::kMoving || kind == SegmentKind::kBacktracking;
-}
 
 double heading_of(const Network& g, int from, int to) {
   const Node& a = g.node(from);
@@ -70,7 +28,7 @@ void state_at(const Timeline& timeline, double t, TraceState* out) {
     v.from = v.to = -1;
     v.t0 = v.t1 = 0.0;
     if (!h.traces_vehicle(i)) {
-      v.status = VehicleStatus::kNotInTrace;
+      v.status = VehiclePhase::kNotInTrace;
       v.node = h.scenario.vehicles[static_cast<size_t>(i)].source;
       v.x = g.node(v.node).x;
       v.y = g.node(v.node).y;
@@ -81,8 +39,8 @@ void state_at(const Timeline& timeline, double t, TraceState* out) {
     const std::span<const Segment> segments = timeline.segments(i);
     const size_t k = timeline.segment_index_at(i, t);
     const Segment& s = segments[k];
-    v.status = status_of(s.kind);
-    if (moves(s.kind)) {
+    v.status = s.kind;
+    if (is_moving(s.kind)) {
       // The engine's own interpolation, term for term, so positions agree to the bit.
       v.node = -1;
       v.from = s.from;
@@ -105,7 +63,7 @@ void state_at(const Timeline& timeline, double t, TraceState* out) {
         v.heading = heading_of(g, s.from, s.to);
       } else {  // not moved yet: face along its first movement
         for (size_t n = k + 1; n < segments.size(); ++n) {
-          if (moves(segments[n].kind)) {
+          if (is_moving(segments[n].kind)) {
             v.heading = heading_of(g, segments[n].from, segments[n].to);
             break;
           }

@@ -1,39 +1,27 @@
 #pragma once
-// "Where is everything at time t?": every vehicle's position, heading, status, planned
+// "Where is everything at time t?": every vehicle's position, heading, phase, planned
 // route and memory, the active obstacles and the run's counters, from one call. The
 // state at t is the one after every event with time <= t, as the engine's own
-// (Engine::run's sampler) sees it.
+// (Engine::run's sampler) sees it: a VehicleState is the engine's VehicleSnapshot and what
+// replay adds to it.
 
 #include <vector>
 
 #include "replay/timeline.h"
+#include "sim/vehicle_phase.h"
+#include "sim/vehicle_snapshot.h"
 
 namespace loopscope {
 
-enum class VehicleStatus : uint8_t {
-  kNotDeparted,
-  kAtNode,  // between two steps: only where a trace was cut short
-  kMoving,
-  kBacktracking,
-  kBlocked,
-  kFinished,
-  kNotInTrace,  // a clip that leaves this vehicle out (header.clip.vehicles)
-};
-const char* vehicle_status_name(VehicleStatus status);
+// The old name of the phase, for render/ until it says VehiclePhase.
+using VehicleStatus = VehiclePhase;
 
-struct VehicleState {
-  VehicleStatus status = VehicleStatus::kNotDeparted;
-  int node = -1;              // standing at a node (source, obstacle, destination...): which
-  int from = -1, to = -1;     // moving or backtracking: the movement ...
-  double t0 = 0.0, t1 = 0.0;  // ... and when it started and ends
-  double x = 0.0, y = 0.0;    // metres, linear along the movement
+struct VehicleState : VehicleSnapshot {
   // Radians, counter-clockwise from east (+x), along the current or last movement
   // (before the first: along the first one; 0 when it never moves).
   double heading = 0.0;
-  std::vector<int> route;   // planned route from the decision node on
-  std::vector<int> memory;  // O_i, ascending (empty without memory)
-  int recalculations = 0;   // so far
-  int encounters = 0;       // so far
+  int recalculations = 0;  // so far
+  int encounters = 0;      // so far
 };
 
 struct TraceState {

@@ -7,24 +7,6 @@
 
 namespace loopscope {
 
-const char* segment_kind_name(SegmentKind kind) {
-  switch (kind) {
-    case SegmentKind::kNotDeparted:
-      return "not_departed";
-    case SegmentKind::kAtNode:
-      return "at_node";
-    case SegmentKind::kMoving:
-      return "moving";
-    case SegmentKind::kBacktracking:
-      return "backtracking";
-    case SegmentKind::kBlocked:
-      return "blocked";
-    case SegmentKind::kFinished:
-      return "finished";
-  }
-  return "?";
-}
-
 namespace {
 // Number of entries of sorted `times` that are <= t.
 size_t count_upto(const std::vector<double>& times, double t) {
@@ -99,8 +81,8 @@ class TimelineBuilder {
     const TraceHeader& h = t_.header_;
     if (e.type == EventType::kBroadcast) {
       t_.messages_.push_back(e.t);
-      // Every unfinished vehicle but the sender receives it (MODEL.md "Delivery"), with or
-      // without receive lines in the trace: both kinds give the same O_i.
+      // Every unfinished vehicle but the sender receives it (docs/model.md, "Rules": Delivery),
+      // with or without receive lines in the trace: both kinds give the same O_i.
       if (h.config.memory) {
         for (int j = 0; j < static_cast<int>(known_.size()); ++j) {
           if (j != e.vehicle && !finished_[static_cast<size_t>(j)] && h.traces_vehicle(j)) {
@@ -116,18 +98,18 @@ class TimelineBuilder {
     switch (e.type) {
       case EventType::kDepart:
         t_.departs_.push_back(e.t);
-        push(i, e.t, kInf, -1, e.node, SegmentKind::kAtNode);
+        push(i, e.t, kInf, -1, e.node, VehiclePhase::kAtNode);
         plan(i, e.t, 0, e.route);
         break;
       case EventType::kMove:
-        push(i, e.t, e.arrive_s, e.from, e.to, SegmentKind::kMoving, 1);
+        push(i, e.t, e.arrive_s, e.from, e.to, VehiclePhase::kMoving, 1);
         break;
       case EventType::kBacktrack:
         t_.backtracks_.push_back(e.t);
-        push(i, e.t, e.arrive_s, e.from, e.to, SegmentKind::kBacktracking);
+        push(i, e.t, e.arrive_s, e.from, e.to, VehiclePhase::kBacktracking);
         break;
       case EventType::kArrive:
-        push(i, e.t, kInf, last.from, e.node, SegmentKind::kAtNode);
+        push(i, e.t, kInf, last.from, e.node, VehiclePhase::kAtNode);
         break;
       case EventType::kBlocked: {
         t_.encounters_.push_back(e.t);
@@ -139,18 +121,18 @@ class TimelineBuilder {
           seen.insert(it, e.node);
         }
         blocked_change(e.t, +1);
-        push(i, e.t, kInf, last.from, e.node, SegmentKind::kBlocked, 0, 1);
+        push(i, e.t, kInf, last.from, e.node, VehiclePhase::kBlocked, 0, 1);
         if (h.config.memory) remember(i, e.node, e.t);
         break;
       }
       case EventType::kUnblocked:
         blocked_change(e.t, -1);
-        push(i, e.t, kInf, last.from, e.node, SegmentKind::kAtNode);
+        push(i, e.t, kInf, last.from, e.node, VehiclePhase::kAtNode);
         break;
       case EventType::kFinish:
         t_.finishes_.push_back(e.t);
         finished_[static_cast<size_t>(i)] = 1;
-        push(i, e.t, kInf, last.from, e.node, SegmentKind::kFinished);
+        push(i, e.t, kInf, last.from, e.node, VehiclePhase::kFinished);
         break;
       case EventType::kReroute:
         t_.reroutes_.push_back(e.t);
@@ -179,10 +161,10 @@ class TimelineBuilder {
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 
-  void push(int i, double t0, double t1, int from, int to, SegmentKind kind,
+  void push(int i, double t0, double t1, int from, int to, VehiclePhase kind,
             uint32_t more_moves = 0, uint32_t more_encounters = 0) {
     Segment& open = open_[static_cast<size_t>(i)];
-    if (open.kind != SegmentKind::kMoving && open.kind != SegmentKind::kBacktracking) open.t1 = t0;
+    if (!is_moving(open.kind)) open.t1 = t0;
     segments_.push(open, i);
     open.t0 = t0;
     open.t1 = t1;
@@ -290,7 +272,7 @@ size_t Timeline::segment_index_at(int vehicle, double t) const {
 
 std::span<const int> Timeline::route_at(int vehicle, double t) const {
   const Segment& seg = segment_at(vehicle, t);
-  if (seg.kind == SegmentKind::kNotDeparted || seg.kind == SegmentKind::kFinished) return {};
+  if (seg.kind == VehiclePhase::kNotDeparted || seg.kind == VehiclePhase::kFinished) return {};
   const auto first = plans_.begin() + static_cast<std::ptrdiff_t>(plan_begin_[vehicle]);
   const auto last = plans_.begin() + static_cast<std::ptrdiff_t>(plan_begin_[vehicle + 1]);
   auto it = std::upper_bound(first, last, t, [](double x, const RoutePlan& p) { return x < p.t; });

@@ -16,20 +16,15 @@
 
 #include "replay/trace_header.h"
 #include "replay/trace_summary.h"
-#include "sim/event.h"
 #include "sim/base/status.h"
+#include "sim/event.h"
+#include "sim/vehicle_phase.h"
 
 namespace loopscope {
 
-enum class SegmentKind : uint8_t {
-  kNotDeparted,   // at its source, before departure
-  kAtNode,        // at a node between two steps (only lasts when a trace is cut short)
-  kMoving,        // along arc from->to
-  kBacktracking,  // back from the obstacle to p_prev (from->to, arc or not)
-  kBlocked,       // at an obstacle node
-  kFinished,      // at its destination
-};
-const char* segment_kind_name(SegmentKind kind);
+// A segment's kind is the vehicle's phase over it (kNotDeparted through kFinished; a trace
+// has no segment of kNotInTrace). The old name stays for render/ until it says VehiclePhase.
+using SegmentKind = VehiclePhase;
 
 // One stretch of a trip over which the position follows one rule. A segment holds from its
 // t0 until the next segment's t0 (several may start at the same t: the last one counts).
@@ -38,7 +33,7 @@ struct Segment {
   double t1 = std::numeric_limits<double>::infinity();  // moving: arrival; else its end
   int from = -1;  // moving: the arc's tail; at a node: where it came from (-1: nowhere yet)
   int to = -1;    // moving: the arc's head; at a node: the node
-  SegmentKind kind = SegmentKind::kNotDeparted;
+  VehiclePhase kind = VehiclePhase::kNotDeparted;
   uint32_t moves = 0;       // forward moves started so far, this one included
   uint32_t encounters = 0;  // blocked events so far, this one included
 };

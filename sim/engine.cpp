@@ -1,4 +1,4 @@
-// The engine follows MODEL.md section by section; the paper's Algorithm 2 maps onto
+// The engine follows docs/model.md section by section; the paper's Algorithm 2 maps onto
 // it as: encounter() = step 1 (detect, remember, broadcast), deliver() = steps 2-3
 // (receive, remember, proactive recalculation), self_trigger() = step 4 (8 s reactive
 // reroute with backtrack), clearance() = step 5 (natural clearance after 10 s).
@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdint>
+#include <limits>
 #include <queue>
 #include <vector>
 
 #include "sim/route_cache.h"
 #include "sim/router.h"
+#include "sim/vehicle_phase.h"
 
 namespace loopscope {
 
@@ -24,8 +26,8 @@ struct Scheduled {
   double t;
   uint64_t seq;  // order of scheduling breaks ties in t (a stable queue)
   Kind kind;
-  int index;      // vehicle, or obstacle for kObstacleOn/Off
-  uint32_t spell; // blocked spell for kSelfTrigger/kClearance: stale ones are dropped
+  int index;       // vehicle, or obstacle for kObstacleOn/Off
+  uint32_t spell;  // blocked spell for kSelfTrigger/kClearance: stale ones are dropped
 };
 
 struct Later {
@@ -33,8 +35,6 @@ struct Later {
     return a.t > b.t || (a.t == b.t && a.seq > b.seq);
   }
 };
-
-enum class Phase : uint8_t { kNotDeparted, kMoving, kBlocked, kFinished };
 
 // Sorted small set of node indices (O_i, nodes blocked at): sets stay as small as the
 // obstacle count, so a vector beats a bitmap the size of the network.
@@ -46,14 +46,15 @@ bool insert(std::vector<int>& set, int v) {
 }
 
 struct Vehicle {
-  Phase status = Phase::kNotDeparted;
+  // kNotDeparted, kMoving, kBacktracking, kBlocked or kFinished between steps; kAtNode only
+  // inside one (after departing or unblocking, until the movement that follows).
+  VehiclePhase status = VehiclePhase::kNotDeparted;
   int source = 0, destination = 0;
   double depart_s = 0.0;
   std::vector<int> route;  // planned node sequence; route[next] is the decision node
   size_t next = 0;
-  int prev_node = -1;        // p_prev: the node the last movement came from
-  double last_move_s = 0.0;  // travel time of the last movement (a backtrack reuses it)
-  bool backtracking = false;
+  int prev_node = -1;              // p_prev: the node the last movement came from
+  double last_move_s = 0.0;        // travel time of the last movement (a backtrack reuses it)
   int arc_from = -1, arc_to = -1;  // current movement, for the horizon's partial distance
   double arc_start_s = 0.0, arc_end_s = 0.0;
   int blocked_node = -1;
@@ -79,8 +80,8 @@ struct Engine::Impl {
   std::priority_queue<Scheduled, std::vector<Scheduled>, Later> queue;
   uint64_t seq = 0;
   std::vector<Vehicle> vehicles;
-  std::vector<int> active_count;  // per node: open obstacle windows
-  std::vector<int> open_window;   // per node: the obstacle index whose window is open
+  std::vector<int> active_count;     // per node: open obstacle windows
+  std::vector<int> open_window;      // per node: the obstacle index whose window is open
   std::vector<char> broadcast_done;  // per obstacle: O_broadcast
   int finished = 0;
   int messages = 0;
@@ -107,6 +108,12 @@ struct Engine::Impl {
 
   RunMetrics run(const Scenario& s, const Config& c, EventSink* out,
                  std::span<const double> sample_times, const StateSampler* sampler);
+  void reset(const Scenario& s, const Config& c, EventSink* out);
+  void schedule_start();
+  void step(const Scheduled& item);
+  void obstacle_on(int k, double t);
+  void obstacle_off(int k, double t);
+  RunMetrics results();
   void sample(double t, const StateSampler& sampler);
   std::vector<VehicleSnapshot> snapshots;
   void depart(int i, double t);
@@ -120,8 +127,7 @@ struct Engine::Impl {
   void finish_at_horizon(double horizon);
 };
 
-RunMetrics Engine::Impl::run(const Scenario& s, const Config& c, EventSink* out,
-                             std::span<const double> sample_times, const StateSampler* sampler) {
+void Engine::Impl::reset(const Scenario& s, const Config& c, EventSink* out) {
   config = &c;
   scenario = &s;
   sink = out;
@@ -133,8 +139,7 @@ RunMetrics Engine::Impl::run(const Scenario& s, const Config& c, EventSink* out,
   const int n = network.node_count();
   active_count.assign(n, 0);
   open_window.assign(n, -1);
-  const size_t obstacle_count = c.obstacles ? s.obstacles.size() : 0;
-  broadcast_done.assign(obstacle_count, 0);
+  broadcast_done.assign(c.obstacles ? s.obstacles.size() : 0, 0);
   vehicles.resize(s.vehicles.size());
   for (size_t i = 0; i < s.vehicles.size(); ++i) {
     Vehicle& v = vehicles[i];
@@ -143,10 +148,12 @@ RunMetrics Engine::Impl::run(const Scenario& s, const Config& c, EventSink* out,
     v.destination = s.vehicles[i].destination;
     v.depart_s = s.vehicles[i].depart_s;
   }
+}
 
-  // Start order (MODEL.md): each obstacle's opening then closing, then the departures.
-  for (size_t k = 0; k < obstacle_count; ++k) {
-    const ObstacleSpec& o = s.obstacles[k];
+void Engine::Impl::schedule_start() {
+  // Start order (docs/model.md): each obstacle's opening then closing, then the departures.
+  for (size_t k = 0; k < broadcast_done.size(); ++k) {
+    const ObstacleSpec& o = scenario->obstacles[k];
     schedule(o.appear_s, Kind::kObstacleOn, static_cast<int>(k));
     if (o.clear_s < std::numeric_limits<double>::infinity()) {
       schedule(o.clear_s, Kind::kObstacleOff, static_cast<int>(k));
@@ -155,7 +162,77 @@ RunMetrics Engine::Impl::run(const Scenario& s, const Config& c, EventSink* out,
   for (size_t i = 0; i < vehicles.size(); ++i) {
     schedule(vehicles[i].depart_s, Kind::kDepart, static_cast<int>(i));
   }
+}
 
+void Engine::Impl::obstacle_on(int k, double t) {
+  const int node = scenario->obstacles[k].node;
+  ++active_count[node];
+  open_window[node] = k;
+  Event e = event(EventType::kObstacleOn, t, -1, node);
+  emit(e);
+}
+
+void Engine::Impl::obstacle_off(int k, double t) {
+  const int node = scenario->obstacles[k].node;
+  --active_count[node];
+  Event e = event(EventType::kObstacleOff, t, -1, node);
+  emit(e);
+  if (active_count[node] > 0) return;
+  for (int i = 0; i < static_cast<int>(vehicles.size()); ++i) {  // freed in vehicle index order
+    if (vehicles[i].status == VehiclePhase::kBlocked && vehicles[i].blocked_node == node) {
+      end_spell(i, t, UnblockReason::kCleared);
+      continue_route(i, t);
+    }
+  }
+}
+
+void Engine::Impl::step(const Scheduled& item) {
+  // A self trigger or clearance of a spell that has ended is stale: nothing happens.
+  const auto in_spell = [&] {
+    const Vehicle& v = vehicles[item.index];
+    return v.status == VehiclePhase::kBlocked && v.spell == item.spell;
+  };
+  switch (item.kind) {
+    case Kind::kObstacleOn:
+      obstacle_on(item.index, item.t);
+      break;
+    case Kind::kObstacleOff:
+      obstacle_off(item.index, item.t);
+      break;
+    case Kind::kDepart:
+      depart(item.index, item.t);
+      break;
+    case Kind::kArrive:
+      arrive(item.index, item.t);
+      break;
+    case Kind::kSelfTrigger:
+      if (in_spell()) self_trigger(item.index, item.t);
+      break;
+    case Kind::kClearance:
+      if (in_spell()) {
+        end_spell(item.index, item.t, UnblockReason::kWaited);
+        continue_route(item.index, item.t);
+      }
+      break;
+  }
+}
+
+RunMetrics Engine::Impl::results() {
+  RunMetrics result;
+  const bool all_finished = finished == static_cast<int>(vehicles.size());
+  if (!all_finished) finish_at_horizon(config->horizon_s);
+  result.end_s = all_finished ? last_event_t : config->horizon_s;
+  result.vehicles.reserve(vehicles.size());
+  for (const Vehicle& v : vehicles) result.vehicles.push_back(v.metrics);
+  result.messages = messages;
+  compute_run_means(&result);
+  return result;
+}
+
+RunMetrics Engine::Impl::run(const Scenario& s, const Config& c, EventSink* out,
+                             std::span<const double> sample_times, const StateSampler* sampler) {
+  reset(s, c, out);
+  schedule_start();
   const int vehicle_count = static_cast<int>(vehicles.size());
   size_t next_sample = 0;
   while (!queue.empty() && finished < vehicle_count) {
@@ -165,65 +242,12 @@ RunMetrics Engine::Impl::run(const Scenario& s, const Config& c, EventSink* out,
       sample(sample_times[next_sample++], *sampler);
     }
     queue.pop();
-    switch (item.kind) {
-      case Kind::kObstacleOn: {
-        const int node = s.obstacles[item.index].node;
-        ++active_count[node];
-        open_window[node] = item.index;
-        Event e = event(EventType::kObstacleOn, item.t, -1, node);
-        emit(e);
-        break;
-      }
-      case Kind::kObstacleOff: {
-        const int node = s.obstacles[item.index].node;
-        --active_count[node];
-        Event e = event(EventType::kObstacleOff, item.t, -1, node);
-        emit(e);
-        if (active_count[node] == 0) {
-          for (int i = 0; i < vehicle_count; ++i) {  // freed in vehicle index order
-            if (vehicles[i].status == Phase::kBlocked && vehicles[i].blocked_node == node) {
-              end_spell(i, item.t, UnblockReason::kCleared);
-              continue_route(i, item.t);
-            }
-          }
-        }
-        break;
-      }
-      case Kind::kDepart:
-        depart(item.index, item.t);
-        break;
-      case Kind::kArrive:
-        arrive(item.index, item.t);
-        break;
-      case Kind::kSelfTrigger:
-        if (vehicles[item.index].status == Phase::kBlocked &&
-            vehicles[item.index].spell == item.spell) {
-          self_trigger(item.index, item.t);
-        }
-        break;
-      case Kind::kClearance:
-        if (vehicles[item.index].status == Phase::kBlocked &&
-            vehicles[item.index].spell == item.spell) {
-          end_spell(item.index, item.t, UnblockReason::kWaited);
-          continue_route(item.index, item.t);
-        }
-        break;
-    }
+    step(item);
   }
-
   while (sampler && next_sample < sample_times.size()) {
     sample(sample_times[next_sample++], *sampler);
   }
-
-  RunMetrics result;
-  const bool all_finished = finished == vehicle_count;
-  if (!all_finished) finish_at_horizon(c.horizon_s);
-  result.end_s = all_finished ? last_event_t : c.horizon_s;
-  result.vehicles.reserve(vehicles.size());
-  for (const Vehicle& v : vehicles) result.vehicles.push_back(v.metrics);
-  result.messages = messages;
-  compute_run_means(&result);
-  return result;
+  return results();
 }
 
 void Engine::Impl::sample(double t, const StateSampler& sampler) {
@@ -232,31 +256,13 @@ void Engine::Impl::sample(double t, const StateSampler& sampler) {
     const Vehicle& v = vehicles[i];
     VehicleSnapshot& out = snapshots[i];
     out = VehicleSnapshot{};
+    out.status = v.status;
     out.memory = v.memory;
-    switch (v.status) {
-      case Phase::kNotDeparted:
-        out.phase = VehicleSnapshot::Phase::kNotDeparted;
-        out.node = v.source;
-        break;
-      case Phase::kMoving: {
-        out.phase = VehicleSnapshot::Phase::kMoving;
-        out.backtracking = v.backtracking;
-        out.from = v.arc_from;
-        out.to = v.arc_to;
-        out.t0 = v.arc_start_s;
-        out.t1 = v.arc_end_s;
-        break;
-      }
-      case Phase::kBlocked:
-        out.phase = VehicleSnapshot::Phase::kBlocked;
-        out.node = v.blocked_node;
-        break;
-      case Phase::kFinished:
-        out.phase = VehicleSnapshot::Phase::kFinished;
-        out.node = v.destination;
-        break;
-    }
-    if (out.phase == VehicleSnapshot::Phase::kMoving) {
+    if (is_moving(v.status)) {
+      out.from = v.arc_from;
+      out.to = v.arc_to;
+      out.t0 = v.arc_start_s;
+      out.t1 = v.arc_end_s;
       const double span = out.t1 - out.t0;
       const double f = span > 0 ? std::clamp((t - out.t0) / span, 0.0, 1.0) : 1.0;
       const Node& a = network.node(out.from);
@@ -264,10 +270,13 @@ void Engine::Impl::sample(double t, const StateSampler& sampler) {
       out.x = a.x + (b.x - a.x) * f;
       out.y = a.y + (b.y - a.y) * f;
     } else {
+      out.node = v.status == VehiclePhase::kNotDeparted ? v.source
+                 : v.status == VehiclePhase::kBlocked   ? v.blocked_node
+                                                        : v.destination;
       out.x = network.node(out.node).x;
       out.y = network.node(out.node).y;
     }
-    if (out.phase != VehicleSnapshot::Phase::kFinished && !v.route.empty()) {
+    if (v.status != VehiclePhase::kFinished && !v.route.empty()) {
       out.route.assign(v.route.begin() + static_cast<std::ptrdiff_t>(v.next), v.route.end());
     }
   }
@@ -276,7 +285,7 @@ void Engine::Impl::sample(double t, const StateSampler& sampler) {
 
 void Engine::Impl::depart(int i, double t) {
   Vehicle& v = vehicles[i];
-  v.status = Phase::kMoving;
+  v.status = VehiclePhase::kAtNode;
   // The first plan avoids what the vehicle already knows; if nothing avoids it, it
   // plans with no exclusions. Neither is counted as a recalculation.
   excluded.clear();
@@ -303,8 +312,7 @@ void Engine::Impl::continue_route(int i, double t) {
   const int w = v.route[v.next + 1];
   const double travel = network.arc_travel_s(u, w);
   assert(travel > 0 && "routes follow arcs");
-  v.status = Phase::kMoving;
-  v.backtracking = false;
+  v.status = VehiclePhase::kMoving;
   v.prev_node = u;
   v.last_move_s = travel;
   v.arc_from = u;
@@ -327,7 +335,7 @@ void Engine::Impl::arrive(int i, double t) {
   Event e = event(EventType::kArrive, t, i, node);
   emit(e);
   if (node == v.destination) {  // finishes, obstacle there or not
-    v.status = Phase::kFinished;
+    v.status = VehiclePhase::kFinished;
     v.metrics.finished = true;
     v.metrics.travel_s = t - v.depart_s;
     ++finished;
@@ -346,7 +354,7 @@ void Engine::Impl::encounter(int i, int node, double t) {
   Vehicle& v = vehicles[i];
   ++v.metrics.encounters;
   if (!insert(v.blocked_at, node)) ++v.metrics.repeat_encounters;
-  v.status = Phase::kBlocked;
+  v.status = VehiclePhase::kBlocked;
   v.blocked_node = node;
   v.blocked_since = t;
   const uint32_t spell = ++v.spell;
@@ -368,12 +376,12 @@ void Engine::Impl::encounter(int i, int node, double t) {
 void Engine::Impl::deliver(int sender, int node, double t) {
   for (int j = 0; j < static_cast<int>(vehicles.size()); ++j) {
     Vehicle& v = vehicles[j];
-    if (j == sender || v.status == Phase::kFinished) continue;
+    if (j == sender || v.status == VehiclePhase::kFinished) continue;
     Event r = event(EventType::kReceive, t, j, node);
     r.sender = sender;
     emit(r);
     if (config->memory) insert(v.memory, node);
-    if (v.status == Phase::kNotDeparted) continue;  // only stores it
+    if (v.status == VehiclePhase::kNotDeparted) continue;  // only stores it
     const auto beyond = v.route.begin() + static_cast<std::ptrdiff_t>(v.next) + 1;
     if (std::find(beyond, v.route.end(), node) == v.route.end()) continue;
     const int decision = v.route[v.next];
@@ -394,8 +402,7 @@ void Engine::Impl::self_trigger(int i, double t) {
   v.next = 0;  // heading back to route[0] == p_prev
   end_spell(i, t, UnblockReason::kRerouted);
   const double travel = v.last_move_s;  // the movement that brought it here, even one-way
-  v.status = Phase::kMoving;
-  v.backtracking = true;
+  v.status = VehiclePhase::kBacktracking;
   v.prev_node = node;
   v.arc_from = node;
   v.arc_to = back_to;
@@ -413,7 +420,7 @@ void Engine::Impl::self_trigger(int i, double t) {
 void Engine::Impl::end_spell(int i, double t, UnblockReason reason) {
   Vehicle& v = vehicles[i];
   v.metrics.wait_s += t - v.blocked_since;
-  v.status = Phase::kMoving;
+  v.status = VehiclePhase::kAtNode;
   Event e = event(EventType::kUnblocked, t, i, v.blocked_node);
   e.unblock_reason = reason;
   emit(e);
@@ -444,11 +451,11 @@ bool Engine::Impl::recalculate(int i, int start, int cause, RerouteReason reason
 
 void Engine::Impl::finish_at_horizon(double horizon) {
   for (Vehicle& v : vehicles) {
-    if (v.status == Phase::kFinished) continue;
+    if (v.status == VehiclePhase::kFinished) continue;
     v.metrics.travel_s = std::max(0.0, horizon - v.depart_s);
-    if (v.status == Phase::kBlocked) {
+    if (v.status == VehiclePhase::kBlocked) {
       v.metrics.wait_s += horizon - v.blocked_since;
-    } else if (v.status == Phase::kMoving && v.arc_end_s > v.arc_start_s) {
+    } else if (is_moving(v.status) && v.arc_end_s > v.arc_start_s) {
       const double part = (horizon - v.arc_start_s) / (v.arc_end_s - v.arc_start_s);
       v.metrics.distance_m += network.distance_m(v.arc_from, v.arc_to) * std::clamp(part, 0.0, 1.0);
     }

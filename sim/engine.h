@@ -1,5 +1,5 @@
 #pragma once
-// The event-driven simulator: MODEL.md's rules, exactly, in continuous time.
+// The event-driven simulator: docs/model.md's rules, exactly, in continuous time.
 // An Engine owns a Router and its queue and vehicle buffers; reuse one per thread to
 // run many scenarios without allocating. Runs are pure functions of their inputs.
 
@@ -13,23 +13,12 @@
 #include "sim/metrics.h"
 #include "sim/network.h"
 #include "sim/scenario.h"
+#include "sim/vehicle_snapshot.h"
 
 namespace loopscope {
 
-// A vehicle as the engine holds it at one moment: what replay's state-at-t must match.
-struct VehicleSnapshot {
-  enum class Phase { kNotDeparted, kMoving, kBlocked, kFinished };
-  Phase phase = Phase::kNotDeparted;
-  bool backtracking = false;  // moving back to p_prev after a self trigger
-  int node = -1;              // kBlocked: the obstacle node; kFinished: the destination
-  int from = -1, to = -1;     // kMoving: the current arc (or backtrack)
-  double t0 = 0.0, t1 = 0.0;  // kMoving: when it left `from` and reaches `to`
-  double x = 0.0, y = 0.0;    // position, linear along the current arc
-  std::vector<int> route;     // planned route from the decision node on
-  std::vector<int> memory;    // O_i, ascending (empty without memory)
-};
-
-// Called at each requested sample time t, after every event with time <= t.
+// Called at each requested sample time t, after every event with time <= t, with every
+// vehicle as the engine holds it (what replay's state at t must match).
 using StateSampler = std::function<void(double t, std::span<const VehicleSnapshot> vehicles)>;
 
 class Engine {

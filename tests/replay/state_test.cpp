@@ -9,8 +9,6 @@
 namespace loopscope {
 namespace {
 
-using Phase = VehicleSnapshot::Phase;
-
 // What the engine saw at one sample time.
 struct EngineSample {
   double t;
@@ -25,20 +23,6 @@ std::vector<double> sample_times(double end) {
   for (int t = 0; t <= static_cast<int>(end) + 2; ++t) times.push_back(t);
   std::sort(times.begin(), times.end());
   return times;
-}
-
-bool status_matches(VehicleStatus s, const VehicleSnapshot& e) {
-  switch (e.phase) {
-    case Phase::kNotDeparted:
-      return s == VehicleStatus::kNotDeparted;
-    case Phase::kMoving:
-      return s == (e.backtracking ? VehicleStatus::kBacktracking : VehicleStatus::kMoving);
-    case Phase::kBlocked:
-      return s == VehicleStatus::kBlocked;
-    case Phase::kFinished:
-      return s == VehicleStatus::kFinished;
-  }
-  return false;
 }
 
 // Runs the scenario writing a trace while the engine reports its own state at many
@@ -68,8 +52,10 @@ int compare_with_engine(const Network& g, const Scenario& s, const Config& c, bo
       const VehicleSnapshot& e = sample.vehicles[i];
       const VehicleState& v = state.vehicles[i];
       SCOPED_TRACE(name + ": vehicle " + std::to_string(i) + " at t " + std::to_string(sample.t));
-      EXPECT_TRUE(status_matches(v.status, e)) << vehicle_status_name(v.status);
-      if (e.phase == Phase::kMoving) {
+      // One phase enum on both sides: the engine's and replay's are compared as they are.
+      EXPECT_EQ(v.status, e.status)
+          << vehicle_phase_name(v.status) << " vs " << vehicle_phase_name(e.status);
+      if (is_moving(e.status)) {
         EXPECT_EQ(v.from, e.from);
         EXPECT_EQ(v.to, e.to);
         EXPECT_EQ(v.t0, e.t0);
@@ -82,8 +68,8 @@ int compare_with_engine(const Network& g, const Scenario& s, const Config& c, bo
       EXPECT_EQ(v.route, e.route);
       EXPECT_EQ(v.memory, e.memory);
       EXPECT_TRUE(std::isfinite(v.heading));
-      blocked += e.phase == Phase::kBlocked;
-      finished += e.phase == Phase::kFinished;
+      blocked += e.status == VehiclePhase::kBlocked;
+      finished += e.status == VehiclePhase::kFinished;
       ++checked;
     }
     EXPECT_EQ(state.counters.blocked, blocked) << sample.t;
@@ -144,20 +130,20 @@ TEST(State, ObstacleWindowsAndCountersFollowTime) {
   state_at(timeline, 5.0, &st);
   EXPECT_EQ(st.active_obstacles, (std::vector<int>{testing::kLoopA, testing::kLoopB}));
   // Blocked at A from t 4 until its window closes at 6 (cleared), then on to D at 8.
-  EXPECT_EQ(st.vehicles[0].status, VehicleStatus::kBlocked);
+  EXPECT_EQ(st.vehicles[0].status, VehiclePhase::kBlocked);
   EXPECT_EQ(st.counters.blocked, 1);
   EXPECT_EQ(st.counters.encounters, 1);
   EXPECT_EQ(st.vehicles[0].encounters, 1);
   state_at(timeline, 6.0, &st);
   EXPECT_EQ(st.active_obstacles, (std::vector<int>{testing::kLoopB}));
-  EXPECT_EQ(st.vehicles[0].status, VehicleStatus::kMoving);
+  EXPECT_EQ(st.vehicles[0].status, VehiclePhase::kMoving);
   EXPECT_EQ(st.counters.blocked, 0);
   state_at(timeline, 7.0, &st);
   EXPECT_DOUBLE_EQ(st.vehicles[0].x, 25.0);  // halfway along A(20,5) -> D(30,0)
   EXPECT_DOUBLE_EQ(st.vehicles[0].y, 2.5);
   EXPECT_DOUBLE_EQ(st.vehicles[0].heading, std::atan2(-5.0, 10.0));
   state_at(timeline, 100.0, &st);
-  EXPECT_EQ(st.vehicles[0].status, VehicleStatus::kFinished);
+  EXPECT_EQ(st.vehicles[0].status, VehiclePhase::kFinished);
   EXPECT_EQ(st.counters.finished, 1);
   EXPECT_TRUE(st.vehicles[0].route.empty());
   EXPECT_DOUBLE_EQ(st.vehicles[0].heading, std::atan2(-5.0, 10.0));  // as it arrived

@@ -26,27 +26,27 @@ class TimelineOnLoopC6 : public ::testing::Test {
 TEST_F(TimelineOnLoopC6, SegmentsFollowTheTripInOrder) {
   // Config 6 (tests/sim/engine_test.cpp): S->P->A, blocked 8 s, back to P, P->B, blocked,
   // back to P, P->C->D; 40 s in all.
-  std::vector<SegmentKind> kinds;
+  std::vector<VehiclePhase> kinds;
   std::vector<int> where;
   for (const Segment& s : timeline_.segments(0)) {
-    if (s.kind == SegmentKind::kAtNode) continue;  // instants between steps
+    if (s.kind == VehiclePhase::kAtNode) continue;  // instants between steps
     kinds.push_back(s.kind);
     where.push_back(s.to);
   }
-  using K = SegmentKind;
+  using K = VehiclePhase;
   EXPECT_EQ(kinds, (std::vector<K>{K::kNotDeparted, K::kMoving, K::kMoving, K::kBlocked,
                                    K::kBacktracking, K::kMoving, K::kBlocked, K::kBacktracking,
                                    K::kMoving, K::kMoving, K::kFinished}));
   EXPECT_EQ(where, (std::vector<int>{kLoopS, kLoopP, kLoopA, kLoopA, kLoopP, kLoopB, kLoopB, kLoopP,
                                      kLoopC, kLoopD, kLoopD}));
   const Segment& blocked = timeline_.segment_at(0, 5.0);
-  EXPECT_EQ(blocked.kind, SegmentKind::kBlocked);
+  EXPECT_EQ(blocked.kind, VehiclePhase::kBlocked);
   EXPECT_EQ(blocked.t0, 4.0);
   EXPECT_EQ(blocked.t1, 12.0);  // the self trigger, 8 s later
   EXPECT_EQ(blocked.encounters, 1u);
-  EXPECT_EQ(timeline_.segment_at(0, 12.0).kind, SegmentKind::kBacktracking);
-  EXPECT_EQ(timeline_.segment_at(0, 40.0).kind, SegmentKind::kFinished);
-  EXPECT_EQ(timeline_.segment_at(0, -3.0).kind, SegmentKind::kNotDeparted);
+  EXPECT_EQ(timeline_.segment_at(0, 12.0).kind, VehiclePhase::kBacktracking);
+  EXPECT_EQ(timeline_.segment_at(0, 40.0).kind, VehiclePhase::kFinished);
+  EXPECT_EQ(timeline_.segment_at(0, -3.0).kind, VehiclePhase::kNotDeparted);
 }
 
 TEST_F(TimelineOnLoopC6, RoutesMemoryAndCountersChangeWhenTheEventsSay) {
