@@ -13,6 +13,7 @@
 #include "replay/timeline.h"
 #include "replay/trace_reader.h"
 #include "replay/verify.h"
+#include "sim/io/trace_format.h"
 #include "sim/vehicle_phase.h"
 
 namespace loopscope {
@@ -103,24 +104,25 @@ int info(const ReplayCommandOptions& o) {
   const TraceHeader& h = reader.header();
   const double end = reader.complete() ? reader.summary().t : reader.last_t();
   if (o.json) {
+    const ojson header = ojson::parse(h.text);  // the reader has checked it
     ojson j;
     j["trace"] = o.trace;
     j["complete"] = reader.complete();
     j["warnings"] = reader.warnings();
     j["generator"] = h.generator;
     j["seed"] = h.seed;
-    j["config"] = h.json["config"];
+    j["config"] = header["config"];
     j["network"] = {{"name", h.network.name()},
                     {"nodes", h.network.node_count()},
                     {"arcs", h.network.arc_count()}};
     j["vehicles"] = h.vehicle_count();
     j["obstacles"] = h.scenario.obstacles.size();
     j["receive_events"] = h.receive_events;
-    j["clip"] = h.json.contains("clip") ? h.json["clip"] : ojson(nullptr);
+    j["clip"] = header.contains("clip") ? header["clip"] : ojson(nullptr);
     j["events"] = reader.event_count();
     j["event_types"] = types;
     j["end_s"] = end;
-    j["summary"] = reader.complete() ? reader.summary().json : ojson(nullptr);
+    j["summary"] = reader.complete() ? ojson::parse(reader.summary().text) : ojson(nullptr);
     std::cout << j.dump(2) << "\n";
     return 0;
   }

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/engine.h"
+#include "sim/io/trace_format.h"
 #include "sim/io/trace_writer.h"
 
 namespace loopscope {
@@ -36,8 +37,9 @@ std::string trace_path_for(const std::string& path, int config_id, bool several)
   return has_ext ? path.substr(0, dot) + suffix + path.substr(dot) : path + suffix;
 }
 
+// The summary line's members (the trace's names), with the configuration first.
 nlohmann::ordered_json run_json(const Config& c, const RunMetrics& m) {
-  nlohmann::ordered_json j = trace_summary(m);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(trace_summary(m));
   j.erase("type");
   j.erase("t");
   nlohmann::ordered_json out;
@@ -104,7 +106,7 @@ int run_command(const RunCommandOptions& o) {
                       {"nodes", network.node_count()},
                       {"arcs", network.arc_count()}};
     out["seed"] = o.scenario.seed;
-    out["scenario"] = draw.spec_json;
+    out["scenario"] = nlohmann::ordered_json::parse(trace_scenario(draw.draw()));
     out["runs"] = nlohmann::ordered_json::array();
     for (size_t k = 0; k < configs.size(); ++k)
       out["runs"].push_back(run_json(configs[k], runs[k]));

@@ -26,7 +26,7 @@ void add_scenario_options(CLI::App* cmd, ScenarioOptions* o) {
 TraceHeaderInfo DrawnScenario::header_info(uint64_t master_seed) const {
   TraceHeaderInfo info;
   info.seed = master_seed;
-  info.scenario_spec = spec_json;
+  info.scenario = draw();
   return info;
 }
 
@@ -43,17 +43,13 @@ int draw_scenario(const ScenarioOptions& o, const char* command, DrawnScenario* 
     std::cerr << command << ": --pattern must be left-right or random\n";
     return 2;
   }
+  out->trial = o.trial;
   out->cell_seed = cell_seed(o.seed, out->spec, o.trial);
   if (Status s = generate_scenario(out->network, out->spec, out->cell_seed, &out->scenario);
       !s.ok()) {
     std::cerr << command << ": " << out->network_path << ": " << s.message() << "\n";
     return 2;
   }
-  out->spec_json = {{"vehicles", out->spec.vehicles},
-                    {"obstacles", out->spec.obstacles},
-                    {"pattern", pattern_name(out->spec.pattern)},
-                    {"trial", o.trial},
-                    {"cell_seed", out->cell_seed}};
   return 0;
 }
 

@@ -7,11 +7,10 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
+#include "sim/io/trace_format.h"
 #include "sim/network.h"
 #include "sim/scenario.h"
-#include "sim/io/trace_format.h"
 
 namespace loopscope {
 
@@ -31,10 +30,12 @@ struct DrawnScenario {
   std::string network_path;  // the file read (the default network's when none was given)
   Network network;
   ScenarioSpec spec;
+  int trial = 0;
   uint64_t cell_seed = 0;
   Scenario scenario;
-  nlohmann::ordered_json spec_json;  // how it was drawn: a trace header's "scenario"
 
+  // How it was drawn: a trace header's "scenario".
+  TraceScenarioDraw draw() const { return {spec, trial, cell_seed}; }
   // The trace header's seed and scenario description for this draw.
   TraceHeaderInfo header_info(uint64_t master_seed) const;
 };

@@ -1,10 +1,7 @@
 #include "replay/clip.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -12,55 +9,18 @@
 #include "replay/metrics_recorder.h"
 #include "replay/trace_reader.h"
 #include "replay/trace_summary.h"
+#include "sim/base/file_io.h"
+#include "sim/base/json_text.h"
+#include "sim/base/number_text.h"
 #include "sim/io/trace_format.h"
 
 namespace loopscope {
 
 namespace {
 
-std::string num(double x) {
-  std::string s;
-  append_json_number(&s, x);
-  return s;
-}
+namespace key = trace_key;
 
-// The output file under "<out>.tmp" until commit(); removed if never committed.
-class TempFile {
- public:
-  explicit TempFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {}
-  ~TempFile() {
-    if (file_) std::fclose(file_);
-    if (!committed_) std::remove(tmp_.c_str());
-  }
-  Status open() {
-    file_ = std::fopen(tmp_.c_str(), "wb");
-    if (!file_) return Status::Error("cannot write " + path_ + ": " + std::strerror(errno));
-    return Status::Ok();
-  }
-  void write(std::string_view text) {
-    if (error_ == 0 && std::fwrite(text.data(), 1, text.size(), file_) != text.size()) {
-      error_ = errno != 0 ? errno : EIO;
-    }
-  }
-  Status commit() {
-    // The first error's errno: fclose may set another (or none) after a failed write.
-    if (error_ == 0 && std::fflush(file_) != 0) error_ = errno != 0 ? errno : EIO;
-    if (std::fclose(file_) != 0 && error_ == 0) error_ = errno != 0 ? errno : EIO;
-    file_ = nullptr;
-    if (error_ != 0) return Status::Error("cannot write " + path_ + ": " + std::strerror(error_));
-    if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-      return Status::Error(path_ + ": cannot move into place: " + std::strerror(errno));
-    }
-    committed_ = true;
-    return Status::Ok();
-  }
-
- private:
-  std::string path_, tmp_;
-  std::FILE* file_ = nullptr;
-  int error_ = 0;  // errno of the first failed write
-  bool committed_ = false;
-};
+std::string num(double x) { return json_number(x); }
 
 // Default vehicles: on the road at some time in [from, to]. One pass up to `from` finds
 // who finished before it.
@@ -84,37 +44,31 @@ Status default_vehicles(const std::string& in, double from, double to, std::vect
   return Status::Ok();
 }
 
-}  // namespace
-
-Status clip_trace(const std::string& in, const std::string& out, const ClipOptions& options,
-                  ClipResult* result) {
-  if (!(options.from_s >= 0) || std::isnan(options.to_s) || options.to_s < options.from_s) {
-    return Status::Error("clip: the window [" + num(options.from_s) + ", " + num(options.to_s) +
-                         "] is empty or negative");
-  }
-  TraceReader reader;
-  if (Status s = reader.open(in); !s.ok()) return s;
-  const TraceHeader& h = reader.header();
-  const double to = std::min(options.to_s, h.config.horizon_s);
-
+// The vehicles the clip holds: those asked for (ascending, distinct, held by the trace), or
+// by default every vehicle on the road in [from, to].
+Status clip_vehicles(const std::string& in, const TraceHeader& h, const ClipOptions& options,
+                     double to, std::vector<int>* out) {
+  if (options.vehicles.empty()) return default_vehicles(in, options.from_s, to, out);
   std::vector<int> vehicles = options.vehicles;
   std::sort(vehicles.begin(), vehicles.end());
   vehicles.erase(std::unique(vehicles.begin(), vehicles.end()), vehicles.end());
   for (int v : vehicles) {
     if (v < 0 || v >= h.vehicle_count()) {
-      return Status::Error("clip: vehicle " + std::to_string(v) + " out of range (" +
-                           std::to_string(h.vehicle_count()) + " vehicles)");
+      return Status::InvalidArgument("clip: vehicle " + std::to_string(v) + " out of range (" +
+                                     std::to_string(h.vehicle_count()) + " vehicles)");
     }
     if (!h.traces_vehicle(v)) {
-      return Status::Error("clip: vehicle " + std::to_string(v) + " is not in " + in +
-                           " (a clip of other vehicles)");
+      return Status::InvalidArgument("clip: vehicle " + std::to_string(v) + " is not in " + in +
+                                     " (a clip of other vehicles)");
     }
   }
-  if (options.vehicles.empty()) {
-    if (Status s = default_vehicles(in, options.from_s, to, &vehicles); !s.ok()) return s;
-  }
+  *out = std::move(vehicles);
+  return Status::Ok();
+}
 
-  TraceHeader clipped;  // what the clip's own lines are checked and counted against
+// What the clip's own lines are checked and counted against.
+TraceHeader clipped_header(const TraceHeader& h, double to, const std::vector<int>& vehicles) {
+  TraceHeader clipped;
   clipped.scenario = h.scenario;
   clipped.network = h.network;
   clipped.config = h.config;
@@ -122,51 +76,93 @@ Status clip_trace(const std::string& in, const std::string& out, const ClipOptio
   clipped.clip.present = true;
   clipped.clip.vehicles = vehicles;
   clipped.index_clip();
+  return clipped;
+}
 
-  nlohmann::ordered_json header = h.json;
-  header["config"]["horizon_s"] = to;
-  header["clip"] = {{"source", std::filesystem::path(in).filename().string()},
-                    {"from", options.from_s},
-                    {"to", to},
-                    {"vehicles", vehicles}};
+// The source's header line with the clip's horizon and its "clip" member; the rest, and the
+// order of the keys, as written.
+std::string clip_header_line(const TraceHeader& h, const std::string& in,
+                             const ClipOptions& options, double to,
+                             const std::vector<int>& vehicles) {
+  nlohmann::ordered_json header = nlohmann::ordered_json::parse(h.text);
+  header[key::kConfig][key::kHorizonS] = to;
+  header[key::kClip] = {{key::kSource, std::filesystem::path(in).filename().string()},
+                        {key::kFrom, options.from_s},
+                        {key::kTo, to},
+                        {key::kVehicles, vehicles}};
+  return json_text(header);
+}
 
-  TempFile file(out);
-  if (Status s = file.open(); !s.ok()) return s;
-  file.write(header.dump());
-  file.write("\n");
-  MetricsRecorder recorder(clipped);
-  int64_t written = 0;
+// The event lines with t <= to of what the clip holds, copied as written; *past_window says
+// whether the source goes on after `to`.
+Status copy_events(TraceReader* reader, const TraceHeader& clipped, double to, AtomicFile* file,
+                   MetricsRecorder* recorder, int64_t* written, bool* past_window) {
   TraceEventLine e;
-  bool past_window = false;
-  while (reader.next(&e)) {
+  *past_window = false;
+  while (reader->next(&e)) {
     if (e.event.t > to) {
-      past_window = true;
+      *past_window = true;
       break;
     }
     const bool keep = e.event.vehicle < 0 || e.event.type == EventType::kBroadcast ||
                       clipped.traces_vehicle(e.event.vehicle);
     if (!keep) continue;
-    recorder.on_event(e.event);
-    file.write(e.text);
-    file.write("\n");
-    ++written;
+    recorder->on_event(e.event);
+    file->write(e.text);
+    file->write("\n");
+    ++*written;
   }
-  if (!reader.status().ok()) return reader.status();
-  // Where the run stopped at `to` ends: the source's end when that comes first (every
-  // vehicle had finished), else `to`. A trace cut short only knows its events up to its
-  // last complete t, and not whether more lines of that t were lost.
+  return reader->status();
+}
+
+// Where the run stopped at `to` ends: the source's end when that comes first (every vehicle
+// had finished), else `to`. A trace cut short only knows its events up to its last complete
+// t, and not whether more lines of that t were lost.
+Status clip_end(const TraceReader& reader, const std::string& in, double to, bool past_window,
+                double* end) {
+  *end = to;
+  if (past_window) return Status::Ok();
+  if (reader.complete()) {
+    *end = std::min(reader.summary().t, to);
+  } else if (!(to < reader.last_t())) {
+    return Status::InvalidArgument(in + ": the trace was cut short at t = " + num(reader.last_t()) +
+                                   ": a clip of it must end before that (--to)");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status clip_trace(const std::string& in, const std::string& out, const ClipOptions& options,
+                  ClipResult* result) {
+  if (!(options.from_s >= 0) || std::isnan(options.to_s) || options.to_s < options.from_s) {
+    return Status::InvalidArgument("clip: the window [" + num(options.from_s) + ", " +
+                                   num(options.to_s) + "] is empty or negative");
+  }
+  TraceReader reader;
+  if (Status s = reader.open(in); !s.ok()) return s;
+  const TraceHeader& h = reader.header();
+  const double to = std::min(options.to_s, h.config.horizon_s);
+  std::vector<int> vehicles;
+  if (Status s = clip_vehicles(in, h, options, to, &vehicles); !s.ok()) return s;
+  const TraceHeader clipped = clipped_header(h, to, vehicles);
+
+  AtomicFile file(out);
+  if (Status s = file.open(); !s.ok()) return s;
+  file.write(clip_header_line(h, in, options, to, vehicles));
+  file.write("\n");
+  MetricsRecorder recorder(clipped);
+  int64_t written = 0;
+  bool past_window = false;
   double end = to;
-  if (!past_window) {
-    if (reader.complete()) {
-      end = std::min(reader.summary().t, to);
-    } else if (!(to < reader.last_t())) {
-      return Status::Error(in + ": the trace was cut short at t = " + num(reader.last_t()) +
-                           ": a clip of it must end before that (--to)");
-    }
+  if (Status s = copy_events(&reader, clipped, to, &file, &recorder, &written, &past_window);
+      !s.ok()) {
+    return s;
   }
+  if (Status s = clip_end(reader, in, to, past_window, &end); !s.ok()) return s;
   RunMetrics metrics = recorder.finish(to);
   metrics.end_s = end;
-  file.write(trace_summary_for(metrics, vehicles).dump());
+  file.write(trace_summary(metrics, vehicles));
   file.write("\n");
   if (Status s = file.commit(); !s.ok()) return s;
   if (result) {

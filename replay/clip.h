@@ -15,8 +15,8 @@
 //    vehicles' events, every obstacle_on/off and every broadcast (what the held vehicles
 //    receive: their memory is rebuilt from broadcasts); its summary lists the held
 //    vehicles, means and success rate over them.
-//  - Lines are copied as written. The file appears only when complete (written to
-//    "<out>.tmp", then renamed).
+//  - Lines are copied as written. The file appears only when complete (written under a
+//    temporary name beside it, then renamed: sim/base/file_io.h's AtomicFile).
 
 #include <cstdint>
 #include <limits>

@@ -1,20 +1,29 @@
 #include "replay/event_line.h"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "sim/base/input_limits.h"
+#include "sim/base/json_text.h"
+#include "sim/io/trace_format.h"
 
 namespace loopscope {
 
 namespace {
 
-// The fields TRACE.md gives event lines. Other keys are allowed and ignored.
+namespace key = trace_key;
+
+// The fields docs/trace.md gives event lines. Other keys are allowed and ignored.
 enum Key : uint8_t {
   kType,
   kT,
@@ -32,40 +41,13 @@ enum Key : uint8_t {
   kOtherKey = kKeyCount,
 };
 
-constexpr const char* kKeyNames[kKeyCount] = {"type", "t",      "vehicle",  "node",
-                                              "from", "to",     "arrive_s", "sender",
-                                              "at",   "reason", "excluded", "route"};
+constexpr std::string_view kKeyNames[kKeyCount] = {
+    key::kType,    key::kT,      key::kVehicle, key::kNode,   key::kFrom,     key::kTo,
+    key::kArriveS, key::kSender, key::kAt,      key::kReason, key::kExcluded, key::kRoute};
 
 Key key_of(std::string_view k) {
-  switch (k.size()) {
-    case 1:
-      if (k == "t") return kT;
-      break;
-    case 2:
-      if (k == "to") return kTo;
-      if (k == "at") return kAt;
-      break;
-    case 4:
-      if (k == "type") return kType;
-      if (k == "node") return kNode;
-      if (k == "from") return kFrom;
-      break;
-    case 5:
-      if (k == "route") return kRoute;
-      break;
-    case 6:
-      if (k == "sender") return kSender;
-      if (k == "reason") return kReason;
-      break;
-    case 7:
-      if (k == "vehicle") return kVehicle;
-      break;
-    case 8:
-      if (k == "arrive_s") return kArriveS;
-      if (k == "excluded") return kExcluded;
-      break;
-    default:
-      break;
+  for (int i = 0; i < kKeyCount; ++i) {
+    if (k == kKeyNames[i]) return static_cast<Key>(i);
   }
   return kOtherKey;
 }
@@ -282,25 +264,26 @@ Status fallback(std::string_view text, EventLineBuffers* buffers, Fields* fields
   using json = nlohmann::json;
   for (Value& v : fields->v) v = Value{};
   fields->owned = std::make_unique<std::string[]>(kKeyCount);
-  // dump() below recurses: refuse a line nested deeper than any event before parsing it.
+  // json_text() below recurses: refuse a line nested deeper than any event before parsing it.
   if (limits::json_too_deep_line(text) > 0) {
-    return Status::Error("JSON nesting deeper than " + std::to_string(limits::kMaxJsonDepth) +
-                         " (limit " + std::to_string(limits::kMaxJsonDepth) + ")");
+    return Status::LimitExceeded("JSON nesting deeper than " +
+                                 std::to_string(limits::kMaxJsonDepth) + " (limit " +
+                                 std::to_string(limits::kMaxJsonDepth) + ")");
   }
   json j;
   try {
     j = json::parse(text.begin(), text.end());
   } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
-    return Status::Error(std::string("not valid JSON (") + e.what() + ")");
+    return Status::Corrupt(std::string("not valid JSON (") + e.what() + ")");
   }
-  if (!j.is_object()) return Status::Error("an event line must be a JSON object");
+  if (!j.is_object()) return Status::Corrupt("an event line must be a JSON object");
   for (auto it = j.begin(); it != j.end(); ++it) {
     const Key k = key_of(it.key());
     if (k == kOtherKey) continue;
     const json& x = it.value();
     Value& v = fields->v[k];
     std::string& owned = fields->owned[k];
-    owned = x.dump();
+    owned = json_text(x);
     v.text = owned;
     if (x.is_number()) {
       v.kind = Kind::kNumber;
@@ -333,7 +316,7 @@ Status fallback(std::string_view text, EventLineBuffers* buffers, Fields* fields
             el.get<long long>() < std::numeric_limits<int>::min() ||
             el.get<long long>() > std::numeric_limits<int>::max()) {
           v.bad_element = static_cast<int>(e);
-          owned = el.dump();
+          owned = json_text(el);
           v.text = owned;
           break;
         }
@@ -359,29 +342,16 @@ std::string shown(const Value& v) {
   }
 }
 
-struct TypeName {
-  const char* name;
-  EventType type;
-};
-constexpr TypeName kTypes[] = {
-    {"depart", EventType::kDepart},          {"move", EventType::kMove},
-    {"arrive", EventType::kArrive},          {"blocked", EventType::kBlocked},
-    {"broadcast", EventType::kBroadcast},    {"receive", EventType::kReceive},
-    {"reroute", EventType::kReroute},        {"backtrack", EventType::kBacktrack},
-    {"unblocked", EventType::kUnblocked},    {"finish", EventType::kFinish},
-    {"obstacle_on", EventType::kObstacleOn}, {"obstacle_off", EventType::kObstacleOff},
-};
-
-// Typed field access with TRACE.md's names in every message.
+// Typed field access with docs/trace.md's names in every message.
 class Extractor {
  public:
   Extractor(const char* type, const Fields& f, const EventLineLimits& limits)
       : type_(type), f_(f), limits_(limits) {}
 
+  std::string name(Key k) const { return std::string(type_) + "." + std::string(kKeyNames[k]); }
   Status error(Key k, const std::string& what) const {
-    return Status::Error(std::string(type_) + "." + kKeyNames[k] + ": " + what);
+    return Status::Corrupt(name(k) + ": " + what);
   }
-  bool present(Key k) const { return f_.v[k].kind != Kind::kAbsent; }
 
   Status integer(Key k, int* out) const {
     const Value& v = f_.v[k];
@@ -437,31 +407,30 @@ class Extractor {
       return error(k, std::string("expected an array of node indices") +
                           (null_ok ? " or null" : "") + ", got " + shown(v));
     }
-    const std::string name = std::string(type_) + "." + kKeyNames[k];
     if (v.bad_element >= 0) {
-      return Status::Error(name + "[" + std::to_string(v.bad_element) +
-                           "]: expected a node index (an integer), got " + std::string(v.text));
+      return Status::Corrupt(name(k) + "[" + std::to_string(v.bad_element) +
+                             "]: expected a node index (an integer), got " + std::string(v.text));
     }
     for (size_t e = 0; e < list.size(); ++e) {
       if (list[e] < 0 || list[e] >= limits_.node_count) {
-        return Status::Error(name + "[" + std::to_string(e) + "]: node " + std::to_string(list[e]) +
-                             " out of range (" + std::to_string(limits_.node_count) + " nodes)");
+        return Status::Corrupt(name(k) + "[" + std::to_string(e) + "]: node " +
+                               std::to_string(list[e]) + " out of range (" +
+                               std::to_string(limits_.node_count) + " nodes)");
       }
     }
     return Status::Ok();
   }
-  // One of `names`; *out is its position.
-  Status choice(Key k, std::initializer_list<const char*> names, int* out) const {
+  // One of `names` (the trace's names of an enum, in its order): *out is its position.
+  template <size_t N>
+  Status choice(Key k, const std::array<const char*, N>& names, int* out) const {
     const Value& v = f_.v[k];
     if (v.kind == Kind::kAbsent) return error(k, "missing");
     if (v.kind == Kind::kString) {
-      int index = 0;
-      for (const char* n : names) {
-        if (v.text == n) {
-          *out = index;
+      for (size_t index = 0; index < N; ++index) {
+        if (v.text == names[index]) {
+          *out = static_cast<int>(index);
           return Status::Ok();
         }
-        ++index;
       }
     }
     std::string allowed;
@@ -475,94 +444,122 @@ class Extractor {
   const EventLineLimits& limits_;
 };
 
-Status build(const Fields& f, const EventLineLimits& limits, EventLineBuffers* buffers, Event* e,
-             LineType* line_type) {
-  const Value& type = f.v[kType];
-  if (type.kind == Kind::kAbsent) return Status::Error("type: missing");
-  if (type.kind != Kind::kString)
-    return Status::Error("type: expected a string, got " + shown(type));
-  const TypeName* found = nullptr;
-  for (const TypeName& t : kTypes) {
-    if (type.text == t.name) found = &t;
+// The fields each event type has besides type, t and vehicle (docs/trace.md's table).
+
+Status read_movement(const Extractor& x, Event* e) {  // move, backtrack
+  Status s;
+  if (!(s = x.node(kFrom, &e->from)).ok() || !(s = x.node(kTo, &e->to)).ok() ||
+      !(s = x.time(kArriveS, &e->arrive_s)).ok()) {
+    return s;
   }
-  if (!found) {
-    buffers->type.assign(type.text);
-    *line_type = type.text == "summary"  ? LineType::kSummary
-                 : type.text == "header" ? LineType::kHeader
-                                         : LineType::kUnknownEvent;
-    return Status::Ok();
+  if (e->arrive_s < e->t) return x.error(kArriveS, "is before t");
+  return Status::Ok();
+}
+
+Status read_depart(const Extractor& x, EventLineBuffers* buffers, Event* e) {
+  Status s;
+  if (!(s = x.node(kNode, &e->node)).ok() ||
+      !(s = x.nodes(kRoute, buffers->route, false, nullptr)).ok()) {
+    return s;
   }
-  *line_type = LineType::kEvent;
-  const Extractor x(found->name, f, limits);
-  *e = Event{};
-  e->type = found->type;
-  Status s = x.time(kT, &e->t);
-  if (!s.ok()) return s;
-  const bool has_vehicle = e->type != EventType::kObstacleOn && e->type != EventType::kObstacleOff;
-  if (has_vehicle && !(s = x.vehicle(kVehicle, &e->vehicle)).ok()) return s;
+  if (buffers->route.empty()) return x.error(kRoute, "is empty");
+  e->route = buffers->route;
+  return Status::Ok();
+}
+
+Status read_receive(const Extractor& x, Event* e) {
+  Status s;
+  if (!(s = x.node(kNode, &e->node)).ok()) return s;
+  return x.vehicle(kSender, &e->sender);
+}
+
+Status read_reroute(const Extractor& x, EventLineBuffers* buffers, Event* e) {
+  int reason = 0;
+  bool no_route = false;
+  Status s;
+  if (!(s = x.node(kAt, &e->node)).ok() ||
+      !(s = x.choice(kReason, kRerouteReasonNames, &reason)).ok() ||
+      !(s = x.nodes(kExcluded, buffers->excluded, false, nullptr)).ok() ||
+      !(s = x.nodes(kRoute, buffers->route, true, &no_route)).ok()) {
+    return s;
+  }
+  e->reroute_reason = static_cast<RerouteReason>(reason);
+  e->excluded = buffers->excluded;
+  e->route_found = !no_route;
+  if (no_route) {
+    buffers->route.clear();
+  } else if (buffers->route.empty()) {
+    return x.error(kRoute, "is empty (null means no route was found)");
+  }
+  e->route = buffers->route;
+  return Status::Ok();
+}
+
+Status read_unblocked(const Extractor& x, Event* e) {
+  int reason = 0;
+  Status s;
+  if (!(s = x.node(kNode, &e->node)).ok() ||
+      !(s = x.choice(kReason, kUnblockReasonNames, &reason)).ok()) {
+    return s;
+  }
+  e->unblock_reason = static_cast<UnblockReason>(reason);
+  return Status::Ok();
+}
+
+Status read_type_fields(const Extractor& x, EventLineBuffers* buffers, Event* e) {
   switch (e->type) {
     case EventType::kMove:
     case EventType::kBacktrack:
-      if (!(s = x.node(kFrom, &e->from)).ok() || !(s = x.node(kTo, &e->to)).ok() ||
-          !(s = x.time(kArriveS, &e->arrive_s)).ok()) {
-        return s;
-      }
-      if (e->arrive_s < e->t) return x.error(kArriveS, "is before t");
-      break;
+      return read_movement(x, e);
     case EventType::kDepart:
-      if (!(s = x.node(kNode, &e->node)).ok() ||
-          !(s = x.nodes(kRoute, buffers->route, false, nullptr)).ok()) {
-        return s;
-      }
-      if (buffers->route.empty()) return x.error(kRoute, "is empty");
-      e->route = buffers->route;
-      break;
+      return read_depart(x, buffers, e);
     case EventType::kReceive:
-      if (!(s = x.node(kNode, &e->node)).ok() || !(s = x.vehicle(kSender, &e->sender)).ok()) {
-        return s;
-      }
-      break;
-    case EventType::kReroute: {
-      int reason = 0;
-      bool no_route = false;
-      if (!(s = x.node(kAt, &e->node)).ok() ||
-          !(s = x.choice(kReason, {"message", "self"}, &reason)).ok() ||
-          !(s = x.nodes(kExcluded, buffers->excluded, false, nullptr)).ok() ||
-          !(s = x.nodes(kRoute, buffers->route, true, &no_route)).ok()) {
-        return s;
-      }
-      e->reroute_reason = reason == 0 ? RerouteReason::kMessage : RerouteReason::kSelf;
-      e->excluded = buffers->excluded;
-      e->route_found = !no_route;
-      if (no_route) {
-        buffers->route.clear();
-      } else if (buffers->route.empty()) {
-        return x.error(kRoute, "is empty (null means no route was found)");
-      }
-      e->route = buffers->route;
-      break;
-    }
-    case EventType::kUnblocked: {
-      int reason = 0;
-      if (!(s = x.node(kNode, &e->node)).ok() ||
-          !(s = x.choice(kReason, {"waited", "cleared", "rerouted"}, &reason)).ok()) {
-        return s;
-      }
-      e->unblock_reason = reason == 0   ? UnblockReason::kWaited
-                          : reason == 1 ? UnblockReason::kCleared
-                                        : UnblockReason::kRerouted;
-      break;
-    }
+      return read_receive(x, e);
+    case EventType::kReroute:
+      return read_reroute(x, buffers, e);
+    case EventType::kUnblocked:
+      return read_unblocked(x, e);
     case EventType::kArrive:
     case EventType::kBlocked:
     case EventType::kBroadcast:
     case EventType::kFinish:
     case EventType::kObstacleOn:
     case EventType::kObstacleOff:
-      if (!(s = x.node(kNode, &e->node)).ok()) return s;
-      break;
+      return x.node(kNode, &e->node);
   }
   return Status::Ok();
+}
+
+// The line type a "type" that names no event stands for.
+LineType other_line_type(std::string_view type) {
+  if (type == kSummaryLineType) return LineType::kSummary;
+  if (type == kHeaderLineType) return LineType::kHeader;
+  return LineType::kUnknownEvent;
+}
+
+Status build(const Fields& f, const EventLineLimits& limits, EventLineBuffers* buffers, Event* e,
+             LineType* line_type) {
+  const Value& type = f.v[kType];
+  if (type.kind == Kind::kAbsent) return Status::Corrupt("type: missing");
+  if (type.kind != Kind::kString) {
+    return Status::Corrupt("type: expected a string, got " + shown(type));
+  }
+  const std::optional<EventType> event_type = event_type_named(type.text);
+  if (!event_type) {
+    buffers->type.assign(type.text);
+    *line_type = other_line_type(type.text);
+    return Status::Ok();
+  }
+  *line_type = LineType::kEvent;
+  const Extractor x(event_type_name(*event_type), f, limits);
+  *e = Event{};
+  e->type = *event_type;
+  if (Status s = x.time(kT, &e->t); !s.ok()) return s;
+  const bool has_vehicle = e->type != EventType::kObstacleOn && e->type != EventType::kObstacleOff;
+  if (has_vehicle) {
+    if (Status s = x.vehicle(kVehicle, &e->vehicle); !s.ok()) return s;
+  }
+  return read_type_fields(x, buffers, e);
 }
 
 }  // namespace
@@ -575,9 +572,9 @@ Status parse_event_line(std::string_view text, const EventLineLimits& limits,
     // The summary (and a stray header) hold nested objects the scanner leaves to
     // nlohmann; their readers parse them anyway, so once "type" says which, stop here.
     const Value& type = fields.v[kType];
-    if (type.kind == Kind::kString && (type.text == "summary" || type.text == "header")) {
+    if (type.kind == Kind::kString && other_line_type(type.text) != LineType::kUnknownEvent) {
       buffers->type.assign(type.text);
-      *line_type = type.text == "summary" ? LineType::kSummary : LineType::kHeader;
+      *line_type = other_line_type(type.text);
       return Status::Ok();
     }
     if (Status s = fallback(text, buffers, &fields); !s.ok()) return s;

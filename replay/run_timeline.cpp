@@ -12,15 +12,14 @@ Status run_timeline(const Network& network, const Scenario& scenario, const Conf
   // The header and summary go through their text form and the reader's parsers, so the
   // Timeline holds exactly what it would read back from the file.
   TraceHeader header;
-  const std::string header_line = trace_header(network, scenario, config, info).dump();
+  const std::string header_line = trace_header(network, scenario, config, info);
   if (Status s = parse_trace_header(header_line, name + ":1", &header); !s.ok()) return s;
   const TraceHeader summary_header = header;  // the summary is checked against it
   Engine engine(network);
   RunMetrics run;
   const auto play = [&](EventSink* sink, TraceSummary* summary) -> Status {
     run = engine.run(scenario, config, sink);
-    return parse_trace_summary(trace_summary(run).dump(), name + ": summary", summary_header,
-                               summary);
+    return parse_trace_summary(trace_summary(run), name + ": summary", summary_header, summary);
   };
   if (Status s = Timeline::from_events(name, std::move(header), play, out); !s.ok()) return s;
   if (metrics) *metrics = run;

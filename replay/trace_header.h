@@ -1,5 +1,5 @@
 #pragma once
-// Line 1 of a trace (TRACE.md "header"), read back into the simulator's own types so
+// Line 1 of a trace (docs/trace.md, "header"), read back into the simulator's own types so
 // that a trace alone can redraw every frame and run the simulation again.
 
 #include <cstdint>
@@ -7,12 +7,10 @@
 #include <string_view>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "sim/base/status.h"
 #include "sim/config.h"
 #include "sim/network.h"
 #include "sim/scenario.h"
-#include "sim/base/status.h"
 
 namespace loopscope {
 
@@ -33,7 +31,7 @@ struct TraceHeader {
   Scenario scenario;  // vehicles and obstacle windows, in header order
   bool receive_events = true;
   TraceClipInfo clip;
-  nlohmann::ordered_json json;  // the line as read (clips rewrite it)
+  std::string text;  // the line as read (a clip rewrites it; `replay info` shows parts of it)
 
   int vehicle_count() const { return static_cast<int>(scenario.vehicles.size()); }
   // Whether the trace holds vehicle i's events: every vehicle, unless it is a clip of some.
@@ -47,7 +45,9 @@ struct TraceHeader {
 
 // Parses and checks a header line. `where` ("trace.jsonl:1") starts every message, which
 // then names the field: "trace.jsonl:1: header.vehicles[2].source: node 99 out of range
-// (86 nodes)". On error *out is unspecified.
+// (86 nodes)". The "network" member is read by the network JSON reader (sim/io/network_json.h),
+// as a network file is: "trace.jsonl:1: header.network.nodes[3].x: must be a number (got
+// \"20\")". On error *out is unspecified.
 Status parse_trace_header(std::string_view line, const std::string& where, TraceHeader* out);
 
 }  // namespace loopscope

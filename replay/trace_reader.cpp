@@ -4,6 +4,7 @@
 #include "replay/event_rules.h"
 #include "replay/line_reader.h"
 #include "sim/base/input_limits.h"
+#include "sim/base/number_text.h"
 #include "sim/io/trace_format.h"
 
 namespace loopscope {
@@ -171,11 +172,7 @@ struct TraceReader::Impl {
     }
   }
 
-  static std::string num(double x) {
-    std::string s;
-    append_json_number(&s, x);
-    return s;
-  }
+  static std::string num(double x) { return json_number(x); }
 };
 
 TraceReader::TraceReader() : impl_(std::make_unique<Impl>()) {}

@@ -8,6 +8,7 @@
 
 #include "replay/metrics_recorder.h"
 #include "replay/trace_reader.h"
+#include "sim/base/json_text.h"
 #include "sim/engine.h"
 #include "sim/io/trace_format.h"
 #include "sim/io/trace_writer.h"
@@ -33,7 +34,7 @@ struct Mismatches {
 };
 
 // Every number, boolean and string of `expected` against `actual`. Keys the trace left
-// out are the optional ones (the reader required TRACE.md's), so they are not compared.
+// out are the optional ones (the reader required docs/trace.md's), so they are not compared.
 void compare_json(const ojson& expected, const ojson& actual, const std::string& path,
                   const char* source, Mismatches* out) {
   if (expected.is_object()) {
@@ -61,7 +62,8 @@ void compare_json(const ojson& expected, const ojson& actual, const std::string&
     same = expected == actual;
   }
   if (!same) {
-    out->add(path + ": the trace says " + actual.dump() + ", " + source + " " + expected.dump());
+    out->add(path + ": the trace says " + json_text(actual) + ", " + source + " " +
+             json_text(expected));
   }
 }
 
@@ -217,24 +219,25 @@ Status verify_trace(const std::string& path, const VerifyOptions& options, Verif
   }
 
   const TraceSummary& summary = reader.summary();
+  const ojson actual = ojson::parse(summary.text);  // the reader has checked it
   const std::vector<int> ids = traced_vehicles(h);
-  ojson expected = trace_summary_for(recorder.finish(h.config.horizon_s), ids);
+  ojson expected = ojson::parse(trace_summary(recorder.finish(h.config.horizon_s), ids));
   // A clip of some vehicles cannot see whether the others had finished: its run ended
   // somewhere between its last event and its horizon (the re-run checks exactly where).
   if (static_cast<int>(ids.size()) < h.vehicle_count() && recorder.last_event_t() <= summary.t &&
       summary.t <= h.config.horizon_s) {
-    expected["t"] = summary.t;
+    expected[trace_key::kT] = summary.t;
   }
   Mismatches metrics{options.max_mismatches, &report->metric_mismatch_count,
                      &report->metric_mismatches};
-  compare_json(expected, summary.json, "summary", "the events give", &metrics);
+  compare_json(expected, actual, kSummaryLineType, "the events give", &metrics);
   report->metrics_checked = true;
 
   if (report->rerun_done) {
     Mismatches again{options.max_mismatches, &report->rerun_summary_mismatch_count,
                      &report->rerun_summary_mismatches};
-    compare_json(trace_summary_for(restrict_to(rerun, ids), ids), summary.json, "summary",
-                 "the re-run gives", &again);
+    compare_json(ojson::parse(trace_summary(restrict_to(rerun, ids), ids)), actual,
+                 kSummaryLineType, "the re-run gives", &again);
   }
   return Status::Ok();
 }

@@ -1,7 +1,8 @@
 #pragma once
 // One simulation event as a plain struct, and the handler the engine reports it to.
-// The engine never formats anything: the trace writer (sim/trace_writer.h) and tests
-// are handlers (leveldb's WriteBatch::Handler pattern).
+// The engine never formats anything: the trace writer (sim/io/trace_writer.h) and tests
+// are handlers (leveldb's WriteBatch::Handler pattern). The trace's names for the types and
+// reasons are the trace format's (sim/io/trace_format.h), not the model's.
 
 #include <span>
 
@@ -21,14 +22,10 @@ enum class EventType {
   kObstacleOn,
   kObstacleOff,
 };
+inline constexpr int kEventTypeCount = static_cast<int>(EventType::kObstacleOff) + 1;
 
 enum class RerouteReason { kMessage, kSelf };
 enum class UnblockReason { kWaited, kCleared, kRerouted };
-
-// TRACE.md's name of each event type, reason and unblock reason.
-const char* event_type_name(EventType type);
-const char* reroute_reason_name(RerouteReason reason);
-const char* unblock_reason_name(UnblockReason reason);
 
 struct Event {
   EventType type = EventType::kArrive;
@@ -44,7 +41,7 @@ struct Event {
   UnblockReason unblock_reason = UnblockReason::kWaited;
   // depart and reroute. Views into the engine's buffers, valid only during the call.
   std::span<const int> route;
-  bool route_found = true;  // reroute: false means route is null
+  bool route_found = true;        // reroute: false means route is null
   std::span<const int> excluded;  // reroute: ascending, start and destination removed
 };
 

@@ -1,20 +1,35 @@
 #include "sim/io/trace_writer.h"
 
-#include <cerrno>
-#include <cstring>
+#include <span>
+#include <utility>
+
+#include "sim/base/number_text.h"
 
 namespace loopscope {
 
 namespace {
-constexpr size_t kFlushBytes = 1 << 16;
+
+namespace key = trace_key;
 
 void append_int(std::string* out, long long v) { out->append(std::to_string(v)); }
 
-void append_key(std::string* out, const char* key) {
+void append_key(std::string* out, const char* name) {
   out->push_back(',');
   out->push_back('"');
-  out->append(key);
+  out->append(name);
   out->append("\":");
+}
+
+void append_int_field(std::string* out, const char* name, long long v) {
+  append_key(out, name);
+  append_int(out, v);
+}
+
+void append_name_field(std::string* out, const char* name, const char* value) {
+  append_key(out, name);
+  out->push_back('"');
+  out->append(value);
+  out->push_back('"');
 }
 
 void append_nodes(std::string* out, std::span<const int> nodes) {
@@ -25,49 +40,32 @@ void append_nodes(std::string* out, std::span<const int> nodes) {
   }
   out->push_back(']');
 }
-}  // namespace
 
-void append_event_line(std::string* out, const Event& e) {
-  out->append("{\"type\":\"");
-  out->append(event_type_name(e.type));
-  out->append("\",\"t\":");
-  append_json_number(out, e.t);
-  if (e.vehicle >= 0) {
-    append_key(out, "vehicle");
-    append_int(out, e.vehicle);
-  }
+// The fields docs/trace.md gives each event type after type, t and vehicle.
+void append_event_fields(std::string* out, const Event& e) {
   switch (e.type) {
     case EventType::kMove:
     case EventType::kBacktrack:
-      append_key(out, "from");
-      append_int(out, e.from);
-      append_key(out, "to");
-      append_int(out, e.to);
-      append_key(out, "arrive_s");
+      append_int_field(out, key::kFrom, e.from);
+      append_int_field(out, key::kTo, e.to);
+      append_key(out, key::kArriveS);
       append_json_number(out, e.arrive_s);
       break;
     case EventType::kDepart:
-      append_key(out, "node");
-      append_int(out, e.node);
-      append_key(out, "route");
+      append_int_field(out, key::kNode, e.node);
+      append_key(out, key::kRoute);
       append_nodes(out, e.route);
       break;
     case EventType::kReceive:
-      append_key(out, "node");
-      append_int(out, e.node);
-      append_key(out, "sender");
-      append_int(out, e.sender);
+      append_int_field(out, key::kNode, e.node);
+      append_int_field(out, key::kSender, e.sender);
       break;
     case EventType::kReroute:
-      append_key(out, "at");
-      append_int(out, e.node);
-      append_key(out, "reason");
-      out->push_back('"');
-      out->append(reroute_reason_name(e.reroute_reason));
-      out->push_back('"');
-      append_key(out, "excluded");
+      append_int_field(out, key::kAt, e.node);
+      append_name_field(out, key::kReason, reroute_reason_name(e.reroute_reason));
+      append_key(out, key::kExcluded);
       append_nodes(out, e.excluded);
-      append_key(out, "route");
+      append_key(out, key::kRoute);
       if (e.route_found) {
         append_nodes(out, e.route);
       } else {
@@ -75,12 +73,8 @@ void append_event_line(std::string* out, const Event& e) {
       }
       break;
     case EventType::kUnblocked:
-      append_key(out, "node");
-      append_int(out, e.node);
-      append_key(out, "reason");
-      out->push_back('"');
-      out->append(unblock_reason_name(e.unblock_reason));
-      out->push_back('"');
+      append_int_field(out, key::kNode, e.node);
+      append_name_field(out, key::kReason, unblock_reason_name(e.unblock_reason));
       break;
     case EventType::kArrive:
     case EventType::kBlocked:
@@ -88,73 +82,52 @@ void append_event_line(std::string* out, const Event& e) {
     case EventType::kFinish:
     case EventType::kObstacleOn:
     case EventType::kObstacleOff:
-      append_key(out, "node");
-      append_int(out, e.node);
+      append_int_field(out, key::kNode, e.node);
       break;
   }
+}
+
+}  // namespace
+
+void append_event_line(std::string* out, const Event& e) {
+  out->append("{\"");
+  out->append(key::kType);
+  out->append("\":\"");
+  out->append(event_type_name(e.type));
+  out->append("\",\"");
+  out->append(key::kT);
+  out->append("\":");
+  append_json_number(out, e.t);
+  if (e.vehicle >= 0) append_int_field(out, key::kVehicle, e.vehicle);
+  append_event_fields(out, e);
   out->push_back('}');
 }
 
 TraceWriter::TraceWriter(std::string path, TraceWriterOptions options)
-    : path_(std::move(path)), tmp_path_(path_ + ".tmp"), options_(options) {}
-
-TraceWriter::~TraceWriter() {
-  if (file_) {
-    std::fclose(file_);
-    std::remove(tmp_path_.c_str());
-  }
-}
+    : options_(options), file_(std::move(path)) {}
 
 Status TraceWriter::begin(const Network& network, const Scenario& scenario, const Config& config,
                           TraceHeaderInfo info) {
-  file_ = std::fopen(tmp_path_.c_str(), "wb");
-  if (!file_) {
-    return Status::Error("cannot write " + path_ + ": " + std::strerror(errno));
-  }
+  if (Status s = file_.open(); !s.ok()) return s;
   info.receive_events = options_.receive_events;
-  buffer_ = trace_header(network, scenario, config, info).dump();
-  buffer_.push_back('\n');
-  flush_if_full();
+  file_.write(trace_header(network, scenario, config, info));
+  file_.write("\n");
   return Status::Ok();
 }
 
 void TraceWriter::on_event(const Event& event) {
   if (!options_.receive_events && event.type == EventType::kReceive) return;
-  append_event_line(&buffer_, event);
-  buffer_.push_back('\n');
-  flush_if_full();
-}
-
-void TraceWriter::flush_if_full() {
-  if (buffer_.size() >= kFlushBytes) write_buffer();
-}
-
-void TraceWriter::write_buffer() {
-  if (!file_ || buffer_.empty()) return;
-  if (error_ == 0 && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
-    error_ = errno != 0 ? errno : EIO;
-  }
-  buffer_.clear();
+  line_.clear();
+  append_event_line(&line_, event);
+  line_.push_back('\n');
+  file_.write(line_);
 }
 
 Status TraceWriter::commit(const RunMetrics& metrics) {
-  if (!file_) return Status::Error(path_ + ": trace was not begun");
-  buffer_ += trace_summary(metrics).dump();
-  buffer_.push_back('\n');
-  write_buffer();
-  if (error_ == 0 && std::fflush(file_) != 0) error_ = errno != 0 ? errno : EIO;
-  if (std::fclose(file_) != 0 && error_ == 0) error_ = errno != 0 ? errno : EIO;
-  file_ = nullptr;
-  if (error_ != 0) {
-    std::remove(tmp_path_.c_str());
-    return Status::Error("cannot write " + path_ + ": " + std::strerror(error_));
-  }
-  if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp_path_.c_str());
-    return Status::Error(path_ + ": cannot move the finished trace into place: " + why);
-  }
-  return Status::Ok();
+  if (!file_.is_open()) return Status::InvalidArgument(path() + ": the trace was not begun");
+  file_.write(trace_summary(metrics));
+  file_.write("\n");
+  return file_.commit();
 }
 
 }  // namespace loopscope

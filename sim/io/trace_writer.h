@@ -1,16 +1,20 @@
 #pragma once
-// Writes a run as JSON Lines (docs/trace.md) while it runs. The file appears at its
-// path only when commit() succeeds: until then it is "<path>.tmp", and a writer
-// destroyed without commit() removes it, so a failed or killed run leaves no
-// half-written trace under the final name. Every write, flush and close is checked: a full
-// disk reads "cannot write <path>: No space left on device".
+// Writes a run as JSON Lines (docs/trace.md) while it runs. The file appears at its path only
+// when commit() succeeds: until then it is a temporary file beside it (sim/base/file_io.h's
+// AtomicFile), and a writer destroyed without commit() removes it, so a failed or killed run
+// leaves no half-written trace under the final name. Every write is checked: a full disk
+// reads "cannot write <path>: No space left on device".
 
-#include <cstdio>
 #include <string>
 
-#include "sim/event.h"
+#include "sim/base/file_io.h"
 #include "sim/base/status.h"
+#include "sim/config.h"
+#include "sim/event.h"
 #include "sim/io/trace_format.h"
+#include "sim/metrics.h"
+#include "sim/network.h"
+#include "sim/scenario.h"
 
 namespace loopscope {
 
@@ -21,29 +25,22 @@ struct TraceWriterOptions {
 class TraceWriter : public EventSink {
  public:
   explicit TraceWriter(std::string path, TraceWriterOptions options = {});
-  ~TraceWriter() override;
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
 
-  // Opens "<path>.tmp" and writes the header. Call once, before the run.
+  // Creates the temporary file and writes the header. Call once, before the run.
   Status begin(const Network& network, const Scenario& scenario, const Config& config,
                TraceHeaderInfo info);
   void on_event(const Event& event) override;
-  // Writes the summary line, flushes, closes and renames to the final path.
+  // Writes the summary line and puts the file in place.
   Status commit(const RunMetrics& metrics);
 
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return file_.path(); }
 
  private:
-  void flush_if_full();
-  void write_buffer();
-
-  std::string path_;
-  std::string tmp_path_;
   TraceWriterOptions options_;
-  std::FILE* file_ = nullptr;
-  std::string buffer_;
-  int error_ = 0;  // errno of the first failed write, 0 if none
+  AtomicFile file_;
+  std::string line_;  // the event line being written, reused
 };
 
 // Formats one event as its trace line (no newline). Exposed for tests and other sinks.

@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "replay/state.h"
 #include "replay/trace_reader.h"
 #include "replay/verify.h"
+#include "sim/base/file_io.h"
 #include "tests/replay/replay_test_support.h"
 
 namespace loopscope {
@@ -80,7 +82,7 @@ TEST_F(ClipTest, ATimeWindowIsTheRunStoppedAtItsEndAndVerifies) {
   ASSERT_TRUE(s.ok()) << s.message();
   EXPECT_EQ(result.to_s, 20.0);
   EXPECT_EQ(result.vehicles.size(), 55u);  // everyone is on the road before 20 s
-  EXPECT_FALSE(fs::exists(out + ".tmp"));
+  EXPECT_FALSE(fs::exists(temporary_path_for(out)));
   const VerifyReport r = verify(out);
   EXPECT_TRUE(r.ok()) << why(r);
 
@@ -142,7 +144,7 @@ TEST_F(ClipTest, TheDefaultVehiclesAreThoseOnTheRoadInTheWindow) {
   ASSERT_TRUE(clip_trace(*source_, out, options, &result).ok());
   std::vector<int> expected;
   for (int i = 0; i < source.vehicle_count(); ++i) {
-    if (source.segment_at(i, std::nextafter(from, 0.0)).kind != SegmentKind::kFinished) {
+    if (source.segment_at(i, std::nextafter(from, 0.0)).kind != VehiclePhase::kFinished) {
       expected.push_back(i);
     }
   }
@@ -172,7 +174,7 @@ TEST(Clip, BadOptionsAndTracesCutShortAreRefusedAndLeaveNoFile) {
   const Status cut = clip_trace(testing::fixture("cut_after_line_30.jsonl"), out, late, nullptr);
   EXPECT_NE(cut.message().find("cut short at t = 17.0"), std::string::npos) << cut.message();
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_FALSE(fs::exists(out + ".tmp"));
+  EXPECT_FALSE(fs::exists(temporary_path_for(out)));
 
   // Before the cut, a trace cut short clips to a complete trace that verifies.
   ClipOptions early;

@@ -12,9 +12,9 @@ namespace {
 
 void expect_same_timeline(const Timeline& file, const Timeline& memory) {
   ASSERT_EQ(file.vehicle_count(), memory.vehicle_count());
-  EXPECT_EQ(file.header().json, memory.header().json);
+  EXPECT_EQ(file.header().text, memory.header().text);
   ASSERT_TRUE(memory.complete());
-  EXPECT_EQ(file.summary()->json, memory.summary()->json);
+  EXPECT_EQ(file.summary()->text, memory.summary()->text);
   EXPECT_EQ(file.event_count(), memory.event_count());
   EXPECT_EQ(file.end_s(), memory.end_s());
   EXPECT_EQ(file.last_event_t(), memory.last_event_t());

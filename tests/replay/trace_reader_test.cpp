@@ -1,7 +1,13 @@
 #include "replay/trace_reader.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include "sim/base/json_text.h"
+#include "sim/io/network_json.h"
 #include "tests/replay/replay_test_support.h"
 
 namespace loopscope {
@@ -89,9 +95,9 @@ INSTANTIATE_TEST_SUITE_P(
                   "1: header.type: \"obstacle_on\": line 1 of a trace must be its header"},
         Malformed{"header_missing_network.jsonl", "1: header.network: missing"},
         Malformed{"header_node_x_string.jsonl",
-                  "1: header.network.nodes[2].x: expected a number, got \"20\""},
+                  "1: header.network.nodes[2].x: must be a number (got \"20\")"},
         Malformed{"header_arc_to_out_of_range.jsonl",
-                  "1: header.network.arcs[3].to: node 99 out of range (6 nodes)"},
+                  "1: header.network.arcs[3].to: node index 99 out of range (6 nodes)"},
         Malformed{"header_vehicle_source_out_of_range.jsonl",
                   "1: header.vehicles[1].source: node 6 out of range (6 nodes)"},
         Malformed{"header_not_json.jsonl", "1: header: not valid JSON"},
@@ -146,7 +152,7 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"summary_missing_field.jsonl", "52: summary.vehicles[0].travel_s: missing"},
         Malformed{"summary_not_json.jsonl", "52: summary: not valid JSON ("},
         Malformed{"line_after_summary.jsonl", "53: a line after the summary (line 52)"},
-        // The limits on untrusted input (sim/input_limits.h).
+        // The limits on untrusted input (sim/base/input_limits.h).
         Malformed{"limit_header_too_deep.jsonl",
                   "1: header: JSON nesting deeper than 64 (limit 64)"},
         Malformed{"limit_event_too_deep.jsonl", "3: JSON nesting deeper than 64 (limit 64)"},
@@ -156,7 +162,7 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"limit_depart_too_large.jsonl",
                   "1: header.vehicles[1].depart_s: is too large (limit 1000000000 s)"},
         Malformed{"limit_coordinate_too_large.jsonl",
-                  "1: header.network: node 'n2': coordinate x/y is too large (limit "
+                  "1: header.network.nodes[2].y: -3e+20 is too large (limit "
                   "1000000000000000000)"}),
     [](const ::testing::TestParamInfo<Malformed>& param_info) {
       std::string name = param_info.param.file;
@@ -196,7 +202,7 @@ TEST(TraceReader, ASummaryLineCutShortIsDroppedWithAWarning) {
 }
 
 TEST(TraceReader, UnknownEventTypesAndExtraFieldsAreAllowed) {
-  // TRACE.md: fields and event kinds may be added, never renamed or dropped.
+  // docs/trace.md: fields and event kinds may be added, never renamed or dropped.
   std::vector<std::string> lines = testing::read_lines(fixture("two_c6.jsonl"));
   lines[4] =
       R"({"type":"move","t":0.0,"vehicle":0,"from":0,"to":1,"arrive_s":2.0,"lane":{"k":[1]}})";
@@ -267,6 +273,26 @@ TEST(TraceReader, ALineOverTheLimitIsRefusedNamingItsLine) {
   testing::write_text(path, text);
   const ReadOutcome r = read_all(path);
   EXPECT_EQ(r.status.message(), path + expected);
+}
+
+TEST(TraceReader, TheHeadersNetworkIsReadAsANetworkFileIs) {
+  // One reader for both (sim/io/network_json.h): the same checks, and the same message
+  // after the place, which is the header's field path instead of a file's line.
+  std::string text = testing::read_text(fixture("two_c6.jsonl"));
+  const size_t header_end = text.find('\n');
+  nlohmann::json header = nlohmann::json::parse(text.substr(0, header_end));
+  header["network"]["nodes"][3]["x"] = "abc";
+  header["network"]["arcs"][0]["two_way"] = true;  // allowed in both
+  text.replace(0, header_end, json_text(header));
+  TraceReader reader;
+  const Status s = reader.open_buffer(text, "edited.jsonl");
+  ASSERT_FALSE(s.ok());
+  const std::string what = "nodes[3].x: must be a number (got \"abc\")";
+  EXPECT_EQ(s.message(), "edited.jsonl:1: header.network." + what);
+  Network g;
+  const Status file = parse_network_json(json_text(header["network"]), "net.json", &g);
+  ASSERT_FALSE(file.ok());
+  EXPECT_EQ(file.message(), "net.json:1: " + what);
 }
 
 TEST(TraceReader, AHeaderWithMoreVehiclesThanTheLimitIsRefused) {

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/base/json_text.h"
 #include "tests/replay/replay_test_support.h"
 
 namespace loopscope {
@@ -51,7 +52,7 @@ TEST(Verify, ASummaryNumberThatTheEventsDoNotGiveIsNamed) {
   nlohmann::ordered_json summary = nlohmann::ordered_json::parse(lines.back());
   summary["vehicles"][1]["wait_s"] = 15.5;  // the events give 16
   summary["messages"] = 3;                  // two broadcasts
-  lines.back() = summary.dump();
+  lines.back() = json_text(summary);
   const std::string path = testing::scratch_path("bad_summary.jsonl");
   testing::write_text(path, joined(lines));
   const VerifyReport r = verify(path);
@@ -106,7 +107,7 @@ TEST(Verify, ReceiveLinesLeftOutWithoutTheHeaderSayingSoAreADivergence) {
   // Saying so in the header makes it the engine's trace again.
   nlohmann::ordered_json header = nlohmann::ordered_json::parse(kept[0]);
   header["receive_events"] = false;
-  kept[0] = header.dump();
+  kept[0] = json_text(header);
   testing::write_text(path, joined(kept));
   EXPECT_TRUE(verify(path).ok());
 }

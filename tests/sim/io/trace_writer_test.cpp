@@ -11,6 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/base/file_io.h"
+#include "sim/base/json_text.h"
+#include "sim/base/number_text.h"
 #include "sim/engine.h"
 #include "sim/io/network_generator.h"
 #include "tests/sim/test_support.h"
@@ -108,7 +111,7 @@ TEST_F(TraceWriterTest, ConfigurationsOfOneCellShareVehiclesAndObstacles) {
   }
 }
 
-// Recomputes MODEL.md's per-vehicle metrics from the events alone.
+// Recomputes docs/model.md's per-vehicle metrics from the events alone.
 struct Recomputed {
   double depart = 0, finish = -1, wait = 0, blocked_since = -1, distance = 0;
   int recalcs = 0, encounters = 0, repeats = 0, backtracks = 0;
@@ -132,11 +135,72 @@ void check_required_fields(const json& e) {
       {"obstacle_on", {"node"}},
       {"obstacle_off", {"node"}},
   };
-  ASSERT_TRUE(e.contains("type") && e["type"].is_string()) << e.dump();
-  ASSERT_TRUE(e.contains("t") && e["t"].is_number()) << e.dump();
+  ASSERT_TRUE(e.contains("type") && e["type"].is_string()) << json_text(e);
+  ASSERT_TRUE(e.contains("t") && e["t"].is_number()) << json_text(e);
   auto it = kRequired.find(e["type"]);
-  ASSERT_NE(it, kRequired.end()) << "unknown event type: " << e.dump();
-  for (const std::string& field : it->second) EXPECT_TRUE(e.contains(field)) << field << " in " << e.dump();
+  ASSERT_NE(it, kRequired.end()) << "unknown event type: " << json_text(e);
+  for (const std::string& field : it->second)
+    EXPECT_TRUE(e.contains(field)) << field << " in " << json_text(e);
+}
+
+double arc_length(const json& header, int from, int to) {
+  const auto& a = header["network"]["nodes"][from];
+  const auto& b = header["network"]["nodes"][to];
+  return std::hypot(a["x"].get<double>() - b["x"].get<double>(),
+                    a["y"].get<double>() - b["y"].get<double>());
+}
+
+// Takes one vehicle event into its vehicle's recomputed metrics.
+void take_event(const json& header, const json& e, Recomputed* r) {
+  const double t = e["t"];
+  const std::string type = e["type"];
+  if (type == "depart") {
+    r->depart = t;
+  } else if (type == "move" || type == "backtrack") {
+    r->arc_from = e["from"];
+    r->arc_to = e["to"];
+    r->arc_t0 = t;
+    r->arc_t1 = e["arrive_s"];
+    if (type == "backtrack") ++r->backtracks;
+  } else if (type == "arrive") {
+    r->distance += arc_length(header, r->arc_from, r->arc_to);
+    r->arc_from = -1;
+  } else if (type == "blocked") {
+    ++r->encounters;
+    if (!r->blocked_at.insert(e["node"].get<int>()).second) ++r->repeats;
+    r->blocked_since = t;
+  } else if (type == "unblocked") {
+    r->wait += t - r->blocked_since;
+    r->blocked_since = -1;
+  } else if (type == "reroute") {
+    ++r->recalcs;
+    EXPECT_TRUE(e["route"].is_null() || e["route"].is_array());
+  } else if (type == "finish") {
+    r->finish = t;
+  }
+}
+
+// The summary entry `sv` against what the events give; returns the vehicle's travel time.
+double expect_vehicle_matches(const json& header, Recomputed r, const json& sv, size_t i) {
+  const double horizon = header["config"]["horizon_s"];
+  const bool finished = r.finish >= 0;
+  if (!finished) {
+    if (r.blocked_since >= 0) r.wait += horizon - r.blocked_since;
+    if (r.arc_from >= 0) {
+      r.distance +=
+          arc_length(header, r.arc_from, r.arc_to) * (horizon - r.arc_t0) / (r.arc_t1 - r.arc_t0);
+    }
+  }
+  const double travel = (finished ? r.finish : horizon) - r.depart;
+  EXPECT_EQ(sv["finished"], finished) << i;
+  EXPECT_NEAR(sv["travel_s"].get<double>(), travel, 1e-9) << i;
+  EXPECT_NEAR(sv["wait_s"].get<double>(), r.wait, 1e-9) << i;
+  EXPECT_EQ(sv["recalculations"], r.recalcs) << i;
+  EXPECT_EQ(sv["encounters"], r.encounters) << i;
+  EXPECT_EQ(sv["repeat_encounters"], r.repeats) << i;
+  EXPECT_EQ(sv["backtracks"], r.backtracks) << i;
+  EXPECT_NEAR(sv["distance_m"].get<double>(), r.distance, 1e-6) << i;
+  return travel;
 }
 
 TEST_F(TraceWriterTest, EveryLineParsesHasRequiredFieldsAndSummaryMatchesEvents) {
@@ -158,7 +222,6 @@ TEST_F(TraceWriterTest, EveryLineParsesHasRequiredFieldsAndSummaryMatchesEvents)
     EXPECT_EQ(header["network"]["arcs"].size(), 322u);
     const json& summary = lines.back();
     ASSERT_EQ(summary["type"], "summary");
-    const double horizon = header["config"]["horizon_s"];
 
     std::vector<Recomputed> v(header["vehicles"].size());
     int broadcasts = 0;
@@ -169,66 +232,16 @@ TEST_F(TraceWriterTest, EveryLineParsesHasRequiredFieldsAndSummaryMatchesEvents)
       const double t = e["t"];
       EXPECT_GE(t, last_t) << "t went backwards at line " << k + 1;
       last_t = t;
-      const std::string type = e["type"];
-      if (type == "broadcast") ++broadcasts;
-      if (!e.contains("vehicle")) continue;
-      Recomputed& r = v[e["vehicle"].get<size_t>()];
-      if (type == "depart") {
-        r.depart = t;
-      } else if (type == "move" || type == "backtrack") {
-        r.arc_from = e["from"];
-        r.arc_to = e["to"];
-        r.arc_t0 = t;
-        r.arc_t1 = e["arrive_s"];
-        if (type == "backtrack") ++r.backtracks;
-      } else if (type == "arrive") {
-        const auto& a = header["network"]["nodes"][r.arc_from];
-        const auto& b = header["network"]["nodes"][r.arc_to];
-        r.distance += std::hypot(a["x"].get<double>() - b["x"].get<double>(),
-                                 a["y"].get<double>() - b["y"].get<double>());
-        r.arc_from = -1;
-      } else if (type == "blocked") {
-        ++r.encounters;
-        if (!r.blocked_at.insert(e["node"].get<int>()).second) ++r.repeats;
-        r.blocked_since = t;
-      } else if (type == "unblocked") {
-        r.wait += t - r.blocked_since;
-        r.blocked_since = -1;
-      } else if (type == "reroute") {
-        ++r.recalcs;
-        EXPECT_TRUE(e["route"].is_null() || e["route"].is_array());
-      } else if (type == "finish") {
-        r.finish = t;
-      }
+      if (e["type"] == "broadcast") ++broadcasts;
+      if (e.contains("vehicle")) take_event(header, e, &v[e["vehicle"].get<size_t>()]);
     }
     ASSERT_EQ(summary["vehicles"].size(), v.size());
     double mean_travel = 0;
     for (size_t i = 0; i < v.size(); ++i) {
-      Recomputed& r = v[i];
-      const json& sv = summary["vehicles"][i];
-      const bool finished = r.finish >= 0;
-      if (!finished) {
-        if (r.blocked_since >= 0) r.wait += horizon - r.blocked_since;
-        if (r.arc_from >= 0) {
-          const auto& a = header["network"]["nodes"][r.arc_from];
-          const auto& b = header["network"]["nodes"][r.arc_to];
-          r.distance += std::hypot(a["x"].get<double>() - b["x"].get<double>(),
-                                   a["y"].get<double>() - b["y"].get<double>()) *
-                        (horizon - r.arc_t0) / (r.arc_t1 - r.arc_t0);
-        }
-      }
-      const double travel = (finished ? r.finish : horizon) - r.depart;
-      mean_travel += travel;
-      EXPECT_EQ(sv["finished"], finished) << i;
-      EXPECT_NEAR(sv["travel_s"].get<double>(), travel, 1e-9) << i;
-      EXPECT_NEAR(sv["wait_s"].get<double>(), r.wait, 1e-9) << i;
-      EXPECT_EQ(sv["recalculations"], r.recalcs) << i;
-      EXPECT_EQ(sv["encounters"], r.encounters) << i;
-      EXPECT_EQ(sv["repeat_encounters"], r.repeats) << i;
-      EXPECT_EQ(sv["backtracks"], r.backtracks) << i;
-      EXPECT_NEAR(sv["distance_m"].get<double>(), r.distance, 1e-6) << i;
+      mean_travel += expect_vehicle_matches(header, v[i], summary["vehicles"][i], i);
     }
-    EXPECT_NEAR(summary["mean"]["travel_s"].get<double>(), mean_travel / static_cast<double>(v.size()), 1e-9);
+    EXPECT_NEAR(summary["mean"]["travel_s"].get<double>(),
+                mean_travel / static_cast<double>(v.size()), 1e-9);
     EXPECT_EQ(summary["messages"], broadcasts);
     EXPECT_EQ(summary["message_bytes"], 16 * broadcasts);
   }
@@ -240,7 +253,8 @@ TEST_F(TraceWriterTest, ReceiveEventsCanBeLeftOutAndTheHeaderSaysSo) {
   ASSERT_TRUE(write_trace(*network_, s, config_by_id(5), with, true).ok());
   ASSERT_TRUE(write_trace(*network_, s, config_by_id(5), without, false).ok());
   auto count_receives = [](const std::vector<json>& lines) {
-    return std::count_if(lines.begin(), lines.end(), [](const json& e) { return e["type"] == "receive"; });
+    return std::count_if(lines.begin(), lines.end(),
+                         [](const json& e) { return e["type"] == "receive"; });
   };
   const auto a = read_lines(with), b = read_lines(without);
   EXPECT_GT(count_receives(a), 0);
@@ -264,16 +278,17 @@ TEST_F(TraceWriterTest, UnwritableTraceFailsAndAbandonedTraceLeavesNoFile) {
   const Status st = write_trace(*network_, s, config_by_id(2), "/nonexistent-dir/x/trace.jsonl");
   EXPECT_FALSE(st.ok());
   EXPECT_NE(st.message().find("/nonexistent-dir/x/trace.jsonl"), std::string::npos);
+  EXPECT_EQ(st.message(), "cannot write /nonexistent-dir/x/trace.jsonl: No such file or directory");
 
   const std::string p = temp_path("abandoned.jsonl");
   fs::remove(p);
   {
     TraceWriter writer(p);
     ASSERT_TRUE(writer.begin(*network_, s, config_by_id(2), {}).ok());
-    EXPECT_TRUE(fs::exists(p + ".tmp"));
+    EXPECT_TRUE(fs::exists(temporary_path_for(p)));
     EXPECT_FALSE(fs::exists(p));  // not under its final name until commit
   }
-  EXPECT_FALSE(fs::exists(p + ".tmp"));
+  EXPECT_FALSE(fs::exists(temporary_path_for(p)));
   EXPECT_FALSE(fs::exists(p));
 }
 
