@@ -1,6 +1,6 @@
 #pragma once
 // Parses one event line of a trace into the simulator's Event, checking every field
-// TRACE.md lists for its type: present, of the right JSON type, indices in range. The fixed
+// docs/trace.md lists for its type: present, of the right JSON type, indices in range. The fixed
 // shapes the trace writer produces go through a hand-written scanner; anything unusual
 // (escapes, nested values, odd spacing it cannot follow) falls back to nlohmann-json, so
 // both give the same answer and the same messages. Internal to replay/.
@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/event.h"
 #include "sim/base/status.h"
+#include "sim/event.h"
 
 namespace loopscope {
 

@@ -1,5 +1,5 @@
 #pragma once
-// The order TRACE.md and MODEL.md put each vehicle's events in, checked line by line, so
+// The order docs/trace.md and docs/model.md put each vehicle's events in, checked line by line, so
 // that a trace that loads can be replayed to any moment: a move starts where the vehicle
 // stands and follows an arc and its planned route, an arrival is where and when its move
 // said, a blocked vehicle is at an active obstacle, unblocked ends that spell for one of
@@ -10,8 +10,8 @@
 #include <memory>
 
 #include "replay/trace_header.h"
-#include "sim/event.h"
 #include "sim/base/status.h"
+#include "sim/event.h"
 
 namespace loopscope {
 

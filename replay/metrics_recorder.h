@@ -1,5 +1,5 @@
 #pragma once
-// Recomputes MODEL.md's metrics from a trace's events alone, counting as the engine
+// Recomputes docs/model.md's metrics from a trace's events alone, counting as the engine
 // counts (same sums in the same order), so verify can hold the summary line to them and
 // a clip can write its own summary.
 

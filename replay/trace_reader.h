@@ -1,5 +1,5 @@
 #pragma once
-// Streams a trace (JSON Lines, TRACE.md) and checks it as it goes: the header's format,
+// Streams a trace (JSON Lines, docs/trace.md) and checks it as it goes: the header's format,
 // version and fields, every event line's fields and indices, t never decreasing, and each
 // vehicle's events in the order the model makes them (replay/event_rules.h). Errors name
 // the file, line and field: "trace.jsonl:17: move.to: node 99 out of range (86 nodes)".
@@ -7,7 +7,7 @@
 // A trace whose summary line is missing was cut short (a killed run): it reads to its
 // last complete line with a warning, and a last line the file ends in the middle of is
 // dropped. Memory stays that of one line and the per-vehicle checks, whatever the size; a
-// line over its limit (512 MiB the header, 64 MiB any other; sim/input_limits.h) is an error.
+// line over its limit (512 MiB the header, 64 MiB any other; sim/base/input_limits.h) is an error.
 //
 //   TraceReader reader;
 //   if (Status s = reader.open(path); !s.ok()) ...
@@ -23,8 +23,8 @@
 
 #include "replay/trace_header.h"
 #include "replay/trace_summary.h"
-#include "sim/event.h"
 #include "sim/base/status.h"
+#include "sim/event.h"
 
 namespace loopscope {
 
@@ -48,7 +48,7 @@ class TraceReader {
   Status open_buffer(std::string_view text, const std::string& name);
   const TraceHeader& header() const;
 
-  // The next event line, checked. Lines of event types TRACE.md does not list are skipped
+  // The next event line, checked. Lines of event types docs/trace.md does not list are skipped
   // (the format may add kinds) and counted in a warning. False at the end of the events:
   // then status() says whether everything up to there was valid.
   bool next(TraceEventLine* out);

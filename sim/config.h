@@ -1,5 +1,6 @@
 #pragma once
-// The six coordination configurations of the paper as three switches (MODEL.md).
+// The six coordination configurations of the paper as three switches (docs/model.md, "The six
+// configurations").
 
 #include <string>
 
@@ -8,10 +9,10 @@ namespace loopscope {
 struct Config {
   int id = 2;
   std::string name = "no-reroute";
-  bool obstacles = true;     // false only in Config 1: the draw's obstacles are removed
-  bool comm = false;         // send and receive obstacle broadcasts
-  bool memory = false;       // OMM: keep the known-obstacle set O_i for the whole trip
-  bool self_reroute = false; // the reroute_after_s trigger with backtrack
+  bool obstacles = true;      // false only in Config 1: the draw's obstacles are removed
+  bool comm = false;          // send and receive obstacle broadcasts
+  bool memory = false;        // OMM: keep the known-obstacle set O_i for the whole trip
+  bool self_reroute = false;  // the reroute_after_s trigger with backtrack
   double clearance_s = 10.0;
   double reroute_after_s = 8.0;
   double horizon_s = 300.0;

@@ -1,15 +1,15 @@
 #pragma once
-// Per-vehicle and per-run results (MODEL.md "Metrics").
+// Per-vehicle and per-run results (docs/model.md, "Metrics").
 
 #include <vector>
 
 namespace loopscope {
 
 struct VehicleMetrics {
-  double travel_s = 0.0;  // finish - depart; horizon - depart when not finished
-  double wait_s = 0.0;    // total time blocked
-  int recalculations = 0; // Dijkstra runs after the first plan, found or not
-  int encounters = 0;     // arrivals blocked at an active obstacle
+  double travel_s = 0.0;      // finish - depart; horizon - depart when not finished
+  double wait_s = 0.0;        // total time blocked
+  int recalculations = 0;     // Dijkstra runs after the first plan, found or not
+  int encounters = 0;         // arrivals blocked at an active obstacle
   int repeat_encounters = 0;  // ... at an obstacle node it was already blocked at
   int backtracks = 0;
   double distance_m = 0.0;

@@ -1,15 +1,15 @@
 #pragma once
 // What one run is played on: the vehicles' trips and the obstacle windows.
 // Drawn once per (vehicles, obstacles, pattern, trial) cell, and shared by all six
-// configurations of that cell (common random numbers, MODEL.md "Experiments").
+// configurations of that cell (common random numbers, docs/model.md, "Experiments").
 
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
 
-#include "sim/network.h"
 #include "sim/base/status.h"
+#include "sim/network.h"
 
 namespace loopscope {
 

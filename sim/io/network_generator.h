@@ -1,5 +1,5 @@
 #pragma once
-// The seeded generator of the default network (MODEL.md, Network): the paper's 86
+// The seeded generator of the default network (docs/model.md, "Network"): the paper's 86
 // intersections and 161 two-way segments, with west and east boundary columns and an
 // obstacle-free left-to-right trip of about 22.5 s. Same options, same network, bit for bit,
 // on any machine.
@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/network.h"
 #include "sim/base/status.h"
+#include "sim/network.h"
 
 namespace loopscope {
 
@@ -30,7 +30,7 @@ Status check_generator_options(const NetworkGeneratorOptions& options);
 // REQUIRES: check_generator_options(options).ok(); throws std::invalid_argument otherwise.
 Network generate_network(const NetworkGeneratorOptions& options = {});  // named "paper86"
 
-// The boundary columns of the left-right pattern (MODEL.md): the nodes whose x lies within 5%
+// The boundary columns of the left-right pattern (docs/model.md): the nodes whose x lies within 5%
 // of the network's width from its least (west) or greatest (east) x, in index order.
 std::vector<int> west_boundary(const Network& network);
 std::vector<int> east_boundary(const Network& network);

@@ -174,7 +174,7 @@ TEST_F(NetworkGeneratorDefault, BoundariesAreTheOuterGridColumns) {
 
 TEST_F(NetworkGeneratorDefault, LeftRightTripsMatchConfig1) {
   const TripStats s = left_right_trips(net());
-  EXPECT_NEAR(s.mean, 22.5, 1e-9);  // calibrated; MODEL.md asks for 20-25 s
+  EXPECT_NEAR(s.mean, 22.5, 1e-9);  // calibrated to docs/model.md's mean west-to-east trip
   // Measured 17.5 s and 30.6 s (17.1-18.0 and 30.2-30.9 over other seeds).
   EXPECT_GE(s.min, 15.0);
   EXPECT_LE(s.max, 35.0);
