@@ -13,6 +13,8 @@
 #include "replay/timeline.h"
 #include "replay/trace_reader.h"
 #include "replay/verify.h"
+#include "sim/io/trace_format.h"
+#include "sim/vehicle_phase.h"
 
 namespace loopscope {
 
@@ -102,24 +104,25 @@ int info(const ReplayCommandOptions& o) {
   const TraceHeader& h = reader.header();
   const double end = reader.complete() ? reader.summary().t : reader.last_t();
   if (o.json) {
+    const ojson header = ojson::parse(h.text);  // the reader has checked it
     ojson j;
     j["trace"] = o.trace;
     j["complete"] = reader.complete();
     j["warnings"] = reader.warnings();
     j["generator"] = h.generator;
     j["seed"] = h.seed;
-    j["config"] = h.json["config"];
+    j["config"] = header["config"];
     j["network"] = {{"name", h.network.name()},
                     {"nodes", h.network.node_count()},
                     {"arcs", h.network.arc_count()}};
     j["vehicles"] = h.vehicle_count();
     j["obstacles"] = h.scenario.obstacles.size();
     j["receive_events"] = h.receive_events;
-    j["clip"] = h.json.contains("clip") ? h.json["clip"] : ojson(nullptr);
+    j["clip"] = header.contains("clip") ? header["clip"] : ojson(nullptr);
     j["events"] = reader.event_count();
     j["event_types"] = types;
     j["end_s"] = end;
-    j["summary"] = reader.complete() ? reader.summary().json : ojson(nullptr);
+    j["summary"] = reader.complete() ? ojson::parse(reader.summary().text) : ojson(nullptr);
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -171,7 +174,7 @@ int state(const ReplayCommandOptions& o) {
     ojson vehicles = ojson::array();
     for (size_t i = 0; i < st.vehicles.size(); ++i) {
       const VehicleState& v = st.vehicles[i];
-      ojson jv = {{"id", i}, {"status", vehicle_status_name(v.status)}};
+      ojson jv = {{"id", i}, {"status", vehicle_phase_name(v.status)}};
       jv["x"] = v.x;
       jv["y"] = v.y;
       jv["heading"] = v.heading;
@@ -203,14 +206,14 @@ int state(const ReplayCommandOptions& o) {
               "heading", "where", "route");
   for (size_t i = 0; i < st.vehicles.size(); ++i) {
     const VehicleState& v = st.vehicles[i];
-    if (v.status == VehicleStatus::kNotInTrace) continue;
+    if (v.status == VehiclePhase::kNotInTrace) continue;
     char where[64];
     if (v.from >= 0) {
       std::snprintf(where, sizeof where, "%d->%d [%.2f, %.2f]", v.from, v.to, v.t0, v.t1);
     } else {
       std::snprintf(where, sizeof where, "node %d", v.node);
     }
-    std::printf("%-7zu %-13s %10.2f %10.2f %8.3f %-22s %s | %s\n", i, vehicle_status_name(v.status),
+    std::printf("%-7zu %-13s %10.2f %10.2f %8.3f %-22s %s | %s\n", i, vehicle_phase_name(v.status),
                 v.x, v.y, v.heading, where, nodes_text(v.route).c_str(),
                 nodes_text(v.memory).c_str());
   }
