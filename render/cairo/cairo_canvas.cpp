@@ -6,11 +6,9 @@
 #include <cairo.h>
 
 #include <cassert>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <numbers>
+#include <string_view>
 #include <vector>
 
 #include "sim/base/file_io.h"
@@ -291,69 +289,46 @@ namespace {
 
 // Cairo writes SVG and PDF through this, to a file we own: its own file output does not
 // report every failed write (a PDF cut short by a full disk came back as success), and its
-// status carries no errno.
-struct VectorTarget {
-  std::FILE* file = nullptr;
-  int error = 0;  // errno of the first failed write
-};
-
+// status carries no errno. The file keeps the first failed write and reports it at commit.
 cairo_status_t write_vector_bytes(void* closure, const unsigned char* data, unsigned int length) {
-  auto* target = static_cast<VectorTarget*>(closure);
-  if (target->error != 0) return CAIRO_STATUS_WRITE_ERROR;
-  if (std::fwrite(data, 1, length, target->file) != length) {
-    target->error = errno != 0 ? errno : EIO;
-    return CAIRO_STATUS_WRITE_ERROR;
-  }
+  static_cast<AtomicFile*>(closure)->write(
+      std::string_view(reinterpret_cast<const char*>(data), length));
   return CAIRO_STATUS_SUCCESS;
 }
 
-Status open_vector_target(const std::string& temporary, const std::string& path,
-                          VectorTarget* target) {
-  target->file = std::fopen(temporary.c_str(), "wb");
-  if (!target->file) return Status::Error("cannot write " + path + ": " + std::strerror(errno));
-  return Status::Ok();
-}
-
-Status finish_vector(cairo_surface_t* surface, VectorTarget* target, const std::string& temporary,
-                     const std::string& path) {
+// Finishes the surface, then puts the file in place, or removes it on Cairo's error.
+Status finish_vector(cairo_surface_t* surface, AtomicFile* file) {
   cairo_surface_finish(surface);
   const cairo_status_t status = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
-  if (target->error == 0 && std::fflush(target->file) != 0) target->error = errno ? errno : EIO;
-  if (std::fclose(target->file) != 0 && target->error == 0) target->error = errno ? errno : EIO;
-  target->file = nullptr;
-  if (target->error != 0 || status != CAIRO_STATUS_SUCCESS) {
-    discard_temporary(temporary);
-    return Status::Error(
-        "cannot write " + path + ": " +
-        (target->error != 0 ? std::strerror(target->error) : cairo_status_to_string(status)));
+  if (status != CAIRO_STATUS_SUCCESS) {
+    file->discard();
+    return Status::IoError("cannot write " + file->path() + ": " + cairo_status_to_string(status));
   }
-  return commit_temporary(temporary, path);
+  return file->commit();
 }
 
 }  // namespace
 
 Status CairoCanvas::write_svg(const DrawList& list, const std::string& path) {
-  const std::string temporary = temporary_path_for(path);
-  VectorTarget target;
-  if (Status s = open_vector_target(temporary, path, &target); !s.ok()) return s;
+  AtomicFile file(path);
+  if (Status s = file.open(); !s.ok()) return s;
   cairo_surface_t* surface =
-      cairo_svg_surface_create_for_stream(write_vector_bytes, &target, list.width, list.height);
+      cairo_svg_surface_create_for_stream(write_vector_bytes, &file, list.width, list.height);
   cairo_svg_surface_restrict_to_version(surface, CAIRO_SVG_VERSION_1_1);
   cairo_t* cr = cairo_create(surface);
   impl_->scale = 1.0;
   impl_->raster = false;
   impl_->draw(cr, list);
   cairo_destroy(cr);
-  return finish_vector(surface, &target, temporary, path);
+  return finish_vector(surface, &file);
 }
 
 Status CairoCanvas::write_pdf(const DrawList& list, const std::string& path) {
-  const std::string temporary = temporary_path_for(path);
-  VectorTarget target;
-  if (Status s = open_vector_target(temporary, path, &target); !s.ok()) return s;
+  AtomicFile file(path);
+  if (Status s = file.open(); !s.ok()) return s;
   cairo_surface_t* surface =
-      cairo_pdf_surface_create_for_stream(write_vector_bytes, &target, list.width, list.height);
+      cairo_pdf_surface_create_for_stream(write_vector_bytes, &file, list.width, list.height);
   // Cairo stamps the current time as /CreationDate; an empty one is left out, so the same
   // draw list gives the same bytes.
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "");
@@ -362,7 +337,7 @@ Status CairoCanvas::write_pdf(const DrawList& list, const std::string& path) {
   impl_->raster = false;
   impl_->draw(cr, list);
   cairo_destroy(cr);
-  return finish_vector(surface, &target, temporary, path);
+  return finish_vector(surface, &file);
 }
 
 }  // namespace loopscope

@@ -2,15 +2,14 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
+#include <cstdint>
 #include <limits>
 #include <set>
 
 #include "render/draw/palette.h"
 #include "sim/base/csv.h"
+#include "sim/base/file_io.h"
 #include "sim/sweep/records.h"
 #include "sim/sweep/stats.h"
 #include "sim/sweep/tables.h"
@@ -42,17 +41,9 @@ std::string axis_label(const ChartMetricInfo& m, const char* prefix) {
   return label;
 }
 
-Status read_text(const std::string& path, std::string* out) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return Status::Error(path + ": cannot open: " + std::strerror(errno));
-  char buf[65536];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) out->append(buf, n);
-  const bool failed = std::ferror(f);
-  std::fclose(f);
-  if (failed) return Status::Error(path + ": cannot read");
-  return Status::Ok();
-}
+// A sweep's CSV file larger than this is refused before it is read: held whole in memory
+// with its parsed rows (the paper's vehicles.csv is 0.6 MB).
+constexpr int64_t kMaxSweepCsvBytes = int64_t{2} << 30;
 
 std::string shortened(std::string text, size_t max) {
   if (text.size() > max) text = text.substr(0, max - 3) + "...";
@@ -118,7 +109,9 @@ Status int_in_range(const std::string& field, const std::string& path, int line,
 Status read_samples(const std::string& path, const std::string& kind, std::string sweep_header,
                     const std::string& value_column, std::vector<SweepSample>* out) {
   std::string text;
-  if (Status s = read_text(path, &text); !s.ok()) return s;
+  if (Status s = read_file(path, kMaxSweepCsvBytes, "the sweep's CSV file", &text); !s.ok()) {
+    return s;
+  }
   CsvTable table;
   if (Status s = parse_csv(text, path, &table); !s.ok()) return s;
   const std::vector<std::string> needed{"vehicles", "obstacles", "pattern",

@@ -1,11 +1,14 @@
 #include "render/draw/font.h"
 
-#include <cstdio>
+#include <cstdint>
+#include <string>
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
 #include FT_ADVANCES_H
 #include FT_TRUETYPE_TABLES_H
+
+#include "sim/base/file_io.h"
 
 namespace loopscope {
 
@@ -22,16 +25,8 @@ Font::~Font() = default;
 
 namespace {
 
-bool read_file(const std::string& path, std::vector<unsigned char>* out) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return false;
-  unsigned char buf[65536];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) out->insert(out->end(), buf, buf + n);
-  const bool ok = !std::ferror(f);
-  std::fclose(f);
-  return ok;
-}
+// A font file larger than this is refused before it is read (DejaVu Sans is 0.7 MB).
+constexpr int64_t kMaxFontFileBytes = int64_t{64} << 20;
 
 // Decodes one code point at `*i`, advancing it; malformed sequences give U+FFFD.
 char32_t next_code_point(std::string_view s, size_t* i) {
@@ -53,9 +48,10 @@ char32_t next_code_point(std::string_view s, size_t* i) {
 Status Font::load(const std::string& path, std::shared_ptr<const Font>* out) {
   std::shared_ptr<Font> font(new Font());
   font->path_ = path;
-  if (!read_file(path, &font->data_) || font->data_.empty()) {
-    return Status::Error(path + ": cannot read the font file");
-  }
+  std::string bytes;
+  if (Status s = read_file(path, kMaxFontFileBytes, "the font file", &bytes); !s.ok()) return s;
+  if (bytes.empty()) return Status::Corrupt(path + ": the font file is empty");
+  font->data_.assign(bytes.begin(), bytes.end());
   font->ft_ = std::make_unique<FreeType>();
   FreeType& ft = *font->ft_;
   if (FT_Init_FreeType(&ft.library) != 0) return Status::Error(path + ": FreeType did not start");

@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "render/png/png_io.h"
+#include "sim/base/file_io.h"
 
 namespace loopscope {
 
@@ -20,11 +21,10 @@ Status write_frame_pngs(const Timeline& timeline, const FontSet& fonts,
                         const FrameSequenceOptions& options, const FramePlan& plan, int workers,
                         const std::string& dir,
                         const std::function<void(int written, int total)>& progress) {
+  if (Status s = create_directories(dir); !s.ok()) return s;
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    return Status::Error(dir + ": cannot create the output directory" +
-                         (ec ? ": " + ec.message() : std::string()));
+  if (!std::filesystem::is_directory(dir, ec)) {
+    return Status::IoError("cannot create the directory " + dir + ": a file is in the way");
   }
   return render_frame_sequence(
       timeline, fonts, options, plan, workers, [&](int index, const RgbaImage& image) {

@@ -1,8 +1,6 @@
 #include "render/png/png_io.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <thread>
@@ -11,8 +9,8 @@
 #include <png.h>
 #include <zlib.h>
 
-#include "sim/base/file_io.h"
 #include "render/png/png_deflate.h"
+#include "sim/base/file_io.h"
 
 namespace loopscope {
 
@@ -41,6 +39,9 @@ void put_chunk(std::string* out, const char type[4], const uint8_t* data, size_t
 }
 
 constexpr unsigned kMaxThreads = 4;
+// read_png refuses larger files before reading them: a frame of the largest size
+// (render/frames/frame_limits.h, 67 million RGBA pixels) is at most 256 MiB unpacked.
+constexpr int64_t kMaxPngFileBytes = int64_t{512} << 20;
 
 // The whole PNG file in memory: signature, IHDR, the zlib stream in one IDAT chunk a band,
 // IEND.
@@ -88,20 +89,7 @@ Status write_rows(const std::string& path, int width, int height, bool alpha, un
   if (width <= 0 || height <= 0) return Status::Error(path + ": cannot write an empty image");
   std::string bytes;
   encode_png(width, height, alpha, rows, threads, &bytes);
-  const std::string temporary = temporary_path_for(path);
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (!file) return Status::Error("cannot write " + path + ": " + std::strerror(errno));
-  // The first error's errno: fclose may set another (or none) after a failed write.
-  int error = 0;
-  if (std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size() || std::fflush(file) != 0) {
-    error = errno != 0 ? errno : EIO;
-  }
-  if (std::fclose(file) != 0 && error == 0) error = errno != 0 ? errno : EIO;
-  if (error != 0) {
-    discard_temporary(temporary);
-    return Status::Error("cannot write " + path + ": " + std::strerror(error));
-  }
-  return commit_temporary(temporary, path);
+  return write_file(path, bytes);
 }
 
 inline uint32_t load_pixel(const uint8_t* p) {
@@ -203,10 +191,12 @@ RgbaImage rgba_from_argb32(const Argb32View& image) {
 }
 
 Status read_png(const std::string& path, RgbaImage* out) {
+  std::string bytes;
+  if (Status s = read_file(path, kMaxPngFileBytes, "the PNG file", &bytes); !s.ok()) return s;
   png_image image;
   std::memset(&image, 0, sizeof image);
   image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, path.c_str())) {
+  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size())) {
     return Status::Error(path + ": cannot read as PNG: " + image.message);
   }
   image.format = PNG_FORMAT_RGBA;

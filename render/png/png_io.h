@@ -1,8 +1,8 @@
 #pragma once
-// PNG files. Written by our own encoder (render/png_deflate.h: deflate specialised for
+// PNG files. Written by our own encoder (render/png/png_deflate.h: deflate specialised for
 // images whose rows repeat, on up to four threads), unfiltered, 8-bit RGB when opaque:
 // a 1600x1000 figure in 2-4 ms, where libpng at zlib level 1 (4x faster than Cairo's own
-// writer, FACTS.md) took 9-14. Same pixels, same bytes, for any thread count. Written
+// writer, docs/charts.md) took 9-14. Same pixels, same bytes, for any thread count. Written
 // atomically (sim/base/file_io.h). Reading goes through libpng.
 
 #include <cstdint>
@@ -27,7 +27,8 @@ struct Argb32View {
 Status write_png(const RgbaImage& image, const std::string& path, unsigned threads = 0);
 Status write_png(const Argb32View& image, const std::string& path, unsigned threads = 0);
 
-// Reads any PNG as 8-bit RGBA. Errors name the file.
+// Reads any PNG as 8-bit RGBA: the file (sim/base/file_io.h; larger than 512 MiB is
+// refused) decoded by libpng. Errors name the file.
 Status read_png(const std::string& path, RgbaImage* out);
 
 // Cairo's premultiplied ARGB32 as straight RGBA.
