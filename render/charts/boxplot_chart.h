@@ -1,7 +1,7 @@
 #pragma once
 // A boxplot per category (the paper's Figures 5 and 6): box from Q1 to Q3, median line,
 // whiskers to the most extreme data within 1.5 IQR, outliers as circles, an optional mean
-// marker and the sample size under each box. Statistics as in render/box_stats.h.
+// marker and the sample size under each box. Statistics as in render/charts/box_stats.h.
 
 #include <string>
 #include <vector>

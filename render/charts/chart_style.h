@@ -1,6 +1,6 @@
 #pragma once
 // The sizes shared by every chart, in points. One place, so all figures of the paper look
-// alike; colours live in render/palette.h.
+// alike; colours live in render/draw/palette.h.
 
 namespace loopscope {
 

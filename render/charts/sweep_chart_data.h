@@ -14,8 +14,8 @@
 
 #include "render/charts/boxplot_chart.h"
 #include "render/charts/line_chart.h"
-#include "sim/scenario.h"
 #include "sim/base/status.h"
+#include "sim/scenario.h"
 
 namespace loopscope {
 

@@ -18,7 +18,7 @@ constexpr Color kVermillion = Color::rgb(0xD55E00);
 constexpr Color kReddishPurple = Color::rgb(0xCC79A7);
 }  // namespace okabe_ito
 
-// The colour of configuration 1..6 (MODEL.md), the same in every figure: the baseline
+// The colour of configuration 1..6 (docs/model.md), the same in every figure: the baseline
 // blue, the failing Config 4 vermillion, the best Config 6 bluish green.
 // REQUIRES: 1 <= config <= 6.
 Color config_color(int config);

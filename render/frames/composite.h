@@ -13,7 +13,7 @@ namespace loopscope {
 // text layer), so the cost is mostly the read of `top`. REQUIRES: same size.
 void composite_over(const Argb32View& top, RgbaImage* base);
 
-// *out = `image` as straight RGBA, reusing out's buffer (render/png_io.h's
+// *out = `image` as straight RGBA, reusing out's buffer (render/png/png_io.h's
 // rgba_from_argb32 makes a new one). Opaque pixels, all of a frame's, are a plain swizzle.
 void copy_argb32(const Argb32View& image, RgbaImage* out);
 

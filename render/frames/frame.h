@@ -5,9 +5,9 @@
 
 #include <memory>
 
-#include "render/scene/camera.h"
 #include "render/draw/draw_list.h"
 #include "render/draw/font.h"
+#include "render/scene/camera.h"
 #include "render/scene/hud.h"
 #include "render/scene/scene.h"
 #include "render/scene/scene_style.h"

@@ -1,7 +1,7 @@
 #pragma once
-// Frame layers (render/frame.h) to pixels, with either backend:
-//  - GL: the shapes in an OpenGL context (render/gl_rasterizer.h), then the text drawn by
-//    Cairo on a transparent layer and composited over them (render/composite.h);
+// Frame layers (render/frames/frame.h) to pixels, with either backend:
+//  - GL: the shapes in an OpenGL context (render/gl/gl_rasterizer.h), then the text drawn by
+//    Cairo on a transparent layer and composited over them (render/frames/composite.h);
 //  - Cairo: shapes and text on one Cairo image.
 // Both use the bundled fonts through FreeType, so text is the same on every machine.
 //
@@ -11,9 +11,9 @@
 #include <memory>
 #include <string>
 
+#include "render/draw/image.h"
 #include "render/frames/frame.h"
 #include "render/gl/gl_context.h"
-#include "render/draw/image.h"
 #include "sim/base/status.h"
 
 namespace loopscope {

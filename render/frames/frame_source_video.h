@@ -1,15 +1,15 @@
 #pragma once
 // Any numbered frames as an MP4: frame i drawn by a FrameSource on worker threads (one
-// source per worker, made on that worker's thread), handed to render/video_encoder.h in
-// order through render/ordered_pipeline.h. render/frame_video.h does this for one trace;
-// this is the same for frames composed otherwise (render/side_by_side.h).
+// source per worker, made on that worker's thread), handed to render/video/video_encoder.h in
+// order through render/frames/ordered_pipeline.h. render/frames/frame_video.h does this for one
+// trace; this is the same for frames composed otherwise (render/frames/side_by_side.h).
 
 #include <functional>
 #include <memory>
 #include <string>
 
-#include "render/frames/frame_video.h"
 #include "render/draw/image.h"
+#include "render/frames/frame_video.h"
 #include "render/video/video_encoder.h"
 #include "sim/base/status.h"
 

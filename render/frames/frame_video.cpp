@@ -35,7 +35,7 @@ Status write_frame_video(const Timeline& timeline, const FontSet& fonts,
   std::unique_ptr<VideoEncoder> encoder;
   if (Status s = VideoEncoder::open(path, video, &encoder); !s.ok()) return s;
 
-  // Workers draw a frame and convert it to yuv420p (render/yuv420.h) while the calling
+  // Workers draw a frame and convert it to yuv420p (render/video/yuv420.h) while the calling
   // thread hands the previous ones to x264, which encodes on threads of its own. The
   // converted frames in flight reuse a few buffers: a fresh 3 MB image a frame costs page
   // faults.

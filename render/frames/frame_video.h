@@ -1,10 +1,10 @@
 #pragma once
-// A stretch of a trace as an MP4: the frames of render/frame_sequence.h, drawn and
-// converted to yuv420p (render/yuv420.h) on worker threads, fed in order through the
-// bounded pipeline (render/ordered_pipeline.h) to render/video_encoder.h, whose x264 runs
-// threads of its own. The video's frame size and rate are the sequence's; the file
-// appears only when complete. The bytes depend on the frames and `video` (its `threads`
-// included), not on `workers`.
+// A stretch of a trace as an MP4: the frames of render/frames/frame_sequence.h, drawn and
+// converted to yuv420p (render/video/yuv420.h) on worker threads, fed in order through the
+// bounded pipeline (render/frames/ordered_pipeline.h) to render/video/video_encoder.h, whose x264
+// runs threads of its own. The video's frame size and rate are the sequence's; the file appears
+// only when complete. The bytes depend on the frames and `video` (its `threads` included), not on
+// `workers`.
 
 #include <functional>
 #include <string>

@@ -14,10 +14,10 @@
 #include <memory>
 #include <string>
 
+#include "render/draw/image.h"
 #include "render/frames/frame.h"
 #include "render/frames/frame_renderer.h"
 #include "render/frames/frame_sequence.h"
-#include "render/draw/image.h"
 #include "replay/timeline.h"
 #include "sim/base/status.h"
 

@@ -1,8 +1,8 @@
 #pragma once
-// A draw list as one vertex buffer for the GL rasterizer (render/gl_rasterizer.h): every
+// A draw list as one vertex buffer for the GL rasterizer (render/gl/gl_rasterizer.h): every
 // stroke segment, disc, ring and rectangle becomes a quad whose fragment shader computes
 // the pixel's coverage from its distance to the exact shape (anti-aliasing without
-// multisampling, whose resolve is slow on llvmpipe: FACTS.md); convex fills become
+// multisampling, whose resolve is slow on llvmpipe: docs/rendering.md); convex fills become
 // triangles with a one-pixel feathered rim. Built on the CPU with no GL, so it is tested
 // without a context.
 //

@@ -1,6 +1,6 @@
 #pragma once
 // An OpenGL 3.3 core context for drawing off screen, behind a small interface so the
-// drawing code (render/gl_rasterizer.h) never sees how the context was made. OSMesa is
+// drawing code (render/gl/gl_rasterizer.h) never sees how the context was made. OSMesa is
 // the one implementation today; Mesa 25.1 and newer no longer ship it, so an EGL context
 // (surfaceless Mesa, or a GPU) is meant to be added as one more implementation of this
 // interface and one more case of GlContextKind, with no change to the drawing code.

@@ -1,20 +1,21 @@
 #pragma once
 // The OpenGL rasterizer of draw lists: the fast path for frame sequences. Draws a
-// GlBatch (render/gl_batch.h) with one shader program into a framebuffer object and reads
+// GlBatch (render/gl/gl_batch.h) with one shader program into a framebuffer object and reads
 // the pixels back. Works in any GlContext (OSMesa today, EGL later): it loads every GL
 // function through GlContext::proc_address and never names the context's kind.
 //
 // The same draw list gives the same pixels run to run and whatever LP_NUM_THREADS is
-// (FACTS.md). Text is not drawn here: see render/frame_renderer.h for text over GL.
+// (docs/rendering.md, "OpenGL"). Text is not drawn here: see render/frames/frame_renderer.h for
+// text over GL.
 //
 // One rasterizer per context, used on the thread the context is current on.
 
 #include <memory>
 
 #include "render/draw/draw_list.h"
+#include "render/draw/image.h"
 #include "render/gl/gl_batch.h"
 #include "render/gl/gl_context.h"
-#include "render/draw/image.h"
 #include "sim/base/status.h"
 
 namespace loopscope {

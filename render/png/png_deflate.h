@@ -1,6 +1,6 @@
 #pragma once
 // A deflate encoder (RFC 1951) specialised for images, behind the PNG writer
-// (render/png_io.h). Deflating with zlib at level 1 took 90% of a figure's time; a
+// (render/png/png_io.h). Deflating with zlib at level 1 took 90% of a figure's time; a
 // figure's or a frame's rows mostly repeat the row above or the previous pixel, so this
 // encoder looks only there: at each byte it takes the longer of the match with the row
 // above (distance = stride) and the run from the previous pixel (distance = bytes a pixel,

@@ -1,6 +1,6 @@
 #pragma once
 // The paper's two network figures, as draw lists from a trace (Cairo writes them to PNG,
-// PDF and SVG: render/figure_file.h):
+// PDF and SVG: render/cairo/figure_file.h):
 //  - Figure 2: the road network, its obstacle nodes (red) and example vehicle
 //    trajectories (coloured paths).
 //  - Figure 4: the routing loop in six panels: two highlighted vehicles (orange and

@@ -1,8 +1,8 @@
 #pragma once
 // One moment of a trace as a plain description of what to draw: roads, intersections,
 // obstacles, vehicles with their headings, trails, the routes and memories of focused
-// vehicles, and what the HUD says. STYLE.md's chain: replay state -> scene (here) -> draw
-// list (render/scene_draw_list.h) -> pixels (Cairo or GL).
+// vehicles, and what the HUD says. The drawing chain (docs/rendering.md): replay state ->
+// scene (here) -> draw list (render/scene/scene_draw_list.h) -> pixels (Cairo or GL).
 //
 // A scene is in the network's coordinates (metres, y up). It knows nothing of pages,
 // pixels, Cairo or GL, so tests compare scenes exactly.

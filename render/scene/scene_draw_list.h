@@ -2,10 +2,10 @@
 // A scene seen through a camera, as draw-list shapes: the map layer (roads, nodes,
 // obstacles, memories, trails, routes, vehicles) and, apart from it, the labels. Frames
 // drawn with GL put the map in one list for GL and the labels in another for Cairo
-// (render/frame.h); Cairo and the figures append both to one list.
+// (render/frames/frame.h); Cairo and the figures append both to one list.
 
-#include "render/scene/camera.h"
 #include "render/draw/draw_list.h"
+#include "render/scene/camera.h"
 #include "render/scene/scene.h"
 #include "render/scene/scene_style.h"
 

@@ -3,7 +3,7 @@
 // figures alike. Sizes are in `unit`s so that one style serves any frame size: a page
 // point is `unit` times the number given here.
 //
-// Colours are Okabe and Ito's colourblind-safe palette (render/palette.h). Obstacles are
+// Colours are Okabe and Ito's colourblind-safe palette (render/draw/palette.h). Obstacles are
 // its vermillion ("red"), so vehicles never are; intersections are a pale blue, as in the
 // paper's Figure 2.
 

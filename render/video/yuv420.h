@@ -3,7 +3,7 @@
 // coefficients in limited range (Y 16..235, Cb/Cr 16..240), what libswscale makes by
 // default and what the MP4 is tagged with. We convert ourselves rather than through
 // libswscale: integer arithmetic, the same bytes on every machine and thread count, a few
-// times faster, and callable on the threads that draw the frames (render/frame_video.h).
+// times faster, and callable on the threads that draw the frames (render/frames/frame_video.h).
 
 #include <cstddef>
 #include <cstdint>
