@@ -17,14 +17,18 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
-#include "render/charts/boxplot_chart.h"
+#include <nlohmann/json.hpp>
+
 #include "render/cairo/cairo_canvas.h"
-#include "render/draw/palette.h"
+#include "render/charts/boxplot_chart.h"
 #include "render/charts/sweep_chart_data.h"
+#include "render/draw/palette.h"
+#include "sim/base/file_io.h"
+#include "sim/base/json_text.h"
+#include "sim/base/status.h"
 
 namespace {
 
@@ -100,57 +104,50 @@ for i in range(n + 1):
 print("%.3f %.3f %.3f" % (statistics.median(times), min(times), statistics.median(cpu)))
 )PY";
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-  return out + "\"";
+// The spec's title, labels and values as the JSON the script reads.
+loopscope::Status write_matplotlib_input(const BoxplotSpec& spec, const std::string& path) {
+  nlohmann::json input;
+  input["title"] = spec.title;
+  input["y_label"] = spec.y_label;
+  input["labels"] = nlohmann::json::array();
+  input["values"] = nlohmann::json::array();
+  for (const loopscope::BoxSeries& box : spec.boxes) {
+    input["labels"].push_back(box.label);
+    input["values"].push_back(box.values);
+  }
+  return loopscope::write_file(path, loopscope::json_text(input) + "\n");
 }
 
-bool write_matplotlib_input(const BoxplotSpec& spec, const std::string& path) {
-  std::ofstream out(path);
-  out << "{\"title\":" << json_string(spec.title) << ",\"y_label\":" << json_string(spec.y_label)
-      << ",\"labels\":[";
-  for (size_t i = 0; i < spec.boxes.size(); ++i) {
-    out << (i ? "," : "") << json_string(spec.boxes[i].label);
-  }
-  out << "],\"values\":[";
-  char buf[32];
-  for (size_t i = 0; i < spec.boxes.size(); ++i) {
-    out << (i ? "," : "") << "[";
-    for (size_t k = 0; k < spec.boxes[i].values.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%.17g", spec.boxes[i].values[k]);
-      out << (k ? "," : "") << buf;
-    }
-    out << "]";
-  }
-  out << "]}\n";
-  return static_cast<bool>(out);
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Options {
   int n = 20;
   bool matplotlib = true;
+};
+
+Options parse_options(int argc, char** argv) {
+  Options o;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-matplotlib") == 0) {
-      matplotlib = false;
+      o.matplotlib = false;
     } else {
-      n = std::max(1, std::atoi(argv[i]));
+      o.n = std::max(1, std::atoi(argv[i]));
     }
   }
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("loopscope_charts_bench_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string ours_png = (dir / "ours.png").string();
+  return o;
+}
 
-  const BoxplotSpec spec = bench_spec();
+// Our side: medians in ms of each step over n figures, after one that warms the caches.
+struct OursResult {
+  double total = 0, min_total = 0, build = 0, raster = 0, png = 0, cpu = 0;
+  int width = 0, height = 0;
+};
+
+loopscope::Status measure_ours(const BoxplotSpec& spec, int n, const std::string& png_path,
+                               OursResult* out) {
   const auto cold_start = Clock::now();
   loopscope::FontSet fonts;
   if (auto s = loopscope::load_font_set(std::string(LOOPSCOPE_ASSET_DIR) + "/fonts", &fonts);
       !s.ok()) {
-    std::fprintf(stderr, "charts_bench: %s\n", s.message().c_str());
-    return 1;
+    return s;
   }
   loopscope::CairoCanvas canvas(fonts);
   const double dpi = 200.0;
@@ -162,10 +159,7 @@ int main(int argc, char** argv) {
     const auto t1 = Clock::now();
     canvas.rasterize(list, loopscope::scale_for_dpi(dpi));
     const auto t2 = Clock::now();
-    if (auto s = canvas.write_png(ours_png); !s.ok()) {
-      std::fprintf(stderr, "charts_bench: %s\n", s.message().c_str());
-      return 1;
-    }
+    if (auto s = canvas.write_png(png_path); !s.ok()) return s;
     const auto t3 = Clock::now();
     const double c3 = process_cpu_ms();
     if (i == 0) {
@@ -179,25 +173,30 @@ int main(int argc, char** argv) {
     total.push_back(std::chrono::duration<double, std::milli>(t3 - t0).count());
     cpu.push_back(c3 - c0);
   }
-  const double ours = median(total);
-  std::printf(
-      "ours: %d boxplot PNGs of %dx%d, median %.2f ms each (min %.2f): stats + draw list "
-      "%.2f, Cairo %.2f, PNG write %.2f; file %ju bytes\n",
-      n, canvas.pixels().width, canvas.pixels().height, ours,
-      *std::min_element(total.begin(), total.end()), median(build), median(raster), median(png),
-      static_cast<uintmax_t>(std::filesystem::file_size(ours_png)));
-  std::printf("ours: CPU time (all threads) median %.2f ms a figure\n", median(cpu));
+  out->total = median(total);
+  out->min_total = *std::min_element(total.begin(), total.end());
+  out->build = median(build);
+  out->raster = median(raster);
+  out->png = median(png);
+  out->cpu = median(cpu);
+  out->width = canvas.pixels().width;
+  out->height = canvas.pixels().height;
+  return loopscope::Status::Ok();
+}
 
-  if (!matplotlib) {
-    std::filesystem::remove_all(dir);
-    return 0;
-  }
+// matplotlib's side, timed inside Python: median ms, fastest ms, median CPU ms. False when
+// /usr/bin/python3 cannot draw it.
+bool measure_matplotlib(const BoxplotSpec& spec, int n, const std::filesystem::path& dir,
+                        double* median_ms, double* min_ms, double* cpu_ms) {
   const std::string script = (dir / "mpl_boxplot.py").string();
   const std::string input = (dir / "data.json").string();
-  std::ofstream(script) << kMatplotlibScript;
-  if (!write_matplotlib_input(spec, input)) {
-    std::fprintf(stderr, "charts_bench: cannot write %s\n", input.c_str());
-    return 1;
+  if (auto s = loopscope::write_file(script, kMatplotlibScript); !s.ok()) {
+    std::fprintf(stderr, "charts_bench: %s\n", s.message().c_str());
+    return false;
+  }
+  if (auto s = write_matplotlib_input(spec, input); !s.ok()) {
+    std::fprintf(stderr, "charts_bench: %s\n", s.message().c_str());
+    return false;
   }
   const std::string cmd = "/usr/bin/python3 '" + script + "' '" + input + "' " + std::to_string(n) +
                           " '" + (dir / "matplotlib.png").string() + "'";
@@ -205,8 +204,39 @@ int main(int argc, char** argv) {
   char line[256] = "";
   const bool got = pipe && std::fgets(line, sizeof line, pipe);
   const int status = pipe ? ::pclose(pipe) : -1;
+  return got && status == 0 && std::sscanf(line, "%lf %lf %lf", median_ms, min_ms, cpu_ms) == 3;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options options = parse_options(argc, argv);
+  const int n = options.n;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("loopscope_charts_bench_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string ours_png = (dir / "ours.png").string();
+
+  const BoxplotSpec spec = bench_spec();
+  OursResult ours;
+  if (auto s = measure_ours(spec, n, ours_png, &ours); !s.ok()) {
+    std::fprintf(stderr, "charts_bench: %s\n", s.message().c_str());
+    std::filesystem::remove_all(dir);
+    return 1;
+  }
+  std::printf(
+      "ours: %d boxplot PNGs of %dx%d, median %.2f ms each (min %.2f): stats + draw list "
+      "%.2f, Cairo %.2f, PNG write %.2f; file %ju bytes\n",
+      n, ours.width, ours.height, ours.total, ours.min_total, ours.build, ours.raster, ours.png,
+      static_cast<uintmax_t>(std::filesystem::file_size(ours_png)));
+  std::printf("ours: CPU time (all threads) median %.2f ms a figure\n", ours.cpu);
+
+  if (!options.matplotlib) {
+    std::filesystem::remove_all(dir);
+    return 0;
+  }
   double mpl = 0.0, mpl_min = 0.0, mpl_cpu = 0.0;
-  if (!got || status != 0 || std::sscanf(line, "%lf %lf %lf", &mpl, &mpl_min, &mpl_cpu) != 3) {
+  if (!measure_matplotlib(spec, n, dir, &mpl, &mpl_min, &mpl_cpu)) {
     std::printf(
         "matplotlib: not measured (/usr/bin/python3 with python3-matplotlib is needed: "
         "apt-get install python3-matplotlib)\n");
@@ -217,8 +247,7 @@ int main(int argc, char** argv) {
               "(Agg, in-process)", n, mpl, mpl_min);
   std::printf("matplotlib: CPU time median %.2f ms a figure\n", mpl_cpu);
   std::printf("ratio: ours is %.1fx faster in wall time, %.1fx in CPU time (goal: at least 20x)\n",
-              mpl / ours, mpl_cpu / median(cpu));
+              mpl / ours.total, mpl_cpu / ours.cpu);
   std::filesystem::remove_all(dir);
   return 0;
 }
-

@@ -7,11 +7,14 @@
 //
 
 #include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "bench/bench_network.h"
@@ -36,6 +39,79 @@ double cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
 }
 
+// One table row a measurement: ms a frame, frames a second, CPU ms a frame since start().
+class Rows {
+ public:
+  Rows() {
+    std::printf("%-8s %-30s %10s %10s %12s\n", "backend", "what", "ms/frame", "frames/s",
+                "cpu ms/frame");
+  }
+  void start() {
+    cpu_start_ = cpu_ms();
+    start_ = Clock::now();
+  }
+  void row(const char* backend, const std::string& what, int n) const {
+    const double ms = ms_since(start_);
+    std::printf("%-8s %-30s %10.2f %10.1f %12.2f\n", backend, what.c_str(), ms / n, 1000.0 * n / ms,
+                (cpu_ms() - cpu_start_) / n);
+  }
+
+ private:
+  double cpu_start_ = 0.0;
+  Clock::time_point start_;
+};
+
+// Drawing alone and with a PNG each, on the calling thread with one renderer.
+Status one_thread_rows(const Timeline& timeline, const FontSet& fonts,
+                       const FrameSequenceOptions& o, const FramePlan& plan, const std::string& dir,
+                       Rows* rows) {
+  const char* name = frame_backend_name(o.backend);
+  std::unique_ptr<SequenceFrameRenderer> r;
+  if (Status c = SequenceFrameRenderer::create(timeline, fonts, o, &r); !c.ok()) return c;
+  RgbaImage image;
+  (void)r->render(plan, 0, &image);  // warm: glyph caches, shader compilation
+  rows->start();
+  for (int i = 0; i < plan.count; ++i) (void)r->render(plan, i, &image);
+  rows->row(name, "draw, 1 thread", plan.count);
+  rows->start();
+  for (int i = 0; i < plan.count; ++i) {
+    (void)r->render(plan, i, &image);
+    (void)write_png(image, dir + "/one.png", 1);
+  }
+  rows->row(name, "draw + PNG, 1 thread", plan.count);
+  return Status::Ok();
+}
+
+// Drawing alone and with PNG files, through the pipeline on one and two workers.
+Status pipeline_rows(const Timeline& timeline, const FontSet& fonts, const FrameSequenceOptions& o,
+                     const FramePlan& plan, const std::string& dir, Rows* rows) {
+  const char* name = frame_backend_name(o.backend);
+  for (int workers : {1, 2}) {
+    rows->start();
+    (void)render_frame_sequence(timeline, fonts, o, plan, workers,
+                                [](int, const RgbaImage&) { return Status::Ok(); });
+    rows->row(name, "draw, pipeline " + std::to_string(workers) + " worker(s)", plan.count);
+    rows->start();
+    if (Status w = write_frame_pngs(timeline, fonts, o, plan, workers, dir + "/" + name); !w.ok()) {
+      return w;
+    }
+    rows->row(name, "draw + PNG, pipeline " + std::to_string(workers), plan.count);
+  }
+  return Status::Ok();
+}
+
+Status run_backend(const Timeline& timeline, const FontSet& fonts, FrameBackend backend, int frames,
+                   const std::string& dir, Rows* rows) {
+  FrameSequenceOptions o;
+  o.backend = backend;
+  o.to_s = 300.0;
+  FramePlan plan;
+  if (Status p = plan_frame_sequence(timeline, o, &plan); !p.ok()) return p;
+  plan.count = std::min(plan.count, frames);
+  if (Status s = one_thread_rows(timeline, fonts, o, plan, dir, rows); !s.ok()) return s;
+  return pipeline_rows(timeline, fonts, o, plan, dir, rows);
+}
+
 int run(int frames) {
   const std::string dir = "/tmp/loopscope_frames_bench_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
@@ -54,59 +130,11 @@ int run(int frames) {
       "default network, %d vehicles, Config 4, 1920x1080, %d frames from t = 0 at "
       "30 fps x 10 (LP_NUM_THREADS=%s)\n",
       timeline.vehicle_count(), frames, lp ? lp : "unset");
-  std::printf("%-8s %-30s %10s %10s %12s\n", "backend", "what", "ms/frame", "frames/s",
-              "cpu ms/frame");
-  double cpu_start = 0.0;
-  const auto row = [&](const char* backend, const char* what, double ms, int n) {
-    std::printf("%-8s %-30s %10.2f %10.1f %12.2f\n", backend, what, ms / n, 1000.0 * n / ms,
-                (cpu_ms() - cpu_start) / n);
-  };
+  Rows rows;
   for (FrameBackend backend : {FrameBackend::kGl, FrameBackend::kCairo}) {
-    FrameSequenceOptions o;
-    o.backend = backend;
-    o.to_s = 300.0;
-    FramePlan plan;
-    if (Status p = plan_frame_sequence(timeline, o, &plan); !p.ok()) {
-      std::fprintf(stderr, "frames_bench: %s\n", p.message().c_str());
+    if (Status b = run_backend(timeline, fonts, backend, frames, dir, &rows); !b.ok()) {
+      std::fprintf(stderr, "frames_bench: %s\n", b.message().c_str());
       return 1;
-    }
-    plan.count = std::min(plan.count, frames);
-    const char* name = frame_backend_name(backend);
-    std::unique_ptr<SequenceFrameRenderer> r;
-    if (Status c = SequenceFrameRenderer::create(timeline, fonts, o, &r); !c.ok()) {
-      std::fprintf(stderr, "frames_bench: %s\n", c.message().c_str());
-      return 1;
-    }
-    RgbaImage image;
-    (void)r->render(plan, 0, &image);  // warm: glyph caches, shader compilation
-    cpu_start = cpu_ms();
-    auto start = Clock::now();
-    for (int i = 0; i < plan.count; ++i) (void)r->render(plan, i, &image);
-    row(name, "draw, 1 thread", ms_since(start), plan.count);
-    cpu_start = cpu_ms();
-    start = Clock::now();
-    for (int i = 0; i < plan.count; ++i) {
-      (void)r->render(plan, i, &image);
-      (void)write_png(image, dir + "/one.png", 1);
-    }
-    row(name, "draw + PNG, 1 thread", ms_since(start), plan.count);
-    r.reset();
-    for (int workers : {1, 2}) {
-      const std::string draw = "draw, pipeline " + std::to_string(workers) + " worker(s)";
-      const std::string png = "draw + PNG, pipeline " + std::to_string(workers);
-      cpu_start = cpu_ms();
-      start = Clock::now();
-      (void)render_frame_sequence(timeline, fonts, o, plan, workers,
-                                  [](int, const RgbaImage&) { return Status::Ok(); });
-      row(name, draw.c_str(), ms_since(start), plan.count);
-      cpu_start = cpu_ms();
-      start = Clock::now();
-      if (Status w = write_frame_pngs(timeline, fonts, o, plan, workers, dir + "/" + name);
-          !w.ok()) {
-        std::fprintf(stderr, "frames_bench: %s\n", w.message().c_str());
-        return 1;
-      }
-      row(name, png.c_str(), ms_since(start), plan.count);
     }
   }
   std::filesystem::remove_all(dir);

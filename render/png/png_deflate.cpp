@@ -135,13 +135,90 @@ struct Band {
   uLong adler = 1;
 };
 
-void encode_band(const FilteredRows& source, size_t stride, size_t pixel_bytes, Band* band) {
-  const auto& literal = literal_codes();
-  const auto& lengths = length_codes();
-  const Code up = stride <= kMaxDistance ? distance_code(stride) : Code{};
-  const Code run = distance_code(pixel_bytes);
-  const bool can_look_up = stride <= kMaxDistance;
+// One band's rows as one fixed-Huffman deflate block: each byte a literal, or a match
+// with the row above (distance `stride`) or with the pixel before (distance
+// `pixel_bytes`), whichever is longer.
+class BandEncoder {
+ public:
+  BandEncoder(size_t stride, size_t pixel_bytes, std::vector<uint8_t>* out)
+      : stride_(stride),
+        pixel_bytes_(pixel_bytes),
+        can_look_up_(stride <= kMaxDistance),
+        up_(can_look_up_ ? distance_code(stride) : Code{}),
+        run_(distance_code(pixel_bytes)),
+        bits_(out) {}
 
+  void begin(bool last) {
+    bits_.put(last ? 1u : 0u, 1);  // BFINAL
+    bits_.put(1u, 2);              // BTYPE 01: fixed Huffman codes
+  }
+
+  // A row equal to the row above: long matches (literals when the row above is too far).
+  void repeated_row(const std::vector<uint8_t>& current) {
+    if (!can_look_up_) return row(current, current, false);
+    for (size_t done = 0; done < stride_;) {
+      const size_t n = std::min(kMaxMatch, stride_ - done);
+      if (n >= 3) {
+        put_match(n, up_);
+      } else {
+        for (size_t k = 0; k < n; ++k) put_literal(current[done + k]);
+      }
+      done += n;
+    }
+  }
+
+  // Any row: the longer of the match with the row above and with the pixel before.
+  void row(const std::vector<uint8_t>& current, const std::vector<uint8_t>& previous,
+           bool has_previous) {
+    for (size_t j = 0; j < stride_;) {
+      const size_t limit = std::min(kMaxMatch, stride_ - j);
+      const size_t up_length =
+          has_previous && can_look_up_ ? common_prefix(&current[j], &previous[j], limit) : 0;
+      const size_t run_length =
+          j >= 1 + pixel_bytes_ ? common_prefix(&current[j], &current[j - pixel_bytes_], limit) : 0;
+      if (run_length >= 3 && run_length >= up_length) {
+        put_match(run_length, run_);
+        j += run_length;
+      } else if (up_length >= 3) {
+        put_match(up_length, up_);
+        j += up_length;
+      } else {
+        put_literal(current[j]);
+        ++j;
+      }
+    }
+  }
+
+  // The end of the block; unless it is the last, an empty stored block (a zlib sync
+  // flush) so that the next band starts on a byte boundary.
+  void end(bool last, std::vector<uint8_t>* out) {
+    put_literal(256);  // end of block
+    if (!last) {
+      bits_.put(0u, 3);
+      bits_.align();
+      static constexpr uint8_t kEmptyStored[4] = {0x00, 0x00, 0xFF, 0xFF};  // LEN 0, NLEN ~0
+      out->insert(out->end(), kEmptyStored, kEmptyStored + 4);
+    } else {
+      bits_.align();
+    }
+  }
+
+ private:
+  void put_literal(size_t symbol) { bits_.put(literal_[symbol].bits, literal_[symbol].length); }
+  void put_match(size_t length, const Code& distance) {
+    bits_.put(lengths_[length].bits, lengths_[length].length);
+    bits_.put(distance.bits, distance.length);
+  }
+
+  const std::array<Code, 288>& literal_ = literal_codes();
+  const std::array<Code, kMaxMatch + 1>& lengths_ = length_codes();
+  size_t stride_, pixel_bytes_;
+  bool can_look_up_;
+  Code up_, run_;
+  BitWriter bits_;
+};
+
+void encode_band(const FilteredRows& source, size_t stride, size_t pixel_bytes, Band* band) {
   std::vector<uint8_t> previous(stride), current(stride);
   bool has_previous = band->first_row > 0;
   if (has_previous) source.fill(band->first_row - 1, previous.data());
@@ -149,53 +226,17 @@ void encode_band(const FilteredRows& source, size_t stride, size_t pixel_bytes, 
   bool previous_adler_known = false;
 
   band->out.reserve(stride * static_cast<size_t>(band->rows) / 16 + 64);
-  BitWriter bits(&band->out);
-  bits.put(band->last ? 1u : 0u, 1);  // BFINAL
-  bits.put(1u, 2);                    // BTYPE 01: fixed Huffman codes
-  const auto put_match = [&](size_t length, const Code& distance) {
-    bits.put(lengths[length].bits, lengths[length].length);
-    bits.put(distance.bits, distance.length);
-  };
-
+  BandEncoder encoder(stride, pixel_bytes, &band->out);
+  encoder.begin(band->last);
   for (int r = 0; r < band->rows; ++r) {
     const int y = band->first_row + r;
     const bool same_as_above = has_previous && source.same_as_previous(y);
     if (same_as_above) {
       std::memcpy(current.data(), previous.data(), stride);
+      encoder.repeated_row(current);
     } else {
       source.fill(y, current.data());
-    }
-    if (same_as_above && can_look_up) {
-      // The whole row is the row above: long matches, and the same Adler-32 as that row.
-      for (size_t done = 0; done < stride;) {
-        const size_t n = std::min(kMaxMatch, stride - done);
-        if (n >= 3) {
-          put_match(n, up);
-        } else {
-          for (size_t k = 0; k < n; ++k) {
-            bits.put(literal[current[done + k]].bits, literal[current[done + k]].length);
-          }
-        }
-        done += n;
-      }
-    } else {
-      for (size_t j = 0; j < stride;) {
-        const size_t limit = std::min(kMaxMatch, stride - j);
-        const size_t up_length =
-            has_previous && can_look_up ? common_prefix(&current[j], &previous[j], limit) : 0;
-        const size_t run_length =
-            j >= 1 + pixel_bytes ? common_prefix(&current[j], &current[j - pixel_bytes], limit) : 0;
-        if (run_length >= 3 && run_length >= up_length) {
-          put_match(run_length, run);
-          j += run_length;
-        } else if (up_length >= 3) {
-          put_match(up_length, up);
-          j += up_length;
-        } else {
-          bits.put(literal[current[j]].bits, literal[current[j]].length);
-          ++j;
-        }
-      }
+      encoder.row(current, previous, has_previous);
     }
     // Adler-32 row by row; a repeated row reuses the row above's sum (adler32_combine is O(1)).
     const uLong row_adler = same_as_above && previous_adler_known
@@ -207,16 +248,7 @@ void encode_band(const FilteredRows& source, size_t stride, size_t pixel_bytes, 
     std::swap(previous, current);
     has_previous = true;
   }
-  bits.put(literal[256].bits, literal[256].length);  // end of block
-  if (!band->last) {
-    // An empty stored block (a zlib sync flush): the next band starts on a byte boundary.
-    bits.put(0u, 3);
-    bits.align();
-    static constexpr uint8_t kEmptyStored[4] = {0x00, 0x00, 0xFF, 0xFF};  // LEN 0, NLEN ~0
-    band->out.insert(band->out.end(), kEmptyStored, kEmptyStored + 4);
-  } else {
-    bits.align();
-  }
+  encoder.end(band->last, &band->out);
 }
 
 }  // namespace

@@ -1,14 +1,15 @@
 #include "render/scene/paper_figures.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <set>
 #include <tuple>
 
-#include "render/scene/camera.h"
 #include "render/draw/palette.h"
+#include "render/scene/camera.h"
 #include "render/scene/scene.h"
 #include "render/scene/scene_draw_list.h"
 #include "render/scene/scene_style.h"
@@ -194,8 +195,17 @@ std::vector<int> figure2_vehicles(const Timeline& timeline, int count) {
   return picked;
 }
 
-Status figure2(const Timeline& timeline, const FontSet& fonts, const Figure2Options& options,
-               DrawList* out) {
+namespace {
+
+// A blank page of the figure's size in points.
+void begin_page(double width_pt, double height_pt, const SceneStyle& style, DrawList* out) {
+  out->width = width_pt;
+  out->height = height_pt;
+  out->background = style.background;
+  out->commands.clear();
+}
+
+Status check_figure2(const Timeline& timeline, const Figure2Options& options) {
   if (timeline.vehicle_count() == 0) {
     return Status::Error(timeline.path() + ": the trace has no vehicles: no trajectories to draw");
   }
@@ -203,10 +213,14 @@ Status figure2(const Timeline& timeline, const FontSet& fonts, const Figure2Opti
     if (v < 0 || v >= timeline.vehicle_count())
       return Status::Error(range_error("--vehicles", v, timeline));
   }
-  const std::vector<int> vehicles =
-      options.vehicles.empty() ? figure2_vehicles(timeline, 4) : options.vehicles;
-  const SceneStyle style = figure_style();
+  return Status::Ok();
+}
 
+// The network at the run's end with the whole trips of `vehicles` as trails, each in its
+// trajectory colour, every obstacle node of the scenario (whenever its window was) and no
+// vehicles.
+Scene figure2_scene(const Timeline& timeline, const Figure2Options& options,
+                    const std::vector<int>& vehicles) {
   SceneOptions so;
   so.trail_s = timeline.end_s() + 1.0;  // the whole trip
   so.trail_vehicles = vehicles;
@@ -216,7 +230,6 @@ Status figure2(const Timeline& timeline, const FontSet& fonts, const Figure2Opti
   Scene scene;
   builder.build(timeline.end_s(), so, &scene);
   scene.vehicles.clear();
-  // Every obstacle node of the scenario, whenever its window was.
   std::set<int> obstacle_nodes;
   for (const ObstacleSpec& o : timeline.header().scenario.obstacles) obstacle_nodes.insert(o.node);
   scene.obstacles.clear();
@@ -225,21 +238,12 @@ Status figure2(const Timeline& timeline, const FontSet& fonts, const Figure2Opti
     const auto it = std::find(vehicles.begin(), vehicles.end(), scene.trails[k].vehicle);
     scene.trails[k].color = trajectory_color(static_cast<size_t>(it - vehicles.begin()));
   }
+  return scene;
+}
 
-  out->width = options.width_pt;
-  out->height = options.height_pt;
-  out->background = style.background;
-  out->commands.clear();
-  CameraOptions co;
-  co.viewport = {0, 0, options.width_pt, options.height_pt - kLegendHeight};
-  co.margin = kMapMargin;
-  const Camera camera = Camera::fit({scene.min_x, scene.min_y, scene.max_x, scene.max_y}, co);
-
-  // The map without its trajectories, then the trajectories widest first, then their ends.
-  std::vector<SceneTrail> trails = std::move(scene.trails);
-  scene.trails.clear();
-  append_scene_map(scene, camera, style, out);
-  out->add(PushClip{camera.viewport()});
+// The trajectories side by side (offset across their direction), as drawn on the page.
+std::vector<std::vector<Point>> append_trajectories(const std::vector<SceneTrail>& trails,
+                                                    const Camera& camera, DrawList* out) {
   const size_t count = trails.size();
   constexpr double kSpacing = 2.3, kWidth = 1.9;  // points between trajectories; their width
   std::vector<std::vector<Point>> drawn(count);
@@ -254,7 +258,14 @@ Status figure2(const Timeline& timeline, const FontSet& fonts, const Figure2Opti
     p.stroke = solid_stroke(trails[k].color, kWidth, true);
     out->add(std::move(p));
   }
-  for (size_t k = 0; k < count; ++k) {
+  return drawn;
+}
+
+// A dot at each drawn trajectory's start, an arrow at its end.
+void append_trajectory_ends(const std::vector<SceneTrail>& trails,
+                            const std::vector<std::vector<Point>>& drawn, const SceneStyle& style,
+                            DrawList* out) {
+  for (size_t k = 0; k < drawn.size(); ++k) {
     const std::vector<Point>& p = drawn[k];
     if (p.size() < 2) continue;
     CircleShape start;
@@ -270,9 +281,10 @@ Status figure2(const Timeline& timeline, const FontSet& fonts, const Figure2Opti
                            style.vehicle_length, style.vehicle_width, trails[k].color,
                            solid_stroke(style.vehicle_edge, 0.5, true)));
   }
-  out->add(PopClip{});
-  append_scene_labels(scene, camera, style, out);
+}
 
+void append_figure2_legend(const std::vector<SceneTrail>& trails, const SceneStyle& style,
+                           const Figure2Options& options, const FontSet& fonts, DrawList* out) {
   std::vector<LegendItem> items;
   items.push_back({"intersection", [&](Rect b, DrawList* o) { node_symbol(style, b, o); }});
   items.push_back({"obstacle node", [&](Rect b, DrawList* o) { obstacle_symbol(style, b, o); }});
@@ -283,6 +295,34 @@ Status figure2(const Timeline& timeline, const FontSet& fonts, const Figure2Opti
   }
   append_legend(items, {0, options.height_pt - kLegendHeight, options.width_pt, kLegendHeight},
                 fonts, 7.5, out);
+}
+
+}  // namespace
+
+Status figure2(const Timeline& timeline, const FontSet& fonts, const Figure2Options& options,
+               DrawList* out) {
+  if (Status s = check_figure2(timeline, options); !s.ok()) return s;
+  const std::vector<int> vehicles =
+      options.vehicles.empty() ? figure2_vehicles(timeline, 4) : options.vehicles;
+  const SceneStyle style = figure_style();
+  Scene scene = figure2_scene(timeline, options, vehicles);
+
+  begin_page(options.width_pt, options.height_pt, style, out);
+  CameraOptions co;
+  co.viewport = {0, 0, options.width_pt, options.height_pt - kLegendHeight};
+  co.margin = kMapMargin;
+  const Camera camera = Camera::fit({scene.min_x, scene.min_y, scene.max_x, scene.max_y}, co);
+
+  // The map without its trajectories, then the trajectories widest first, then their ends.
+  std::vector<SceneTrail> trails = std::move(scene.trails);
+  scene.trails.clear();
+  append_scene_map(scene, camera, style, out);
+  out->add(PushClip{camera.viewport()});
+  const std::vector<std::vector<Point>> drawn = append_trajectories(trails, camera, out);
+  append_trajectory_ends(trails, drawn, style, out);
+  out->add(PopClip{});
+  append_scene_labels(scene, camera, style, out);
+  append_figure2_legend(trails, style, options, fonts, out);
   return Status::Ok();
 }
 
@@ -492,25 +532,29 @@ std::string figure4_caption(const Timeline& timeline, const Figure4Plan& plan, i
          " " + what;
 }
 
-Status figure4(const Timeline& timeline, const FontSet& fonts, const Figure4Plan& plan,
-               const Figure4Options& options, DrawList* out) {
-  const SceneStyle style = figure_style();
-  const Network& g = timeline.header().network;
-  out->width = options.width_pt;
-  out->height = options.height_pt;
-  out->background = style.background;
-  out->commands.clear();
+namespace {
 
+// The six panels' scenes: the highlighted vehicles in focus with their trails and routes,
+// the others muted.
+std::array<Scene, 6> figure4_scenes(const Timeline& timeline, const Figure4Plan& plan,
+                                    const Figure4Options& options) {
   SceneOptions so;
   so.trail_s = options.trail_s;
   so.trail_vehicles = plan.vehicles;
   so.focus = plan.vehicles;
   so.focus_colors = {kHighlightColors[0], kHighlightColors[1]};
   so.mute_unfocused = true;
-
-  // One view for all six panels: what the highlighted vehicles do, with room round it.
   SceneBuilder builder(timeline);
   std::array<Scene, 6> scenes;
+  for (size_t k = 0; k < 6; ++k) builder.build(plan.times[k], so, &scenes[k]);
+  return scenes;
+}
+
+// One view for all six panels: what the highlighted vehicles do (trails, focused vehicles,
+// routes, the episode's obstacles), at least a third of the network each way and a tenth
+// more round it, within the network.
+WorldBox figure4_view(const Network& g, const Figure4Plan& plan,
+                      const std::array<Scene, 6>& scenes) {
   WorldBox box{INFINITY, INFINITY, -INFINITY, -INFINITY};
   const auto include = [&](double x, double y) {
     box.min_x = std::min(box.min_x, x);
@@ -518,15 +562,14 @@ Status figure4(const Timeline& timeline, const FontSet& fonts, const Figure4Plan
     box.min_y = std::min(box.min_y, y);
     box.max_y = std::max(box.max_y, y);
   };
-  for (size_t k = 0; k < 6; ++k) {
-    builder.build(plan.times[k], so, &scenes[k]);
-    for (const SceneTrail& t : scenes[k].trails) {
+  for (const Scene& scene : scenes) {
+    for (const SceneTrail& t : scene.trails) {
       for (const PathPoint& p : t.points) include(p.x, p.y);
     }
-    for (const SceneVehicle& v : scenes[k].vehicles) {
+    for (const SceneVehicle& v : scene.vehicles) {
       if (v.focused) include(v.x, v.y);
     }
-    for (const SceneRoute& r : scenes[k].routes) {
+    for (const SceneRoute& r : scene.routes) {
       for (int node : r.nodes) include(g.node(node).x, g.node(node).y);
     }
   }
@@ -535,49 +578,59 @@ Status figure4(const Timeline& timeline, const FontSet& fonts, const Figure4Plan
   }
   const double net_w = g.max_x() - g.min_x(), net_h = g.max_y() - g.min_y();
   if (!std::isfinite(box.min_x)) box = {g.min_x(), g.min_y(), g.max_x(), g.max_y()};
-  // At least a third of the network each way, and a tenth more round it, within the network.
   const double want_w = std::max(box.width() * 1.2, net_w / 3.0);
   const double want_h = std::max(box.height() * 1.2, net_h / 3.0);
   const double cx = 0.5 * (box.min_x + box.max_x), cy = 0.5 * (box.min_y + box.max_y);
-  box = {std::max(g.min_x(), cx - 0.5 * want_w), std::max(g.min_y(), cy - 0.5 * want_h),
-         std::min(g.max_x(), cx + 0.5 * want_w), std::min(g.max_y(), cy + 0.5 * want_h)};
+  return {std::max(g.min_x(), cx - 0.5 * want_w), std::max(g.min_y(), cy - 0.5 * want_h),
+          std::min(g.max_x(), cx + 0.5 * want_w), std::min(g.max_y(), cy + 0.5 * want_h)};
+}
 
-  // Panels in the paper's order: the top row left to right, then the bottom row right to left.
+// Where panel k goes: the paper's order, the top row left to right, then the bottom row
+// right to left.
+Rect figure4_panel(size_t k, const Figure4Options& options) {
   static constexpr int kRow[6] = {0, 0, 0, 1, 1, 1};
   static constexpr int kCol[6] = {0, 1, 2, 2, 1, 0};
-  const double gap = 6.0, caption_h = 11.0;
+  const double gap = 6.0;
   const double grid_h = options.height_pt - kLegendHeight - kMargin;
   const double panel_w = (options.width_pt - 2 * kMargin - 2 * gap) / 3.0;
   const double panel_h = (grid_h - kMargin - gap) / 2.0;
-  std::set<int> labelled;
-  if (plan.has_episode)
-    labelled.insert(plan.episode.obstacles.begin(), plan.episode.obstacles.end());
-  for (size_t k = 0; k < 6; ++k) {
-    const Rect panel{kMargin + kCol[k] * (panel_w + gap), kMargin + kRow[k] * (panel_h + gap),
-                     panel_w, panel_h};
-    out->add(text_at(figure4_caption(timeline, plan, static_cast<int>(k)),
-                     {panel.x + 2.0, panel.y + 0.5 * caption_h}, 6.5, chart_colors::kText,
-                     HAlign::kLeft, VAlign::kMiddle));
-    const Rect map{panel.x, panel.y + caption_h, panel.width, panel.height - caption_h};
-    CameraOptions co;
-    co.viewport = map;
-    co.margin = 6.0;
-    const Camera camera = Camera::fit(box, co);
-    append_scene_map(scenes[k], camera, style, out);
-    out->add(PushClip{map});
-    for (int node : labelled) {
-      const Point p = camera.to_page(g.node(node).x, g.node(node).y);
-      out->add(text_at(std::to_string(node),
-                       {p.x + style.obstacle_radius + 1.0, p.y - style.obstacle_radius}, 6.0,
-                       style.obstacle_edge, HAlign::kLeft, VAlign::kBottom, FontWeight::kBold));
-    }
-    out->add(PopClip{});
-    RectShape frame;
-    frame.rect = map;
-    frame.stroke = solid_stroke(Color::rgb(0xBBBBBB), 0.6);
-    out->add(frame);
-  }
+  return {kMargin + kCol[k] * (panel_w + gap), kMargin + kRow[k] * (panel_h + gap), panel_w,
+          panel_h};
+}
 
+// Panel k: its caption, its map in the shared view, the `labelled` obstacles' node ids and
+// a frame round the map.
+void append_figure4_panel(const Timeline& timeline, const Figure4Plan& plan, size_t k,
+                          const Scene& scene, const WorldBox& view, const std::set<int>& labelled,
+                          const Figure4Options& options, const SceneStyle& style, DrawList* out) {
+  const Network& g = timeline.header().network;
+  const double caption_h = 11.0;
+  const Rect panel = figure4_panel(k, options);
+  out->add(text_at(figure4_caption(timeline, plan, static_cast<int>(k)),
+                   {panel.x + 2.0, panel.y + 0.5 * caption_h}, 6.5, chart_colors::kText,
+                   HAlign::kLeft, VAlign::kMiddle));
+  const Rect map{panel.x, panel.y + caption_h, panel.width, panel.height - caption_h};
+  CameraOptions co;
+  co.viewport = map;
+  co.margin = 6.0;
+  const Camera camera = Camera::fit(view, co);
+  append_scene_map(scene, camera, style, out);
+  out->add(PushClip{map});
+  for (int node : labelled) {
+    const Point p = camera.to_page(g.node(node).x, g.node(node).y);
+    out->add(text_at(std::to_string(node),
+                     {p.x + style.obstacle_radius + 1.0, p.y - style.obstacle_radius}, 6.0,
+                     style.obstacle_edge, HAlign::kLeft, VAlign::kBottom, FontWeight::kBold));
+  }
+  out->add(PopClip{});
+  RectShape frame;
+  frame.rect = map;
+  frame.stroke = solid_stroke(Color::rgb(0xBBBBBB), 0.6);
+  out->add(frame);
+}
+
+void append_figure4_legend(const Figure4Plan& plan, const Figure4Options& options,
+                           const SceneStyle& style, const FontSet& fonts, DrawList* out) {
   std::vector<LegendItem> items;
   for (size_t k = 0; k < plan.vehicles.size(); ++k) {
     const Color c = kHighlightColors[k];
@@ -608,6 +661,23 @@ Status figure4(const Timeline& timeline, const FontSet& fonts, const Figure4Plan
                    }});
   append_legend(items, {0, options.height_pt - kLegendHeight, options.width_pt, kLegendHeight},
                 fonts, 7.5, out);
+}
+
+}  // namespace
+
+Status figure4(const Timeline& timeline, const FontSet& fonts, const Figure4Plan& plan,
+               const Figure4Options& options, DrawList* out) {
+  const SceneStyle style = figure_style();
+  begin_page(options.width_pt, options.height_pt, style, out);
+  const std::array<Scene, 6> scenes = figure4_scenes(timeline, plan, options);
+  const WorldBox view = figure4_view(timeline.header().network, plan, scenes);
+  std::set<int> labelled;
+  if (plan.has_episode)
+    labelled.insert(plan.episode.obstacles.begin(), plan.episode.obstacles.end());
+  for (size_t k = 0; k < 6; ++k) {
+    append_figure4_panel(timeline, plan, k, scenes[k], view, labelled, options, style, out);
+  }
+  append_figure4_legend(plan, options, style, fonts, out);
   return Status::Ok();
 }
 

@@ -20,6 +20,97 @@ bool contains(const std::vector<int>& list, int value) {
   return std::find(list.begin(), list.end(), value) != list.end();
 }
 
+// Where `vehicle` is in options.focus; -1 if it is not focused.
+int focus_index(const SceneOptions& options, int vehicle) {
+  const auto it = std::find(options.focus.begin(), options.focus.end(), vehicle);
+  return it == options.focus.end() ? -1 : static_cast<int>(it - options.focus.begin());
+}
+
+// A focused vehicle's colour from options.focus_colors, else the vehicle's own.
+Color color_of(const SceneOptions& options, int vehicle) {
+  const int k = focus_index(options, vehicle);
+  if (k >= 0 && k < static_cast<int>(options.focus_colors.size())) {
+    return options.focus_colors[static_cast<size_t>(k)];
+  }
+  return vehicle_color(vehicle);
+}
+
+// Obstacles: active when a window is open at t; cleared when one has closed and none is
+// open. Windows still to come are not drawn.
+void build_obstacles(const TraceHeader& h, const TraceState& state, double t, Scene* out) {
+  out->obstacles.clear();
+  std::map<int, bool> looks;  // node -> active
+  for (const ObstacleSpec& o : h.scenario.obstacles) {
+    if (o.appear_s <= t) looks.try_emplace(o.node, false);
+  }
+  for (int node : state.active_obstacles) looks[node] = true;
+  for (const auto& [node, active] : looks) out->obstacles.push_back({node, active});
+}
+
+// Vehicle i's trail over the last options.trail_s before t, if it has one of two points.
+void build_trail(const Timeline& timeline, int i, double t, const SceneOptions& options,
+                 Scene* out) {
+  SceneTrail trail;
+  trail.vehicle = i;
+  trail.color = color_of(options, i);
+  // Pieces of a sixteenth of the trail let its colour fade smoothly along one long arc.
+  const double step = options.fade_trails ? options.trail_s / 16.0 : INFINITY;
+  vehicle_path(timeline, i, t - options.trail_s, t, step, &trail.points);
+  if (trail.points.size() >= 2) out->trails.push_back(std::move(trail));
+}
+
+// Trails (of the vehicles options.trail_vehicles names, or all; never of muted ones) and
+// the vehicles on the road.
+void build_vehicles(const Timeline& timeline, const TraceState& state, double t,
+                    const SceneOptions& options, Scene* out) {
+  out->vehicles.clear();
+  out->trails.clear();
+  const int n = static_cast<int>(state.vehicles.size());
+  for (int i = 0; i < n; ++i) {
+    const VehicleState& v = state.vehicles[static_cast<size_t>(i)];
+    const bool focused = focus_index(options, i) >= 0;
+    const bool muted = options.mute_unfocused && !focused;
+    if (options.trail_s > 0 && !muted &&
+        (options.trail_vehicles.empty() || contains(options.trail_vehicles, i))) {
+      build_trail(timeline, i, t, options, out);
+    }
+    if (!on_the_road(v.status)) continue;
+    SceneVehicle sv;
+    sv.id = i;
+    sv.x = v.x;
+    sv.y = v.y;
+    sv.heading = v.heading;
+    sv.status = v.status;
+    sv.color = color_of(options, i);  // muted ones are drawn in the style's grey
+    sv.focused = focused;
+    sv.muted = muted;
+    out->vehicles.push_back(sv);
+  }
+}
+
+// The focused vehicles' planned routes and memories, in focus order.
+void build_focus(const TraceState& state, const SceneOptions& options, Scene* out) {
+  out->routes.clear();
+  out->memories.clear();
+  const int n = static_cast<int>(state.vehicles.size());
+  for (int vehicle : options.focus) {
+    if (vehicle < 0 || vehicle >= n) continue;
+    const VehicleState& v = state.vehicles[static_cast<size_t>(vehicle)];
+    if (on_the_road(v.status) && !v.route.empty()) {
+      SceneRoute route;
+      route.vehicle = vehicle;
+      route.color = color_of(options, vehicle);
+      route.nodes = v.route;
+      route.from_x = v.x;
+      route.from_y = v.y;
+      out->routes.push_back(std::move(route));
+    }
+    if (!v.memory.empty() && v.status != VehicleStatus::kFinished) {
+      out->memories.push_back({vehicle, color_of(options, vehicle), v.memory});
+    }
+  }
+}
+
 }  // namespace
 
 SceneBuilder::SceneBuilder(const Timeline& timeline) : timeline_(timeline) {
@@ -56,86 +147,16 @@ void SceneBuilder::build(double t, const SceneOptions& options, Scene* out) {
   out->fade_trails = options.fade_trails;
   out->node_labels = options.node_labels;
   out->vehicle_labels = options.vehicle_labels;
-
-  // Obstacles: active when a window is open at t; cleared when one has closed and none is
-  // open. Windows still to come are not drawn.
-  out->obstacles.clear();
-  {
-    std::map<int, bool> looks;  // node -> active
-    for (const ObstacleSpec& o : h.scenario.obstacles) {
-      if (o.appear_s <= t) looks.try_emplace(o.node, false);
-    }
-    for (int node : state_.active_obstacles) looks[node] = true;
-    for (const auto& [node, active] : looks) out->obstacles.push_back({node, active});
-  }
-
-  const auto focus_index = [&](int vehicle) -> int {
-    const auto it = std::find(options.focus.begin(), options.focus.end(), vehicle);
-    return it == options.focus.end() ? -1 : static_cast<int>(it - options.focus.begin());
-  };
-  const auto color_of = [&](int vehicle) {
-    const int k = focus_index(vehicle);
-    if (k >= 0 && k < static_cast<int>(options.focus_colors.size())) {
-      return options.focus_colors[static_cast<size_t>(k)];
-    }
-    return vehicle_color(vehicle);
-  };
-
-  out->vehicles.clear();
-  out->trails.clear();
-  const int n = static_cast<int>(state_.vehicles.size());
-  for (int i = 0; i < n; ++i) {
-    const VehicleState& v = state_.vehicles[static_cast<size_t>(i)];
-    const bool focused = focus_index(i) >= 0;
-    const bool muted = options.mute_unfocused && !focused;
-    if (options.trail_s > 0 && !muted &&
-        (options.trail_vehicles.empty() || contains(options.trail_vehicles, i))) {
-      SceneTrail trail;
-      trail.vehicle = i;
-      trail.color = color_of(i);
-      // Pieces of a sixteenth of the trail let its colour fade smoothly along one long arc.
-      const double step = options.fade_trails ? options.trail_s / 16.0 : INFINITY;
-      vehicle_path(timeline_, i, t - options.trail_s, t, step, &trail.points);
-      if (trail.points.size() >= 2) out->trails.push_back(std::move(trail));
-    }
-    if (!on_the_road(v.status)) continue;
-    SceneVehicle sv;
-    sv.id = i;
-    sv.x = v.x;
-    sv.y = v.y;
-    sv.heading = v.heading;
-    sv.status = v.status;
-    sv.color = color_of(i);  // muted ones are drawn in the style's grey
-    sv.focused = focused;
-    sv.muted = muted;
-    out->vehicles.push_back(sv);
-  }
-
-  out->routes.clear();
-  out->memories.clear();
-  for (int vehicle : options.focus) {
-    if (vehicle < 0 || vehicle >= n) continue;
-    const VehicleState& v = state_.vehicles[static_cast<size_t>(vehicle)];
-    if (on_the_road(v.status) && !v.route.empty()) {
-      SceneRoute route;
-      route.vehicle = vehicle;
-      route.color = color_of(vehicle);
-      route.nodes = v.route;
-      route.from_x = v.x;
-      route.from_y = v.y;
-      out->routes.push_back(std::move(route));
-    }
-    if (!v.memory.empty() && v.status != VehicleStatus::kFinished) {
-      out->memories.push_back({vehicle, color_of(vehicle), v.memory});
-    }
-  }
+  build_obstacles(h, state_, t, out);
+  build_vehicles(timeline_, state_, t, options, out);
+  build_focus(state_, options, out);
 
   SceneHud& hud = out->hud;
   hud.t_s = t;
   hud.end_s = timeline_.end_s();
   hud.config_id = h.config.id;
   hud.config_name = h.config.name;
-  hud.vehicle_count = n;
+  hud.vehicle_count = static_cast<int>(state_.vehicles.size());
   hud.counters = state_.counters;
 }
 

@@ -88,7 +88,7 @@ struct VideoEncoder::Impl {
       if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return Status::Ok();
       if (rc < 0) return fail("encoding a frame failed", rc);
       // One frame lasts one tick of the codec's time base; without this the last frame
-      // has no duration and a 10 s clip reports 9.967 s (FACTS.md).
+      // has no duration and a 10 s clip reports 9.967 s (docs/rendering.md).
       packet->duration = 1;
       av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
       packet->stream_index = stream->index;
@@ -96,6 +96,10 @@ struct VideoEncoder::Impl {
       if (rc < 0) return fail("writing the video failed", rc);
     }
   }
+
+  Status open_codec(const AVCodec* found);
+  Status open_file();
+  Status allocate_frames();
 };
 
 bool has_video_encoder(const std::string& name) {
@@ -107,22 +111,30 @@ VideoEncoder::~VideoEncoder() = default;
 const std::string& VideoEncoder::codec_name() const { return impl_->codec_name; }
 int VideoEncoder::frames_written() const { return static_cast<int>(impl_->next_pts); }
 
-Status VideoEncoder::open(const std::string& path, const VideoOptions& o,
-                          std::unique_ptr<VideoEncoder>* out) {
+namespace {
+
+// Size, rate and quality within what the encoder takes (docs/rendering.md "Limits").
+Status check_video_options(const std::string& path, const VideoOptions& o) {
   if (o.width <= 0 || o.height <= 0 || o.width % 2 || o.height % 2) {
     return Status::Error(path +
                          ": video size must be positive and even (yuv420p halves the "
                          "chroma planes); got " +
                          std::to_string(o.width) + "x" + std::to_string(o.height));
   }
-  if (o.width > 8192 || o.height > 8192) {
+  if (o.width > kMaxVideoSide || o.height > kMaxVideoSide) {
     return Status::Error(path + ": video size " + std::to_string(o.width) + "x" +
-                         std::to_string(o.height) + " is larger than 8192x8192");
+                         std::to_string(o.height) + " is larger than " +
+                         std::to_string(kMaxVideoSide) + "x" + std::to_string(kMaxVideoSide));
   }
-  if (o.fps < 1 || o.fps > 240) return Status::Error(path + ": fps must be in 1..240");
+  if (o.fps < 1 || o.fps > kMaxVideoFps) {
+    return Status::Error(path + ": fps must be in 1.." + std::to_string(kMaxVideoFps));
+  }
   if (o.crf < 0 || o.crf > 51) return Status::Error(path + ": crf must be in 0..51");
+  return Status::Ok();
+}
 
-  av_log_set_level(AV_LOG_ERROR);  // x264's banner and statistics are not for our users
+// The encoder o.codec names: auto is libx264, else MPEG-4 Part 2.
+Status find_video_codec(const std::string& path, const VideoOptions& o, const AVCodec** out) {
   const AVCodec* codec = nullptr;
   if (o.codec == "auto") {
     codec = avcodec_find_encoder_by_name("libx264");
@@ -136,17 +148,17 @@ Status VideoEncoder::open(const std::string& path, const VideoOptions& o,
     return Status::Error(path + ": this FFmpeg has no '" + o.codec + "' encoder" +
                          (o.codec == "libx264" ? " (install libx264 / use --codec mpeg4)" : ""));
   }
+  *out = codec;
+  return Status::Ok();
+}
 
-  auto impl = std::make_unique<Impl>();
-  impl->path = path;
-  impl->options = o;
-  impl->codec_name = codec->name;
-  impl->temporary = temporary_path_for(path);
-  int rc = avformat_alloc_output_context2(&impl->format, nullptr, "mp4", impl->temporary.c_str());
-  if (rc < 0 || !impl->format) return impl->fail("cannot set up the MP4 muxer", rc);
+}  // namespace
 
-  impl->codec = avcodec_alloc_context3(codec);
-  AVCodecContext* c = impl->codec;
+// The codec context: size, rate, threads, colour tags, and the codec's own options.
+Status VideoEncoder::Impl::open_codec(const AVCodec* found) {
+  const VideoOptions& o = options;
+  codec = avcodec_alloc_context3(found);
+  AVCodecContext* c = codec;
   c->width = o.width;
   c->height = o.height;
   c->time_base = AVRational{1, o.fps};
@@ -154,16 +166,15 @@ Status VideoEncoder::open(const std::string& path, const VideoOptions& o,
   c->pix_fmt = AV_PIX_FMT_YUV420P;
   c->gop_size = 2 * o.fps;
   // A fixed count unless asked: x264's bytes depend on it, so not on the core count.
-  const int threads = o.threads > 0 ? o.threads : kDefaultVideoThreads;
-  impl->threads = threads;
+  threads = o.threads > 0 ? o.threads : kDefaultVideoThreads;
   c->thread_count = threads;
-  // BT.601 limited range, as render/yuv420.h converts: tagged, or players guess (BT.709
+  // BT.601 limited range, as render/video/yuv420.h converts: tagged, or players guess (BT.709
   // for HD, shifting the colours).
   c->colorspace = AVCOL_SPC_SMPTE170M;
   c->color_range = AVCOL_RANGE_MPEG;
-  if (impl->format->oformat->flags & AVFMT_GLOBALHEADER) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  if (format->oformat->flags & AVFMT_GLOBALHEADER) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* codec_options = nullptr;
-  if (impl->codec_name == "libx264") {
+  if (codec_name == "libx264") {
     av_dict_set(&codec_options, "preset", o.preset.c_str(), 0);
     av_dict_set_int(&codec_options, "crf", o.crf, 0);
     // Frame threads (libavcodec's default for libx264) are deterministic for a thread
@@ -175,39 +186,68 @@ Status VideoEncoder::open(const std::string& path, const VideoOptions& o,
     c->flags |= AV_CODEC_FLAG_QSCALE;
     c->global_quality = FF_QP2LAMBDA * std::max(2, std::min(31, o.crf / 3));
   }
-  rc = avcodec_open2(c, codec, &codec_options);
+  const int rc = avcodec_open2(c, found, &codec_options);
   av_dict_free(&codec_options);
-  if (rc < 0) return impl->fail("cannot open the " + impl->codec_name + " encoder", rc);
+  if (rc < 0) return fail("cannot open the " + codec_name + " encoder", rc);
+  return Status::Ok();
+}
 
-  impl->stream = avformat_new_stream(impl->format, nullptr);
-  if (!impl->stream) return Status::Error(path + ": cannot add a video stream");
-  impl->stream->time_base = c->time_base;
-  impl->stream->avg_frame_rate = c->framerate;
-  rc = avcodec_parameters_from_context(impl->stream->codecpar, c);
-  if (rc < 0) return impl->fail("cannot set the stream parameters", rc);
+// The video stream, the temporary file and the MP4 header (index at the front).
+Status VideoEncoder::Impl::open_file() {
+  stream = avformat_new_stream(format, nullptr);
+  if (!stream) return Status::Error(path + ": cannot add a video stream");
+  stream->time_base = codec->time_base;
+  stream->avg_frame_rate = codec->framerate;
+  int rc = avcodec_parameters_from_context(stream->codecpar, codec);
+  if (rc < 0) return fail("cannot set the stream parameters", rc);
 
-  rc = avio_open(&impl->format->pb, impl->temporary.c_str(), AVIO_FLAG_WRITE);
-  if (rc < 0) return impl->fail("cannot write the video", rc);
+  rc = avio_open(&format->pb, temporary.c_str(), AVIO_FLAG_WRITE);
+  if (rc < 0) return fail("cannot write the video", rc);
   AVDictionary* mux_options = nullptr;
   av_dict_set(&mux_options, "movflags", "+faststart", 0);
-  rc = avformat_write_header(impl->format, &mux_options);
+  rc = avformat_write_header(format, &mux_options);
   av_dict_free(&mux_options);
-  if (rc < 0) return impl->fail("cannot write the MP4 header", rc);
-  impl->header_written = true;
+  if (rc < 0) return fail("cannot write the MP4 header", rc);
+  header_written = true;
+  return Status::Ok();
+}
 
-  if (impl->codec_name == "libx264") {
-    impl->wrap = av_frame_alloc();
-    if (!impl->wrap) return Status::Error(path + ": out of memory");
+// libx264 takes the caller's planes (wrap); other encoders get a copy (yuv).
+Status VideoEncoder::Impl::allocate_frames() {
+  if (codec_name == "libx264") {
+    wrap = av_frame_alloc();
+    if (!wrap) return Status::Error(path + ": out of memory");
   } else {
-    impl->yuv = av_frame_alloc();
-    if (!impl->yuv) return Status::Error(path + ": out of memory");
-    impl->yuv->format = AV_PIX_FMT_YUV420P;
-    impl->yuv->width = o.width;
-    impl->yuv->height = o.height;
-    rc = av_frame_get_buffer(impl->yuv, 0);
-    if (rc < 0) return impl->fail("cannot allocate a frame", rc);
+    yuv = av_frame_alloc();
+    if (!yuv) return Status::Error(path + ": out of memory");
+    yuv->format = AV_PIX_FMT_YUV420P;
+    yuv->width = options.width;
+    yuv->height = options.height;
+    const int rc = av_frame_get_buffer(yuv, 0);
+    if (rc < 0) return fail("cannot allocate a frame", rc);
   }
-  impl->packet = av_packet_alloc();
+  packet = av_packet_alloc();
+  return Status::Ok();
+}
+
+Status VideoEncoder::open(const std::string& path, const VideoOptions& o,
+                          std::unique_ptr<VideoEncoder>* out) {
+  if (Status s = check_video_options(path, o); !s.ok()) return s;
+  av_log_set_level(AV_LOG_ERROR);  // x264's banner and statistics are not for our users
+  const AVCodec* codec = nullptr;
+  if (Status s = find_video_codec(path, o, &codec); !s.ok()) return s;
+
+  auto impl = std::make_unique<Impl>();
+  impl->path = path;
+  impl->options = o;
+  impl->codec_name = codec->name;
+  impl->temporary = temporary_path_for(path);
+  const int rc =
+      avformat_alloc_output_context2(&impl->format, nullptr, "mp4", impl->temporary.c_str());
+  if (rc < 0 || !impl->format) return impl->fail("cannot set up the MP4 muxer", rc);
+  if (Status s = impl->open_codec(codec); !s.ok()) return s;
+  if (Status s = impl->open_file(); !s.ok()) return s;
+  if (Status s = impl->allocate_frames(); !s.ok()) return s;
   out->reset(new VideoEncoder(std::move(impl)));
   return Status::Ok();
 }

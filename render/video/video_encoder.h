@@ -8,7 +8,7 @@
 // Determinism: the bytes depend on the frames, the options and x264's thread count (x264
 // splits its work by thread count), never on the machine: `threads` 0 means a fixed count,
 // not one per core, and x264 runs CPU-independent (no approximations that differ between
-// CPUs). Colour conversion is ours (render/yuv420.h), exact integer arithmetic.
+// CPUs). Colour conversion is ours (render/video/yuv420.h), exact integer arithmetic.
 
 #include <memory>
 #include <string>
@@ -31,6 +31,12 @@ struct VideoOptions {
   int threads = 0;
 };
 
+// The largest video each way, and the frame rates, the encoder takes: the render
+// commands check their requests against these before any frame is drawn
+// (render/frames/frame_limits.h, docs/rendering.md "Limits").
+constexpr int kMaxVideoSide = 8192;
+constexpr int kMaxVideoFps = 240;
+
 // x264 threads when VideoOptions::threads is 0. Enough to keep 2 cores busy while frames
 // are drawn; a fixed number because x264's output bytes change with it.
 constexpr int kDefaultVideoThreads = 4;
@@ -48,8 +54,8 @@ class VideoEncoder {
   // Encodes the next frame (frames are 1/fps apart); the frame may be reused once this
   // returns. REQUIRES: frame size as opened.
   Status add_frame(const RgbaImage& frame);
-  // The same for a frame already in yuv420p (render/yuv420.h): what render/frame_video.h
-  // hands over, converted on the threads that drew it.
+  // The same for a frame already in yuv420p (render/video/yuv420.h): what
+  // render/frames/frame_video.h hands over, converted on the threads that drew it.
   Status add_frame(const Yuv420Image& frame);
   // Flushes the encoder, writes the index and moves the file into place.
   Status finish();
