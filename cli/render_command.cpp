@@ -1,11 +1,8 @@
 #include "cli/render_command.h"
 
-#include <unistd.h>
-
+#include <algorithm>
 #include <charconv>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <thread>
 
@@ -14,7 +11,9 @@
 #include "render/cairo/cairo_canvas.h"
 #include "render/cairo/figure_file.h"
 #include "render/draw/font.h"
+#include "render/frames/frame_limits.h"
 #include "render/frames/frame_pngs.h"
+#include "render/frames/frame_sequence.h"
 #include "render/frames/frame_video.h"
 #include "render/scene/paper_figures.h"
 #include "replay/timeline.h"
@@ -100,6 +99,12 @@ bool parse_frame_size(const std::string& text, int* width, int* height) {
          number(text.data() + x + 1, text.data() + text.size(), height);
 }
 
+bool parse_time_option(const std::string& text, double* out) {
+  if (text.empty()) return true;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), *out);
+  return ec == std::errc() && end == text.data() + text.size() && std::isfinite(*out);
+}
+
 namespace {
 
 Status load_fonts(FontSet* fonts) { return load_font_set(asset_dir() + "/fonts", fonts); }
@@ -123,45 +128,29 @@ int runtime_error(const Status& s) {
 
 }  // namespace
 
-// Turns the shared options into a frame sequence; 0, or the exit code after the message.
-static int frame_sequence_options(const RenderFramesOptions& o, FrameSequenceOptions* out) {
+// Turns the shared options into a frame sequence for `output`, checked against its limits
+// (render/frames/frame_limits.h); 0, or the exit code after the message.
+static int frame_sequence_options(const RenderFramesOptions& o, FrameOutput output,
+                                  FrameSequenceOptions* out) {
   FrameSequenceOptions options;
   if (!parse_frame_size(o.size, &options.frame.width, &options.frame.height)) {
     return usage_error("--size '" + o.size + "': expected WIDTHxHEIGHT, e.g. 1920x1080");
   }
-  const int w = options.frame.width, h = options.frame.height;
-  if (w < 1 || h < 1 || w > kMaxFrameSide || h > kMaxFrameSide ||
-      static_cast<long>(w) * h > kMaxFramePixels) {
-    return usage_error("--size " + o.size + ": out of range (1 to " +
-                       std::to_string(kMaxFrameSide) + " pixels a side, at most " +
-                       std::to_string(kMaxFramePixels / 1000000) + " million pixels)");
+  if (!parse_time_option(o.to, &options.to_s)) {
+    return usage_error("--to '" + o.to + "' is not a number");
   }
-  if (!(o.fps > 0) || !std::isfinite(o.fps)) return usage_error("--fps must be a positive number");
-  if (!(o.speed > 0) || !std::isfinite(o.speed)) {
-    return usage_error("--speed must be a positive number (sim seconds a video second)");
-  }
-  if (o.zoom < 0 || !std::isfinite(o.zoom)) return usage_error("--zoom must be a positive number");
   options.fps = o.fps;
   options.speed = o.speed;
   options.from_s = o.from_s;
-  if (!o.to.empty()) {
-    char* end = nullptr;
-    options.to_s = std::strtod(o.to.c_str(), &end);
-    if (end == o.to.c_str() || *end != '\0')
-      return usage_error("--to '" + o.to + "' is not a number");
-    if (options.to_s < options.from_s) {
-      return usage_error("the time window is empty: --to " + o.to + " is before --from " +
-                         std::to_string(o.from_s));
-    }
-  }
   parse_frame_backend(o.backend, &options.backend);
   options.frame.follow = o.follow;
-  options.frame.zoom = o.zoom > 0 ? o.zoom : (o.follow >= 0 ? 2.5 : 1.0);
+  options.frame.zoom = o.zoom != 0 ? o.zoom : (o.follow >= 0 ? 2.5 : 1.0);
   options.frame.hud = !o.no_hud;
   options.frame.scene.trail_s = o.trail_s;
   options.frame.scene.focus = o.focus;
   options.frame.scene.node_labels = o.labels;
   options.frame.scene.vehicle_labels = o.labels;
+  if (Status s = check_frame_options(options, output); !s.ok()) return usage_error(s.message());
   if (Status s = gl_context_kind_from_environment(&options.gl); !s.ok()) return runtime_error(s);
   *out = options;
   return 0;
@@ -177,9 +166,9 @@ struct SequenceInputs {
 
 // 0, or the exit code after the message.
 static int load_sequence_inputs(const RenderFramesOptions& o, const FrameSequenceOptions& options,
-                                SequenceInputs* in) {
+                                FrameOutput output, SequenceInputs* in) {
   if (Status s = load_trace(o.trace, &in->timeline); !s.ok()) return runtime_error(s);
-  if (Status s = plan_frame_sequence(in->timeline, options, &in->plan); !s.ok()) {
+  if (Status s = plan_frame_sequence(in->timeline, options, &in->plan, output); !s.ok()) {
     return runtime_error(s);
   }
   if (Status s = load_fonts(&in->fonts); !s.ok()) return runtime_error(s);
@@ -190,9 +179,11 @@ static int load_sequence_inputs(const RenderFramesOptions& o, const FrameSequenc
 
 int render_frames_command(const RenderFramesOptions& o) {
   FrameSequenceOptions options;
-  if (const int rc = frame_sequence_options(o, &options); rc != 0) return rc;
+  if (const int rc = frame_sequence_options(o, FrameOutput::kImages, &options); rc != 0) return rc;
   SequenceInputs in;
-  if (const int rc = load_sequence_inputs(o, options, &in); rc != 0) return rc;
+  if (const int rc = load_sequence_inputs(o, options, FrameOutput::kImages, &in); rc != 0) {
+    return rc;
+  }
   const Timeline& timeline = in.timeline;
   const FramePlan& plan = in.plan;
   const FontSet& fonts = in.fonts;
@@ -210,15 +201,11 @@ int render_frames_command(const RenderFramesOptions& o) {
 int render_video_command(const RenderVideoOptions& v) {
   const RenderFramesOptions& o = v.frames;
   FrameSequenceOptions options;
-  if (const int rc = frame_sequence_options(o, &options); rc != 0) return rc;
-  if (options.frame.width % 2 || options.frame.height % 2) {
-    return usage_error("--size " + o.size + ": H.264 in yuv420p needs an even width and height");
-  }
-  if (options.fps != std::round(options.fps)) {
-    return usage_error("--fps must be a whole number for a video");
-  }
+  if (const int rc = frame_sequence_options(o, FrameOutput::kVideo, &options); rc != 0) return rc;
   SequenceInputs in;
-  if (const int rc = load_sequence_inputs(o, options, &in); rc != 0) return rc;
+  if (const int rc = load_sequence_inputs(o, options, FrameOutput::kVideo, &in); rc != 0) {
+    return rc;
+  }
   const Timeline& timeline = in.timeline;
   const FramePlan& plan = in.plan;
   const FontSet& fonts = in.fonts;

@@ -64,5 +64,8 @@ int render_video_command(const RenderVideoOptions& options);
 
 // "1920x1080" -> 1920, 1080. False on anything else.
 bool parse_frame_size(const std::string& text, int* width, int* height);
+// A time option (--from, --to) given as text: true and *out untouched when it is empty;
+// false if it is not a finite number.
+bool parse_time_option(const std::string& text, double* out);
 
 }  // namespace loopscope

@@ -1,8 +1,8 @@
 #include "cli/render_loop_command.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -12,11 +12,14 @@
 #include "cli/progress_line.h"
 #include "cli/render_command.h"
 #include "render/draw/font.h"
+#include "render/frames/frame_limits.h"
+#include "render/frames/frame_sequence.h"
 #include "render/frames/frame_source_video.h"
 #include "render/frames/frame_video.h"
 #include "render/frames/side_by_side.h"
 #include "replay/loop_window.h"
 #include "replay/run_timeline.h"
+#include "sim/base/number_text.h"
 #include "sim/scenario.h"
 
 namespace loopscope {
@@ -74,18 +77,7 @@ int runtime_error(const std::string& message) {
 
 // The shortest text that reads back as the same double: printed times can be fed back
 // (`render frames --from`) to draw exactly the same moment.
-std::string exact(double v) {
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
-}
-
-// An optional time option: false if it is given but not a finite number.
-bool parse_time(const std::string& text, double* out) {
-  if (text.empty()) return true;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), *out);
-  return ec == std::errc() && end == text.data() + text.size() && std::isfinite(*out);
-}
+std::string exact(double v) { return shortest_number(v); }
 
 std::string node_list(const std::vector<int>& nodes) {
   std::string s;
@@ -115,43 +107,122 @@ class SideBySideSource final : public FrameSource {
   FramePlan plan_;
 };
 
+// The frame options the request gives (size, rate, speed, zoom, the window's ends when
+// both are given), checked as every render command checks them (frame_limits.h) before
+// anything runs. *from and *to are the --from and --to given (untouched when not). 0, or
+// the exit code after the message.
+int loop_frame_options(const RenderLoopOptions& o, FrameSequenceOptions* options, double* from,
+                       double* to) {
+  const std::string size = o.size.empty() ? (o.side_by_side ? "1920x600" : "1280x720") : o.size;
+  if (!parse_frame_size(size, &options->frame.width, &options->frame.height)) {
+    return usage_error("--size '" + size + "': expected WIDTHxHEIGHT, e.g. 1280x720");
+  }
+  if (!parse_time_option(o.from, from))
+    return usage_error("--from '" + o.from + "' is not a number");
+  if (!parse_time_option(o.to, to)) return usage_error("--to '" + o.to + "' is not a number");
+  options->fps = o.fps;
+  options->speed = o.speed;
+  options->frame.zoom = o.zoom;
+  options->frame.scene.trail_s = o.trail_s;
+  // Only a window given whole can be checked now; else once the episode gives its ends.
+  options->from_s = o.from.empty() ? 0.0 : *from;
+  options->to_s = !o.from.empty() && !o.to.empty() ? *to : std::nan("");
+  if (Status s = check_frame_options(*options, FrameOutput::kVideo); !s.ok()) {
+    return usage_error(s.message());
+  }
+  parse_frame_backend(o.backend, &options->backend);
+  if (Status s = gl_context_kind_from_environment(&options->gl); !s.ok()) {
+    return runtime_error(s.message());
+  }
+  return 0;
+}
+
+// The clip: the clearest loop episode's window (or the one --from/--to override), the
+// camera following its vehicle (centred, and in focus: its route and memory drawn), and
+// the frames of it. 0, or the exit code after the message.
+int plan_loop_clip(const RenderLoopOptions& o, const Timeline& c4, double from, double to,
+                   FrameSequenceOptions* options, LoopWindow* window, FramePlan* plan) {
+  LoopWindowOptions wo;
+  wo.vehicle = o.vehicle;
+  wo.cycles = o.cycles;
+  wo.lead_s = o.lead_s;
+  wo.tail_s = o.tail_s;
+  if (Status s = choose_loop_window(c4, wo, window); !s.ok()) {
+    return runtime_error(s.message() + "; nothing written to " + o.out);
+  }
+  options->from_s = o.from.empty() ? window->from_s : from;
+  options->to_s = o.to.empty() ? window->to_s : to;
+  options->frame.follow = window->episode.vehicle;
+  if (Status s = plan_frame_sequence(c4, *options, plan, FrameOutput::kVideo); !s.ok()) {
+    return usage_error(s.message());
+  }
+  return 0;
+}
+
+void print_loop_clip(const LoopWindow& window, const FramePlan& plan) {
+  const LoopEpisode& ep = window.episode;
+  std::cout << "loop: vehicle " << ep.vehicle << " between obstacles " << node_list(ep.obstacles)
+            << " (" << ep.cycles << " cycles, " << ep.encounters << " encounters, " << ep.start_s
+            << " to " << ep.end_s << " s)\n"
+            << "clip: t " << exact(plan.from_s) << " to " << exact(plan.time(plan.count - 1))
+            << " s, " << plan.count << " frames, " << window.cycles << " cycles shown\n";
+}
+
+VideoOptions loop_video_options(const RenderLoopOptions& o, const FrameSequenceOptions& options) {
+  VideoOptions video;
+  video.width = options.frame.width;
+  video.height = options.frame.height;
+  video.fps = static_cast<int>(o.fps);
+  video.crf = o.crf;
+  video.preset = o.preset;
+  video.codec = o.codec;
+  // video.threads stays at its default: x264's bytes change with its thread count, and the
+  // same request must give the same file whatever --threads (the frame workers) is.
+  return video;
+}
+
+// Config 4 beside Config 6 on the same draw, captioned, in one video.
+Status write_side_by_side(const DrawnScenario& draw, const TraceHeaderInfo& info,
+                          const Timeline& c4, const FontSet& fonts,
+                          const FrameSequenceOptions& options, const FramePlan& plan, int workers,
+                          const VideoOptions& video, const std::string& out,
+                          const std::function<void(int, int)>& on_progress,
+                          FrameVideoResult* result) {
+  Timeline c6;
+  if (Status s =
+          run_timeline(draw.network, draw.scenario, config_by_id(6), info, "the Config 6 run", &c6);
+      !s.ok()) {
+    return s;
+  }
+  const int vehicle = options.frame.follow;
+  SideBySideOptions sbs;
+  sbs.width = options.frame.width;
+  sbs.height = options.frame.height;
+  const std::string v = std::to_string(vehicle);
+  sbs.left_caption = "Config 4: rerouting without memory \u2014 vehicle " + v + " loops";
+  sbs.right_caption =
+      "Config 6: shared obstacle memory (OMM) \u2014 " +
+      (loops_within(c6, vehicle, plan.from_s, plan.to_s) ? "vehicle " + v + " loops too"
+                                                         : std::string("no loop"));
+  const auto make = [&](std::unique_ptr<FrameSource>* source) -> Status {
+    std::unique_ptr<SideBySideRenderer> r;
+    if (Status e = SideBySideRenderer::create(c4, c6, fonts, options, sbs, &r); !e.ok()) return e;
+    *source = std::make_unique<SideBySideSource>(std::move(r), plan);
+    return Status::Ok();
+  };
+  return write_source_video(plan.count, workers, make, video, out, on_progress, result);
+}
+
 }  // namespace
 
 int render_loop_command(const RenderLoopOptions& o) {
   // Options first: nothing runs on a bad request.
-  const std::string size = o.size.empty() ? (o.side_by_side ? "1920x600" : "1280x720") : o.size;
-  int width = 0, height = 0;
-  if (!parse_frame_size(size, &width, &height)) {
-    return usage_error("--size '" + size + "': expected WIDTHxHEIGHT, e.g. 1280x720");
-  }
-  if (width < 2 || height < 2 || width > 8192 || height > 8192) {
-    return usage_error("--size " + size + ": out of range (2 to 8192 pixels a side)");
-  }
-  if (width % 2 || height % 2) {
-    return usage_error("--size " + size + ": H.264 in yuv420p needs an even width and height");
-  }
-  if (!(o.fps >= 1 && o.fps <= 240) || o.fps != std::round(o.fps)) {
-    return usage_error("--fps must be a whole number from 1 to 240");
-  }
-  if (!(o.speed > 0) || !std::isfinite(o.speed)) {
-    return usage_error("--speed must be a positive number (sim seconds a video second)");
-  }
-  if (!(o.zoom > 0) || !std::isfinite(o.zoom)) return usage_error("--zoom must be positive");
+  FrameSequenceOptions options;
   double from = 0.0, to = 0.0;
-  if (!parse_time(o.from, &from)) return usage_error("--from '" + o.from + "' is not a number");
-  if (!parse_time(o.to, &to)) return usage_error("--to '" + o.to + "' is not a number");
-  if (!o.from.empty() && !o.to.empty() && !(to > from)) {
-    return usage_error("the time window is empty (zero length): --to " + o.to +
-                       " is not after --from " + o.from);
-  }
+  if (const int code = loop_frame_options(o, &options, &from, &to); code != 0) return code;
   if (o.codec != "auto" && !has_video_encoder(o.codec)) {
     return runtime_error(o.out + ": this FFmpeg has no '" + o.codec + "' encoder" +
                          (o.codec == "libx264" ? " (install libx264, or use --codec mpeg4)" : ""));
-  }
-  FrameSequenceOptions options;
-  parse_frame_backend(o.backend, &options.backend);
-  if (Status s = gl_context_kind_from_environment(&options.gl); !s.ok()) {
-    return runtime_error(s.message());
   }
 
   // The draw, as `loopscope run` makes it: the same flags give the same scenario.
@@ -166,39 +237,12 @@ int render_loop_command(const RenderLoopOptions& o) {
       !s.ok()) {
     return runtime_error(s.message());
   }
-
-  LoopWindowOptions wo;
-  wo.vehicle = o.vehicle;
-  wo.cycles = o.cycles;
-  wo.lead_s = o.lead_s;
-  wo.tail_s = o.tail_s;
   LoopWindow window;
-  if (Status s = choose_loop_window(c4, wo, &window); !s.ok()) {
-    return runtime_error(s.message() + "; nothing written to " + o.out);
-  }
-  const LoopEpisode& ep = window.episode;
-  options.fps = o.fps;
-  options.speed = o.speed;
-  options.from_s = o.from.empty() ? window.from_s : from;
-  options.to_s = o.to.empty() ? window.to_s : to;
-  if (!(options.to_s > options.from_s)) {
-    return usage_error("the time window is empty (zero length): from " + exact(options.from_s) +
-                       " s to " + exact(options.to_s) + " s");
-  }
-  options.frame.width = width;
-  options.frame.height = height;
-  options.frame.follow = ep.vehicle;  // centred, and in focus: its route and memory drawn
-  options.frame.zoom = o.zoom;
-  options.frame.scene.trail_s = o.trail_s;
   FramePlan plan;
-  if (Status s = plan_frame_sequence(c4, options, &plan); !s.ok()) {
-    return usage_error(s.message());
+  if (const int code = plan_loop_clip(o, c4, from, to, &options, &window, &plan); code != 0) {
+    return code;
   }
-  std::cout << "loop: vehicle " << ep.vehicle << " between obstacles " << node_list(ep.obstacles)
-            << " (" << ep.cycles << " cycles, " << ep.encounters << " encounters, " << ep.start_s
-            << " to " << ep.end_s << " s)\n"
-            << "clip: t " << exact(plan.from_s) << " to " << exact(plan.time(plan.count - 1))
-            << " s, " << plan.count << " frames, " << window.cycles << " cycles shown\n";
+  print_loop_clip(window, plan);
 
   FontSet fonts;
   if (Status s = load_font_set(asset_dir() + "/fonts", &fonts); !s.ok()) {
@@ -207,47 +251,17 @@ int render_loop_command(const RenderLoopOptions& o) {
   const int workers = o.threads > 0
                           ? o.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  VideoOptions video;
-  video.width = width;
-  video.height = height;
-  video.fps = static_cast<int>(o.fps);
-  video.crf = o.crf;
-  video.preset = o.preset;
-  video.codec = o.codec;
-  // video.threads stays at its default: x264's bytes change with its thread count, and the
-  // same request must give the same file whatever --threads (the frame workers) is.
+  const VideoOptions video = loop_video_options(o, options);
   ProgressLine progress(!o.quiet);
   const auto on_progress = [&](int done, int total) { progress.update(done, total); };
   FrameVideoResult result;
-  Status s;
-  if (!o.side_by_side) {
-    s = write_frame_video(c4, fonts, options, plan, workers, video, o.out, on_progress, &result);
-  } else {
-    Timeline c6;
-    s = run_timeline(draw.network, draw.scenario, config_by_id(6), info, "the Config 6 run", &c6);
-    if (!s.ok()) return runtime_error(s.message());
-    SideBySideOptions sbs;
-    sbs.width = width;
-    sbs.height = height;
-    const std::string v = std::to_string(ep.vehicle);
-    sbs.left_caption = "Config 4: rerouting without memory \u2014 vehicle " + v + " loops";
-    sbs.right_caption =
-        "Config 6: shared obstacle memory (OMM) \u2014 " +
-        (loops_within(c6, ep.vehicle, plan.from_s, plan.to_s) ? "vehicle " + v + " loops too"
-                                                              : std::string("no loop"));
-    const auto make = [&](std::unique_ptr<FrameSource>* out) -> Status {
-      std::unique_ptr<SideBySideRenderer> r;
-      if (Status e = SideBySideRenderer::create(c4, c6, fonts, options, sbs, &r); !e.ok()) {
-        return e;
-      }
-      *out = std::make_unique<SideBySideSource>(std::move(r), plan);
-      return Status::Ok();
-    };
-    s = write_source_video(plan.count, workers, make, video, o.out, on_progress, &result);
-  }
+  const Status s = o.side_by_side ? write_side_by_side(draw, info, c4, fonts, options, plan,
+                                                       workers, video, o.out, on_progress, &result)
+                                  : write_frame_video(c4, fonts, options, plan, workers, video,
+                                                      o.out, on_progress, &result);
   if (!s.ok()) return runtime_error(s.message());
-  std::cout << "wrote " << o.out << ": " << result.frames << " frames, " << width << "x" << height
-            << " at " << video.fps << " fps, " << result.codec << " ("
+  std::cout << "wrote " << o.out << ": " << result.frames << " frames, " << video.width << "x"
+            << video.height << " at " << video.fps << " fps, " << result.codec << " ("
             << frame_backend_name(options.backend)
             << (o.side_by_side ? ", Config 4 | Config 6" : "") << ")\n";
   return 0;

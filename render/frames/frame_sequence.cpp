@@ -6,78 +6,56 @@
 #include <vector>
 
 #include "render/frames/ordered_pipeline.h"
+#include "sim/base/number_text.h"
 
 namespace loopscope {
 
 namespace {
 
-std::string seconds(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g s", s);
-  return buf;
+std::string seconds(double s) { return shortest_number(s) + " s"; }
+
+// --follow and --focus name vehicles of the trace.
+Status check_vehicles(const Timeline& timeline, const FrameOptions& frame) {
+  const std::string& path = timeline.path();
+  const int n = timeline.vehicle_count();
+  if (frame.follow >= n) {
+    return Status::NotFound("--follow " + std::to_string(frame.follow) + ": no such vehicle (" +
+                            path + " has " + std::to_string(n) + " vehicles, 0 to " +
+                            std::to_string(n - 1) + ")");
+  }
+  for (int v : frame.scene.focus) {
+    if (v < 0 || v >= n) {
+      return Status::NotFound("--focus " + std::to_string(v) + ": no such vehicle (" + path +
+                              " has " + std::to_string(n) + ")");
+    }
+  }
+  return Status::Ok();
 }
 
 }  // namespace
 
-Status plan_frame_sequence(const Timeline& timeline, const FrameSequenceOptions& o,
-                           FramePlan* out) {
+Status plan_frame_sequence(const Timeline& timeline, const FrameSequenceOptions& o, FramePlan* out,
+                           FrameOutput output) {
   const std::string& path = timeline.path();
   if (timeline.vehicle_count() == 0) {
     return Status::Error(path + ": the trace has no vehicles: there is nothing to draw");
   }
-  const int w = o.frame.width, h = o.frame.height;
-  if (w < 1 || h < 1) {
-    return Status::Error("--size " + std::to_string(w) + "x" + std::to_string(h) +
-                         ": a frame needs at least one pixel each way");
-  }
-  if (w > kMaxFrameSide || h > kMaxFrameSide || static_cast<long>(w) * h > kMaxFramePixels) {
-    return Status::Error("--size " + std::to_string(w) + "x" + std::to_string(h) +
-                         ": too large (at most " + std::to_string(kMaxFrameSide) +
-                         " pixels a side and " + std::to_string(kMaxFramePixels / 1000000) +
-                         " million pixels)");
-  }
-  if (!(o.fps > 0) || !std::isfinite(o.fps))
-    return Status::Error("--fps must be a positive number");
-  if (!(o.speed > 0) || !std::isfinite(o.speed)) {
-    return Status::Error("--speed must be a positive number (sim seconds a video second)");
-  }
-  if (!(o.frame.zoom > 0) || !std::isfinite(o.frame.zoom)) {
-    return Status::Error("--zoom must be a positive number");
-  }
-  if (o.frame.follow >= timeline.vehicle_count()) {
-    return Status::Error("--follow " + std::to_string(o.frame.follow) + ": no such vehicle (" +
-                         path + " has " + std::to_string(timeline.vehicle_count()) +
-                         " vehicles, 0 to " + std::to_string(timeline.vehicle_count() - 1) + ")");
-  }
-  for (int v : o.frame.scene.focus) {
-    if (v < 0 || v >= timeline.vehicle_count()) {
-      return Status::Error("--focus " + std::to_string(v) + ": no such vehicle (" + path + " has " +
-                           std::to_string(timeline.vehicle_count()) + ")");
-    }
-  }
+  if (Status s = check_frame_options(o, output); !s.ok()) return s;
+  if (Status s = check_vehicles(timeline, o.frame); !s.ok()) return s;
   const double end = timeline.end_s();
   const double from = o.from_s;
   const double to = std::isnan(o.to_s) ? end : o.to_s;
-  if (!std::isfinite(from) || !std::isfinite(to)) {
-    return Status::Error("--from and --to must be finite times in seconds");
-  }
   if (from > end) {
-    return Status::Error("the time window is empty: --from " + seconds(from) +
-                         " is after the run's end (" + seconds(end) + " in " + path + ")");
+    return Status::NotFound("the time window is empty: --from " + seconds(from) +
+                            " is after the run's end (" + seconds(end) + " in " + path + ")");
   }
-  if (to < from) {
-    return Status::Error("the time window is empty: --to " + seconds(to) + " is before --from " +
-                         seconds(from));
-  }
+  if (Status s = check_frame_window(from, to, output); !s.ok()) return s;
   out->from_s = from;
   out->to_s = to;
   out->step_s = o.speed / o.fps;
   // Every frame at or before `to` (with a little slack for the rounding of the division).
   const double frames = std::floor((to - from) / out->step_s + 1e-9);
-  if (frames + 1 > 10'000'000) {
-    return Status::Error("the window and --fps/--speed make " + std::to_string(frames + 1) +
-                         " frames: too many (raise --speed or shorten the window)");
-  }
+  if (Status s = check_frame_count(frames + 1); !s.ok()) return s;
   out->count = static_cast<int>(frames) + 1;
   return Status::Ok();
 }

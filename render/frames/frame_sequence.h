@@ -1,7 +1,7 @@
 #pragma once
 // A frame sequence: the frames of a stretch of a trace at a frame rate and a playback
 // speed, each drawn by render_sequence_frame into an RgbaImage. Frames are drawn on worker
-// threads and handed out in order (render/ordered_pipeline.h), so whatever consumes them
+// threads and handed out in order (render/frames/ordered_pipeline.h), so whatever consumes them
 // (PNG files here, the video encoder next) sees frame 0, 1, 2, ... and the same pixels on
 // any thread count.
 
@@ -9,17 +9,14 @@
 #include <limits>
 #include <memory>
 
-#include "render/frames/frame.h"
-#include "render/frames/frame_renderer.h"
 #include "render/draw/image.h"
+#include "render/frames/frame.h"
+#include "render/frames/frame_limits.h"
+#include "render/frames/frame_renderer.h"
 #include "replay/timeline.h"
 #include "sim/base/status.h"
 
 namespace loopscope {
-
-// Frames larger than this are refused before any is drawn.
-constexpr int kMaxFrameSide = 16384;
-constexpr long kMaxFramePixels = 8192L * 8192L;
 
 struct FrameSequenceOptions {
   double fps = 30.0;    // frames a video second
@@ -40,11 +37,12 @@ struct FramePlan {
   double time(int index) const { return from_s + step_s * index; }
 };
 
-// Checks `options` against the trace and plans the frames. Errors name the option or the
-// trace: a trace with no vehicles, a size out of range, a non-positive fps or speed, an
-// empty window (to before from, or from after the run's end).
+// Checks `options` against the limits of `output` (render/frames/frame_limits.h) and the
+// trace, and plans the frames. Errors name the option or the trace: a trace with no
+// vehicles, a request past the limits, --follow or --focus naming no vehicle, an empty
+// window (to before from, or from after the run's end), too many frames.
 Status plan_frame_sequence(const Timeline& timeline, const FrameSequenceOptions& options,
-                           FramePlan* out);
+                           FramePlan* out, FrameOutput output = FrameOutput::kImages);
 
 // Draws frames of one sequence: a frame builder and a renderer (GL context or Cairo
 // canvas). Make one per thread, on that thread.

@@ -47,11 +47,15 @@ TEST_F(FrameSequenceTest, ClearErrorsForAnEmptyWindowABadSizeAndNoVehicles) {
   o.to_s = grid_.end_s() + 5;
   EXPECT_NE(message(plan(o, &p)).find("after the run's end"), std::string::npos)
       << message(plan(o, &p));
+  // The size limits are frame_limits.h's (frame_limits_test.cpp has each of them).
   o = FrameSequenceOptions();
   o.frame.width = 40000;
-  EXPECT_NE(message(plan(o, &p)).find("too large"), std::string::npos);
+  EXPECT_EQ(message(plan(o, &p)),
+            "--size 40000x1080: out of range (1 to 16384 pixels a side, at most 67 million "
+            "pixels)");
   o.frame.width = 0;
-  EXPECT_NE(message(plan(o, &p)).find("at least one pixel"), std::string::npos);
+  EXPECT_EQ(message(plan(o, &p)),
+            "--size 0x1080: out of range (1 to 16384 pixels a side, at most 67 million pixels)");
   o = FrameSequenceOptions();
   o.fps = 0;
   EXPECT_NE(message(plan(o, &p)).find("--fps"), std::string::npos);
