@@ -15,6 +15,13 @@ option(LOOPSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LOOPSCOPE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(LOOPSCOPE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
+# The drawing commands are a module the binary loads (cli/render_module.h) that holds the
+# static libraries too: so they are position-independent, and their symbols hidden so the
+# module's copies stay its own (and calls within a library stay direct).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+
 # Warnings on for our own targets only; -ffp-contract=off so fused multiply-adds
 # cannot change results between builds (the determinism contract, docs/model.md).
 add_library(loopscope_options INTERFACE)

@@ -1,6 +1,32 @@
-file(GLOB LOOPSCOPE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(loopscope ${LOOPSCOPE_CLI_SOURCES})
-target_link_libraries(loopscope PRIVATE loopscope_sim_io loopscope_sweep loopscope_replay
-                                        loopscope_charts loopscope_frames CLI11::CLI11
-                                        Threads::Threads loopscope_options)
-target_compile_definitions(loopscope PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
+# The loopscope binary runs every command that draws nothing; the drawing commands (plot,
+# render) are a module it loads only when one is given (cli/render_module.h), so the binary
+# links none of the render libraries nor Cairo, FreeType, libpng, FFmpeg or OSMesa.
+
+# What both halves use: the assets, the scenario and seed options (run, render loop).
+add_library(loopscope_cli_common STATIC assets.cpp scenario_options.cpp seed_option.cpp)
+target_link_libraries(loopscope_cli_common PUBLIC loopscope_sim_io CLI11::CLI11
+                                           PRIVATE loopscope_options)
+target_compile_definitions(loopscope_cli_common PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
+
+add_executable(loopscope main.cpp render_module_loader.cpp merge_command.cpp network_command.cpp
+                         replay_command.cpp run_command.cpp sweep_command.cpp)
+target_link_libraries(loopscope PRIVATE loopscope_cli_common loopscope_sim_io loopscope_sweep
+                                        loopscope_replay CLI11::CLI11 Threads::Threads
+                                        ${CMAKE_DL_LIBS} loopscope_options)
+
+# loopscope-render.so, beside the binary (the loader looks there, and in ../lib/loopscope/
+# of an installed prefix). The render libraries go in statically; only the entry point is
+# exported (render_module.map).
+add_library(loopscope-render MODULE render_module_main.cpp plot_command.cpp render_command.cpp
+                                    render_loop_command.cpp)
+set_target_properties(loopscope-render PROPERTIES PREFIX "" SUFFIX ".so"
+                                                  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(loopscope-render PRIVATE loopscope_cli_common loopscope_charts
+                                               loopscope_frames loopscope_replay CLI11::CLI11
+                                               Threads::Threads loopscope_options)
+target_link_options(loopscope-render PRIVATE
+                    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/render_module.map)
+set_property(TARGET loopscope-render APPEND PROPERTY LINK_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/render_module.map)
+# Building the binary builds the module it loads.
+add_dependencies(loopscope loopscope-render)

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/assets.h"
+#include "cli/render_module.h"
 #include "render/cairo/cairo_canvas.h"
 #include "render/cairo/figure_file.h"
 #include "render/charts/sweep_chart_data.h"
@@ -109,7 +110,7 @@ Pattern pattern_of(const std::string& name) {
 }  // namespace
 
 PlotCommand add_plot_command(CLI::App& app, PlotCommandOptions* o) {
-  CLI::App* plot = app.add_subcommand("plot", "Draw the paper's figures from a sweep's CSV files");
+  CLI::App* plot = app.add_subcommand(kPlotCommand.name, kPlotCommand.description);
   plot->require_subcommand(1);
   PlotCommand out;
   out.boxplot = plot->add_subcommand(

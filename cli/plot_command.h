@@ -1,6 +1,7 @@
 #pragma once
 // `loopscope plot boxplot|lines`: the paper's figures from a sweep's output directory
-// (docs/charts.md). The format follows the output name: .png, .svg or .pdf.
+// (docs/charts.md). The format follows the output name: .png, .svg or .pdf. Runs in the
+// drawing module (cli/render_module.h).
 
 #include <string>
 

@@ -8,6 +8,7 @@
 
 #include "cli/assets.h"
 #include "cli/progress_line.h"
+#include "cli/render_module.h"
 #include "render/cairo/cairo_canvas.h"
 #include "render/cairo/figure_file.h"
 #include "render/draw/font.h"
@@ -48,7 +49,7 @@ void add_frame_sequence_options(CLI::App* sub, RenderFramesOptions* f) {
 
 RenderCommand add_render_command(CLI::App& app, RenderFramesOptions* f, RenderFigureOptions* g,
                                  RenderVideoOptions* v) {
-  CLI::App* cmd = app.add_subcommand("render", "Draw frames, videos and the paper's figures");
+  CLI::App* cmd = app.add_subcommand(kRenderCommand.name, kRenderCommand.description);
   cmd->require_subcommand(1);
   RenderCommand out;
 

@@ -2,7 +2,8 @@
 // `loopscope render frames TRACE -o DIR`: any stretch of a trace as numbered PNG frames,
 // drawn with OpenGL (OSMesa, no display) or Cairo. `loopscope render figure TRACE`: the
 // paper's Figure 2 (network, obstacles, trajectories) and Figure 4 (the routing loop in
-// six panels) as PNG, PDF or SVG. docs/rendering.md has the details.
+// six panels) as PNG, PDF or SVG. docs/rendering.md has the details. These commands run in
+// the drawing module (cli/render_module.h), as do plot and render loop.
 
 #include <string>
 #include <vector>

@@ -7,7 +7,8 @@
 #   gl/      loopscope_gl       draw lists to pixels with OpenGL 3.3 core (OSMesa)
 #   video/   loopscope_video    yuv420p, H.264 MP4 encoding and decoding (FFmpeg's libraries)
 #   frames/  loopscope_frames   frames of a trace over time: pipeline, PNG/MP4 sequences, side by side
-# `plot` needs only draw, png, charts and cairo: it never links OSMesa or libav.
+# `plot` needs only draw, png, charts and cairo. The drawing module (cli/render_module.h)
+# links them all; nothing links OSMesa, which loopscope_gl loads for a GL context only.
 find_package(PkgConfig REQUIRED)
 foreach(dir draw png charts cairo scene gl video frames)
   add_subdirectory(${dir})
