@@ -7,10 +7,10 @@
 
 #include "sim/config.h"
 #include "sim/engine.h"
+#include "sim/io/network_files.h"
 #include "sim/io/network_generator.h"
-#include "sim/io/network_io.h"
-#include "sim/scenario.h"
 #include "sim/io/trace_writer.h"
+#include "sim/scenario.h"
 
 namespace loopscope {
 

@@ -21,7 +21,7 @@
 #include "cli/seed_option.h"
 #include "sim/base/file_io.h"
 #include "sim/base/input_limits.h"
-#include "sim/io/network_io.h"
+#include "sim/io/network_files.h"
 #include "sim/sweep/checkpoint.h"
 #include "sim/sweep/output.h"
 

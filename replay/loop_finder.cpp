@@ -44,7 +44,7 @@ std::vector<LoopEpisode> find_loops(const Timeline& timeline) {
     cycles.clear();
     std::map<int, size_t> last_seen;  // node -> index of its latest encounter
     for (const Segment& s : timeline.segments(i)) {
-      if (s.kind != SegmentKind::kBlocked) continue;
+      if (s.kind != VehiclePhase::kBlocked) continue;
       const size_t k = enc.size();
       auto [it, first_time] = last_seen.try_emplace(s.to, k);
       enc.push_back({s.to, s.t0, s.t1, !first_time});

@@ -34,7 +34,7 @@ LoopWindow loop_window(const Timeline& timeline, const LoopEpisode& episode,
   double left_last = episode.end_s;
   const int first = episode.obstacles.empty() ? -1 : episode.obstacles.front();
   for (const Segment& s : timeline.segments(episode.vehicle)) {
-    if (s.kind != SegmentKind::kBlocked || s.t0 < episode.start_s || s.t0 > episode.end_s) {
+    if (s.kind != VehiclePhase::kBlocked || s.t0 < episode.start_s || s.t0 > episode.end_s) {
       continue;
     }
     if (!w.encounters_s.empty() && s.to == first) ++w.cycles;

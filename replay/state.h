@@ -13,9 +13,6 @@
 
 namespace loopscope {
 
-// The old name of the phase, for render/ until it says VehiclePhase.
-using VehicleStatus = VehiclePhase;
-
 struct VehicleState : VehicleSnapshot {
   // Radians, counter-clockwise from east (+x), along the current or last movement
   // (before the first: along the first one; 0 when it never moves).

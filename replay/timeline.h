@@ -22,10 +22,6 @@
 
 namespace loopscope {
 
-// A segment's kind is the vehicle's phase over it (kNotDeparted through kFinished; a trace
-// has no segment of kNotInTrace). The old name stays for render/ until it says VehiclePhase.
-using SegmentKind = VehiclePhase;
-
 // One stretch of a trip over which the position follows one rule. A segment holds from its
 // t0 until the next segment's t0 (several may start at the same t: the last one counts).
 struct Segment {

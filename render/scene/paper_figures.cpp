@@ -150,14 +150,14 @@ std::vector<Point> offset_polyline(const std::vector<Point>& input, double offse
 
 bool departed(const Timeline& timeline, int v) {
   for (const Segment& s : timeline.segments(v)) {
-    if (s.kind != SegmentKind::kNotDeparted) return true;
+    if (s.kind != VehiclePhase::kNotDeparted) return true;
   }
   return false;
 }
 
 bool finished(const Timeline& timeline, int v) {
   const auto segs = timeline.segments(v);
-  return !segs.empty() && segs.back().kind == SegmentKind::kFinished;
+  return !segs.empty() && segs.back().kind == VehiclePhase::kFinished;
 }
 
 std::string range_error(const char* what, int v, const Timeline& timeline) {
@@ -340,18 +340,18 @@ std::vector<Encounter> encounters_in(const Timeline& timeline, const LoopEpisode
   const auto segs = timeline.segments(e.vehicle);
   for (size_t k = 0; k < segs.size(); ++k) {
     const Segment& s = segs[k];
-    if (s.kind != SegmentKind::kBlocked || s.t0 < e.start_s || s.t0 > e.end_s) continue;
+    if (s.kind != VehiclePhase::kBlocked || s.t0 < e.start_s || s.t0 > e.end_s) continue;
     Encounter enc{s.to, s.t0, std::isfinite(s.t1) ? s.t1 : timeline.end_s(), 0.0, s.t0};
     enc.leave_s = enc.t1;
     for (size_t j = k + 1; j < segs.size(); ++j) {  // the movement that takes it away
-      if (segs[j].kind == SegmentKind::kMoving || segs[j].kind == SegmentKind::kBacktracking) {
+      if (segs[j].kind == VehiclePhase::kMoving || segs[j].kind == VehiclePhase::kBacktracking) {
         if (std::isfinite(segs[j].t1))
           enc.leave_s += std::min(1.5, 0.3 * (segs[j].t1 - segs[j].t0));
         break;
       }
     }
     for (size_t j = k; j-- > 0;) {
-      if (segs[j].kind == SegmentKind::kMoving) {
+      if (segs[j].kind == VehiclePhase::kMoving) {
         enc.back_s = 0.5 * (segs[j].t0 + std::min(segs[j].t1, s.t0));
         break;
       }
@@ -408,8 +408,8 @@ int second_vehicle(const Timeline& timeline, const std::vector<LoopEpisode>& epi
   for (int v = 0; v < static_cast<int>(state.vehicles.size()); ++v) {
     const VehicleState& s = state.vehicles[static_cast<size_t>(v)];
     if (v == chosen.vehicle) continue;
-    if (s.status == VehicleStatus::kNotDeparted || s.status == VehicleStatus::kFinished ||
-        s.status == VehicleStatus::kNotInTrace) {
+    if (s.status == VehiclePhase::kNotDeparted || s.status == VehiclePhase::kFinished ||
+        s.status == VehiclePhase::kNotInTrace) {
       continue;
     }
     const double d = std::hypot(s.x - o.x, s.y - o.y);
@@ -509,19 +509,19 @@ std::string figure4_caption(const Timeline& timeline, const Figure4Plan& plan, i
   const VehicleState& s = state.vehicles[static_cast<size_t>(v)];
   std::string what;
   switch (s.status) {
-    case VehicleStatus::kMoving:
+    case VehiclePhase::kMoving:
       what = "to node " + std::to_string(s.to);
       break;
-    case VehicleStatus::kBacktracking:
+    case VehiclePhase::kBacktracking:
       what = "backing off to node " + std::to_string(s.to);
       break;
-    case VehicleStatus::kBlocked:
+    case VehiclePhase::kBlocked:
       what = "blocked at node " + std::to_string(s.node);
       break;
-    case VehicleStatus::kFinished:
+    case VehiclePhase::kFinished:
       what = "arrived";
       break;
-    case VehicleStatus::kNotDeparted:
+    case VehiclePhase::kNotDeparted:
       what = "not yet departed";
       break;
     default:

@@ -11,9 +11,9 @@ namespace loopscope {
 
 namespace {
 
-bool on_the_road(VehicleStatus s) {
-  return s == VehicleStatus::kMoving || s == VehicleStatus::kBacktracking ||
-         s == VehicleStatus::kBlocked || s == VehicleStatus::kAtNode;
+bool on_the_road(VehiclePhase s) {
+  return s == VehiclePhase::kMoving || s == VehiclePhase::kBacktracking ||
+         s == VehiclePhase::kBlocked || s == VehiclePhase::kAtNode;
 }
 
 bool contains(const std::vector<int>& list, int value) {
@@ -105,7 +105,7 @@ void build_focus(const TraceState& state, const SceneOptions& options, Scene* ou
       route.from_y = v.y;
       out->routes.push_back(std::move(route));
     }
-    if (!v.memory.empty() && v.status != VehicleStatus::kFinished) {
+    if (!v.memory.empty() && v.status != VehiclePhase::kFinished) {
       out->memories.push_back({vehicle, color_of(options, vehicle), v.memory});
     }
   }

@@ -44,7 +44,7 @@ struct SceneVehicle {
   int id = 0;
   double x = 0.0, y = 0.0;  // metres
   double heading = 0.0;     // radians, counter-clockwise from east
-  VehicleStatus status = VehicleStatus::kMoving;
+  VehiclePhase status = VehiclePhase::kMoving;
   Color color;
   bool focused = false;
   bool muted = false;

@@ -7,8 +7,8 @@ namespace loopscope {
 
 namespace {
 
-bool is_movement(SegmentKind kind) {
-  return kind == SegmentKind::kMoving || kind == SegmentKind::kBacktracking;
+bool is_movement(VehiclePhase kind) {
+  return kind == VehiclePhase::kMoving || kind == VehiclePhase::kBacktracking;
 }
 
 void add_point(double x, double y, double t, std::vector<PathPoint>* out) {
@@ -31,7 +31,7 @@ void vehicle_path(const Timeline& timeline, int vehicle, double t0, double t1, d
   const size_t last = timeline.segment_index_at(vehicle, t1);
   for (size_t k = first; k <= last; ++k) {
     const Segment& s = segments[k];
-    if (s.kind == SegmentKind::kNotDeparted) continue;
+    if (s.kind == VehiclePhase::kNotDeparted) continue;
     // The segment holds from its t0 until the next one starts.
     const double holds_until = k + 1 < segments.size() ? segments[k + 1].t0 : t1;
     const double a = std::max(t0, s.t0);

@@ -46,7 +46,7 @@ void expect_same_states(const Timeline& source, const Timeline& clip, double to)
     state_at(clip, t, &b);
     for (size_t i = 0; i < a.vehicles.size(); ++i) {
       if (!clip.header().traces_vehicle(static_cast<int>(i))) {
-        EXPECT_EQ(b.vehicles[i].status, VehicleStatus::kNotInTrace);
+        EXPECT_EQ(b.vehicles[i].status, VehiclePhase::kNotInTrace);
         continue;
       }
       SCOPED_TRACE("vehicle " + std::to_string(i) + " at " + std::to_string(t));

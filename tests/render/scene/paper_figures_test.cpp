@@ -44,13 +44,13 @@ TEST_F(PaperFiguresTest, Figure4FollowsTheLoopThroughItsSteps) {
     state_at(loop_, plan.times[k], &state);
     return state.vehicles[0];
   };
-  EXPECT_EQ(status_at(0).status, VehicleStatus::kMoving);
-  EXPECT_EQ(status_at(1).status, VehicleStatus::kBacktracking);
+  EXPECT_EQ(status_at(0).status, VehiclePhase::kMoving);
+  EXPECT_EQ(status_at(1).status, VehiclePhase::kBacktracking);
   EXPECT_EQ(status_at(1).from, testing::kRenderLoopA);
   EXPECT_EQ(status_at(2).from, testing::kRenderLoopB);
-  EXPECT_EQ(status_at(3).status, VehicleStatus::kMoving);
+  EXPECT_EQ(status_at(3).status, VehiclePhase::kMoving);
   EXPECT_EQ(status_at(3).to, testing::kRenderLoopA);
-  EXPECT_EQ(status_at(4).status, VehicleStatus::kBlocked);
+  EXPECT_EQ(status_at(4).status, VehiclePhase::kBlocked);
   EXPECT_EQ(status_at(4).node, testing::kRenderLoopA);
   EXPECT_NE(figure4_caption(loop_, plan, 4).find("blocked at node 2"), std::string::npos)
       << figure4_caption(loop_, plan, 4);

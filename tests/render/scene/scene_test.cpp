@@ -29,8 +29,8 @@ TEST(Scene, VehiclesAreWhereTheReplayStateSaysWithTheirColoursAndHeadings) {
     EXPECT_EQ(v.color, vehicle_color(v.id));
   }
   // At 13.5 s both back off from A (20,5) to P (10,0): they left A at 12 and 13 s.
-  EXPECT_EQ(scene.vehicles[0].status, VehicleStatus::kBacktracking);
-  EXPECT_EQ(scene.vehicles[1].status, VehicleStatus::kBacktracking);
+  EXPECT_EQ(scene.vehicles[0].status, VehiclePhase::kBacktracking);
+  EXPECT_EQ(scene.vehicles[1].status, VehiclePhase::kBacktracking);
   EXPECT_EQ(scene.hud.config_id, 4);
   EXPECT_EQ(scene.hud.config_name, "reroute-no-memory");
   EXPECT_EQ(scene.hud.vehicle_count, 2);

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/io/network_io.h"
+#include "sim/io/network_files.h"
 #include "sim/sweep/grid.h"
 #include "sim/sweep/paper_data.h"
 #include "sim/sweep/runner.h"
