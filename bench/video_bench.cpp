@@ -38,8 +38,8 @@
 #include "render/video/video_encoder.h"
 #include "replay/timeline.h"
 #include "sim/engine.h"
-#include "sim/scenario.h"
 #include "sim/io/trace_writer.h"
+#include "sim/scenario.h"
 
 extern char** environ;
 
@@ -92,7 +92,7 @@ struct Inputs {
     options.frame.height = 1080;
     if (s.ok()) s = plan_frame_sequence(timeline, options, &plan);
     if (s.ok() && plan.count < g_frames) {
-      s = Status::Error("the run is only " + std::to_string(plan.count) + " frames long");
+      s = Status::InvalidArgument("the run is only " + std::to_string(plan.count) + " frames long");
     }
     plan.count = std::min(plan.count, g_frames);
     if (!s.ok()) error = s.message();

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/assets.h"
+#include "cli/exit_code.h"
 #include "cli/seed_option.h"
 #include "sim/io/graphml.h"
 #include "sim/io/network_files.h"
@@ -38,20 +39,14 @@ int network_generate_command(const NetworkCommandOptions& o) {
   const Network g = generate_network(options);
   const bool json = o.output.size() >= 5 && o.output.substr(o.output.size() - 5) == ".json";
   const Status s = json ? save_network_json(g, o.output) : save_graphml(g, o.output);
-  if (!s.ok()) {
-    std::cerr << "loopscope network generate: " << s.message() << "\n";
-    return 1;
-  }
+  if (!s.ok()) return report_failure("network generate", s);
   return 0;
 }
 
 int network_info_command(const NetworkCommandOptions& o) {
   const std::string path = o.input.empty() ? default_network_path() : o.input;
   Network g;
-  if (Status s = load_network(path, &g); !s.ok()) {
-    std::cerr << "loopscope network info: " << s.message() << "\n";
-    return 1;
-  }
+  if (Status s = load_network(path, &g); !s.ok()) return report_failure("network info", s);
   const std::vector<int> west = west_nodes(g), east = east_nodes(g);
   Router router(g);
   std::vector<int> path_nodes;

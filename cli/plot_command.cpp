@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/assets.h"
+#include "cli/exit_code.h"
 #include "cli/render_module.h"
 #include "render/cairo/cairo_canvas.h"
 #include "render/cairo/figure_file.h"
@@ -81,8 +82,7 @@ int check_usage(const char* command, const PlotCommandOptions& o, ChartMetric* m
 
 int load_fonts(const char* command, FontSet* fonts) {
   if (Status s = load_font_set(asset_dir() + "/fonts", fonts); !s.ok()) {
-    std::cerr << "loopscope plot " << command << ": " << s.message() << "\n";
-    return 1;
+    return report_failure(std::string("plot ") + command, s);
   }
   return 0;
 }
@@ -94,8 +94,7 @@ int write_figure(const char* command, const DrawList& list, const FontSet& fonts
   file.dpi = o.dpi;
   file.width_px = o.width_px;
   if (Status s = write_figure_file(canvas, list, o.output, file); !s.ok()) {
-    std::cerr << "loopscope plot " << command << ": " << s.message() << "\n";
-    return 1;
+    return report_failure(std::string("plot ") + command, s);
   }
   std::cerr << "wrote " << o.output << "\n";
   return 0;
@@ -155,10 +154,7 @@ int plot_boxplot_command(const PlotCommandOptions& o) {
   BoxplotSpec spec;
   Status s = read_vehicle_samples(path, metric, &samples);
   if (s.ok()) s = make_sweep_boxplot(samples, metric, sel, path, &spec);
-  if (!s.ok()) {
-    std::cerr << "loopscope plot boxplot: " << s.message() << "\n";
-    return 1;
-  }
+  if (!s.ok()) return report_failure("plot boxplot", s);
   if (!o.title.empty()) spec.title = o.title;
   spec.show_mean = !o.no_mean;
   spec.show_counts = !o.no_counts;
@@ -189,10 +185,7 @@ int plot_lines_command(const PlotCommandOptions& o) {
   LineChartSpec spec;
   Status s = read_run_samples(path, metric, &samples);
   if (s.ok()) s = make_sweep_line_chart(samples, metric, sel, path, &spec);
-  if (!s.ok()) {
-    std::cerr << "loopscope plot lines: " << s.message() << "\n";
-    return 1;
-  }
+  if (!s.ok()) return report_failure("plot lines", s);
   if (!o.title.empty()) spec.title = o.title;
   spec.width_in = o.width_in;
   spec.height_in = o.height_in;

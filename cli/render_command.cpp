@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "cli/assets.h"
+#include "cli/exit_code.h"
 #include "cli/progress_line.h"
 #include "cli/render_module.h"
 #include "render/cairo/cairo_canvas.h"
@@ -118,14 +119,10 @@ Status load_trace(const std::string& path, Timeline* timeline) {
 }
 
 int usage_error(const std::string& message) {
-  std::cerr << "loopscope render: " << message << "\n";
-  return 2;
+  return report_failure("render", Status::InvalidArgument(message));
 }
 
-int runtime_error(const Status& s) {
-  std::cerr << "loopscope render: " << s.message() << "\n";
-  return 1;
-}
+int fail(const Status& s) { return report_failure("render", s); }
 
 }  // namespace
 
@@ -151,8 +148,8 @@ static int frame_sequence_options(const RenderFramesOptions& o, FrameOutput outp
   options.frame.scene.focus = o.focus;
   options.frame.scene.node_labels = o.labels;
   options.frame.scene.vehicle_labels = o.labels;
-  if (Status s = check_frame_options(options, output); !s.ok()) return usage_error(s.message());
-  if (Status s = gl_context_kind_from_environment(&options.gl); !s.ok()) return runtime_error(s);
+  if (Status s = check_frame_options(options, output); !s.ok()) return fail(s);
+  if (Status s = gl_context_kind_from_environment(&options.gl); !s.ok()) return fail(s);
   *out = options;
   return 0;
 }
@@ -168,11 +165,11 @@ struct SequenceInputs {
 // 0, or the exit code after the message.
 static int load_sequence_inputs(const RenderFramesOptions& o, const FrameSequenceOptions& options,
                                 FrameOutput output, SequenceInputs* in) {
-  if (Status s = load_trace(o.trace, &in->timeline); !s.ok()) return runtime_error(s);
+  if (Status s = load_trace(o.trace, &in->timeline); !s.ok()) return fail(s);
   if (Status s = plan_frame_sequence(in->timeline, options, &in->plan, output); !s.ok()) {
-    return runtime_error(s);
+    return fail(s);
   }
-  if (Status s = load_fonts(&in->fonts); !s.ok()) return runtime_error(s);
+  if (Status s = load_fonts(&in->fonts); !s.ok()) return fail(s);
   in->workers = o.threads > 0 ? o.threads
                               : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return 0;
@@ -192,7 +189,7 @@ int render_frames_command(const RenderFramesOptions& o) {
   ProgressLine progress(!o.quiet);
   const Status s = write_frame_pngs(timeline, fonts, options, plan, workers, o.out,
                                     [&](int done, int total) { progress.update(done, total); });
-  if (!s.ok()) return runtime_error(s);
+  if (!s.ok()) return fail(s);
   std::cout << "wrote " << plan.count << " frames (" << options.frame.width << "x"
             << options.frame.height << ", " << frame_backend_name(options.backend) << ", t "
             << plan.from_s << " to " << plan.time(plan.count - 1) << " s) to " << o.out << "\n";
@@ -220,7 +217,7 @@ int render_video_command(const RenderVideoOptions& v) {
   const Status s = write_frame_video(
       timeline, fonts, options, plan, workers, video, o.out,
       [&](int done, int total) { progress.update(done, total); }, &result);
-  if (!s.ok()) return runtime_error(s);
+  if (!s.ok()) return fail(s);
   std::cout << "wrote " << o.out << ": " << result.frames << " frames, " << options.frame.width
             << "x" << options.frame.height << " at " << options.fps << " fps, " << result.codec
             << " (" << frame_backend_name(options.backend) << ", t " << plan.from_s << " to "
@@ -231,26 +228,26 @@ int render_video_command(const RenderVideoOptions& v) {
 int render_figure_command(const RenderFigureOptions& o) {
   for (const std::string& path : o.out) {
     FigureFormat format;
-    if (Status s = figure_format_for_path(path, &format); !s.ok()) return usage_error(s.message());
+    if (Status s = figure_format_for_path(path, &format); !s.ok()) return fail(s);
   }
   if (o.figure == 2 && !o.times.empty()) return usage_error("--times is for Figure 4 only");
   Timeline timeline;
-  if (Status s = load_trace(o.trace, &timeline); !s.ok()) return runtime_error(s);
+  if (Status s = load_trace(o.trace, &timeline); !s.ok()) return fail(s);
   FontSet fonts;
-  if (Status s = load_fonts(&fonts); !s.ok()) return runtime_error(s);
+  if (Status s = load_fonts(&fonts); !s.ok()) return fail(s);
   DrawList list;
   if (o.figure == 2) {
     Figure2Options options;
     options.vehicles = o.vehicles;
     options.node_labels = o.labels;
-    if (Status s = figure2(timeline, fonts, options, &list); !s.ok()) return runtime_error(s);
+    if (Status s = figure2(timeline, fonts, options, &list); !s.ok()) return fail(s);
   } else {
     Figure4Options options;
     options.times = o.times;
     options.vehicles = o.vehicles;
     Figure4Plan plan;
-    if (Status s = plan_figure4(timeline, options, &plan); !s.ok()) return runtime_error(s);
-    if (Status s = figure4(timeline, fonts, plan, options, &list); !s.ok()) return runtime_error(s);
+    if (Status s = plan_figure4(timeline, options, &plan); !s.ok()) return fail(s);
+    if (Status s = figure4(timeline, fonts, plan, options, &list); !s.ok()) return fail(s);
     std::cout << "Figure 4: vehicle";
     for (int v : plan.vehicles) std::cout << " " << v;
     std::cout << " at t =";
@@ -261,8 +258,7 @@ int render_figure_command(const RenderFigureOptions& o) {
   FigureFileOptions file_options;
   file_options.dpi = o.dpi;
   for (const std::string& path : o.out) {
-    if (Status s = write_figure_file(canvas, list, path, file_options); !s.ok())
-      return runtime_error(s);
+    if (Status s = write_figure_file(canvas, list, path, file_options); !s.ok()) return fail(s);
     std::cout << "wrote " << path << "\n";
   }
   return 0;

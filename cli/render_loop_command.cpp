@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/assets.h"
+#include "cli/exit_code.h"
 #include "cli/progress_line.h"
 #include "cli/render_command.h"
 #include "render/draw/font.h"
@@ -66,14 +67,10 @@ CLI::App* add_render_loop_command(CLI::App* render, RenderLoopOptions* o) {
 namespace {
 
 int usage_error(const std::string& message) {
-  std::cerr << "loopscope render loop: " << message << "\n";
-  return 2;
+  return report_failure("render loop", Status::InvalidArgument(message));
 }
 
-int runtime_error(const std::string& message) {
-  std::cerr << "loopscope render loop: " << message << "\n";
-  return 1;
-}
+int fail(const Status& s) { return report_failure("render loop", s); }
 
 // The shortest text that reads back as the same double: printed times can be fed back
 // (`render frames --from`) to draw exactly the same moment.
@@ -128,11 +125,11 @@ int loop_frame_options(const RenderLoopOptions& o, FrameSequenceOptions* options
   options->from_s = o.from.empty() ? 0.0 : *from;
   options->to_s = !o.from.empty() && !o.to.empty() ? *to : std::nan("");
   if (Status s = check_frame_options(*options, FrameOutput::kVideo); !s.ok()) {
-    return usage_error(s.message());
+    return fail(s);
   }
   parse_frame_backend(o.backend, &options->backend);
   if (Status s = gl_context_kind_from_environment(&options->gl); !s.ok()) {
-    return runtime_error(s.message());
+    return fail(s);
   }
   return 0;
 }
@@ -148,13 +145,13 @@ int plan_loop_clip(const RenderLoopOptions& o, const Timeline& c4, double from, 
   wo.lead_s = o.lead_s;
   wo.tail_s = o.tail_s;
   if (Status s = choose_loop_window(c4, wo, window); !s.ok()) {
-    return runtime_error(s.message() + "; nothing written to " + o.out);
+    return fail(s.suffixed("; nothing written to " + o.out));
   }
   options->from_s = o.from.empty() ? window->from_s : from;
   options->to_s = o.to.empty() ? window->to_s : to;
   options->frame.follow = window->episode.vehicle;
   if (Status s = plan_frame_sequence(c4, *options, plan, FrameOutput::kVideo); !s.ok()) {
-    return usage_error(s.message());
+    return fail(s);
   }
   return 0;
 }
@@ -221,21 +218,20 @@ int render_loop_command(const RenderLoopOptions& o) {
   double from = 0.0, to = 0.0;
   if (const int code = loop_frame_options(o, &options, &from, &to); code != 0) return code;
   if (o.codec != "auto" && !has_video_encoder(o.codec)) {
-    return runtime_error(o.out + ": this FFmpeg has no '" + o.codec + "' encoder" +
-                         (o.codec == "libx264" ? " (install libx264, or use --codec mpeg4)" : ""));
+    return fail(
+        Status::NotFound(o.out + ": this FFmpeg has no '" + o.codec + "' encoder" +
+                         (o.codec == "libx264" ? " (install libx264, or use --codec mpeg4)" : "")));
   }
 
   // The draw, as `loopscope run` makes it: the same flags give the same scenario.
   DrawnScenario draw;
-  if (int code = draw_scenario(o.scenario, "loopscope render loop", &draw); code != 0) {
-    return code;
-  }
+  if (Status s = draw_scenario(o.scenario, &draw); !s.ok()) return fail(s);
   const TraceHeaderInfo info = draw.header_info(o.scenario.seed);
   Timeline c4;
   if (Status s =
           run_timeline(draw.network, draw.scenario, config_by_id(4), info, "the Config 4 run", &c4);
       !s.ok()) {
-    return runtime_error(s.message());
+    return fail(s);
   }
   LoopWindow window;
   FramePlan plan;
@@ -246,7 +242,7 @@ int render_loop_command(const RenderLoopOptions& o) {
 
   FontSet fonts;
   if (Status s = load_font_set(asset_dir() + "/fonts", &fonts); !s.ok()) {
-    return runtime_error(s.message());
+    return fail(s);
   }
   const int workers = o.threads > 0
                           ? o.threads
@@ -259,7 +255,7 @@ int render_loop_command(const RenderLoopOptions& o) {
                                                        workers, video, o.out, on_progress, &result)
                                   : write_frame_video(c4, fonts, options, plan, workers, video,
                                                       o.out, on_progress, &result);
-  if (!s.ok()) return runtime_error(s.message());
+  if (!s.ok()) return fail(s);
   std::cout << "wrote " << o.out << ": " << result.frames << " frames, " << video.width << "x"
             << video.height << " at " << video.fps << " fps, " << result.codec << " ("
             << frame_backend_name(options.backend)

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/exit_code.h"
 #include "replay/clip.h"
 #include "replay/loop_finder.h"
 #include "replay/state.h"
@@ -42,10 +43,7 @@ void print_warnings(const std::vector<std::string>& warnings) {
   for (const std::string& w : warnings) std::cerr << "loopscope replay: warning: " << w << "\n";
 }
 
-int runtime_error(const std::string& message) {
-  std::cerr << "loopscope replay: " << message << "\n";
-  return 1;
-}
+int fail(const Status& s) { return report_failure("replay", s); }
 
 std::string nodes_text(const std::vector<int>& nodes) {
   if (nodes.empty()) return "-";
@@ -95,11 +93,11 @@ std::string describe(const Event& e) {
 
 int info(const ReplayCommandOptions& o) {
   TraceReader reader;
-  if (Status s = reader.open(o.trace); !s.ok()) return runtime_error(s.message());
+  if (Status s = reader.open(o.trace); !s.ok()) return fail(s);
   std::map<std::string, int64_t> types;
   TraceEventLine e;
   while (reader.next(&e)) ++types[event_type_name(e.event.type)];
-  if (!reader.status().ok()) return runtime_error(reader.status().message());
+  if (!reader.status().ok()) return fail(reader.status());
   print_warnings(reader.warnings());
   const TraceHeader& h = reader.header();
   const double end = reader.complete() ? reader.summary().t : reader.last_t();
@@ -158,7 +156,7 @@ int info(const ReplayCommandOptions& o) {
 
 int state(const ReplayCommandOptions& o) {
   Timeline timeline;
-  if (Status s = Timeline::load(o.trace, &timeline); !s.ok()) return runtime_error(s.message());
+  if (Status s = Timeline::load(o.trace, &timeline); !s.ok()) return fail(s);
   print_warnings(timeline.warnings());
   TraceState st;
   state_at(timeline, o.at, &st);
@@ -222,7 +220,7 @@ int state(const ReplayCommandOptions& o) {
 
 int events(const ReplayCommandOptions& o) {
   TraceReader reader;
-  if (Status s = reader.open(o.trace); !s.ok()) return runtime_error(s.message());
+  if (Status s = reader.open(o.trace); !s.ok()) return fail(s);
   if (o.vehicle >= reader.header().vehicle_count()) {
     std::cerr << "loopscope replay events: --vehicle " << o.vehicle << " out of range ("
               << reader.header().vehicle_count() << " vehicles)\n";
@@ -240,14 +238,14 @@ int events(const ReplayCommandOptions& o) {
                   describe(e.event).c_str());
     }
   }
-  if (!reader.status().ok()) return runtime_error(reader.status().message());
+  if (!reader.status().ok()) return fail(reader.status());
   print_warnings(reader.warnings());
   return 0;
 }
 
 int loops(const ReplayCommandOptions& o) {
   Timeline timeline;
-  if (Status s = Timeline::load(o.trace, &timeline); !s.ok()) return runtime_error(s.message());
+  if (Status s = Timeline::load(o.trace, &timeline); !s.ok()) return fail(s);
   print_warnings(timeline.warnings());
   const std::vector<LoopEpisode> found = find_loops(timeline);
   if (o.json) {
@@ -280,7 +278,7 @@ int verify(const ReplayCommandOptions& o) {
   VerifyOptions options;
   options.rerun = !o.no_rerun;
   VerifyReport r;
-  if (Status s = verify_trace(o.trace, options, &r); !s.ok()) return runtime_error(s.message());
+  if (Status s = verify_trace(o.trace, options, &r); !s.ok()) return fail(s);
   print_warnings(r.warnings);
   if (o.json) {
     ojson divergence = nullptr;
@@ -346,7 +344,7 @@ int clip(const ReplayCommandOptions& o) {
   options.vehicles = o.vehicles;
   ClipResult result;
   if (Status s = clip_trace(o.trace, o.output, options, &result); !s.ok()) {
-    return runtime_error(s.message());
+    return fail(s);
   }
   if (o.json) {
     std::cout << ojson{{"output", o.output},

@@ -1,5 +1,7 @@
 #include "cli/run_command.h"
 
+#include "cli/exit_code.h"
+
 #include <cstdio>
 #include <iostream>
 #include <vector>
@@ -66,7 +68,7 @@ void print_table(const std::vector<Config>& configs, const std::vector<RunMetric
 
 int run_command(const RunCommandOptions& o) {
   DrawnScenario draw;
-  if (int code = draw_scenario(o.scenario, "loopscope run", &draw); code != 0) return code;
+  if (Status s = draw_scenario(o.scenario, &draw); !s.ok()) return report_failure("run", s);
   const Network& network = draw.network;
   const ScenarioSpec& spec = draw.spec;
   const Scenario& scenario = draw.scenario;
@@ -93,10 +95,7 @@ int run_command(const RunCommandOptions& o) {
       runs.push_back(engine.run(scenario, c, &writer));
       s = writer.commit(runs.back());
     }
-    if (!s.ok()) {
-      std::cerr << "loopscope run: " << s.message() << "\n";
-      return 1;
-    }
+    if (!s.ok()) return report_failure("run", s);
   }
 
   if (o.json) {

@@ -30,27 +30,19 @@ TraceHeaderInfo DrawnScenario::header_info(uint64_t master_seed) const {
   return info;
 }
 
-int draw_scenario(const ScenarioOptions& o, const char* command, DrawnScenario* out) {
+Status draw_scenario(const ScenarioOptions& o, DrawnScenario* out) {
   out->network_path = o.network.empty() ? default_network_path() : o.network;
-  if (Status s = load_network(out->network_path, &out->network); !s.ok()) {
-    std::cerr << command << ": " << s.message() << "\n";
-    return 1;
-  }
+  if (Status s = load_network(out->network_path, &out->network); !s.ok()) return s;
   out->spec = ScenarioSpec{};
   out->spec.vehicles = o.vehicles;
   out->spec.obstacles = o.obstacles;
   if (!parse_pattern(o.pattern, &out->spec.pattern)) {
-    std::cerr << command << ": --pattern must be left-right or random\n";
-    return 2;
+    return Status::InvalidArgument("--pattern must be left-right or random");
   }
   out->trial = o.trial;
   out->cell_seed = cell_seed(o.seed, out->spec, o.trial);
-  if (Status s = generate_scenario(out->network, out->spec, out->cell_seed, &out->scenario);
-      !s.ok()) {
-    std::cerr << command << ": " << out->network_path << ": " << s.message() << "\n";
-    return 2;
-  }
-  return 0;
+  return generate_scenario(out->network, out->spec, out->cell_seed, &out->scenario)
+      .prefixed(out->network_path + ": ");
 }
 
 }  // namespace loopscope

@@ -40,9 +40,8 @@ struct DrawnScenario {
   TraceHeaderInfo header_info(uint64_t master_seed) const;
 };
 
-// Loads the network and draws the scenario. 0 on success; otherwise prints
-// "<command>: <what>" to stderr and returns 1 (an unreadable network) or 2 (a bad pattern,
-// a draw the network cannot hold).
-int draw_scenario(const ScenarioOptions& options, const char* command, DrawnScenario* out);
+// Loads the network and draws the scenario. Errors: the network's (a file that cannot be
+// read or parsed), InvalidArgument for a bad pattern or a draw the network cannot hold.
+Status draw_scenario(const ScenarioOptions& options, DrawnScenario* out);
 
 }  // namespace loopscope

@@ -20,7 +20,7 @@ Status LineReader::open(const std::string& path) {
   path_ = path;
   file_ = std::fopen(path.c_str(), "rb");
   if (!file_) {
-    status_ = Status::Error(path + ": cannot open: " + std::strerror(errno));
+    status_ = Status::IoError(path + ": cannot open: " + std::strerror(errno));
     return status_;
   }
   // The buffer is ours; stdio's own would only add a copy. Allocated here, not before:
@@ -39,9 +39,9 @@ void LineReader::open_buffer(std::string_view text, const std::string& name) {
 }
 
 bool LineReader::too_long() {
-  status_ =
-      Status::Error(path_ + ":" + std::to_string(line_number_ + 1) +
-                    ": line: longer than the limit (limit " + limits::byte_text(max_line_) + ")");
+  status_ = Status::LimitExceeded(path_ + ":" + std::to_string(line_number_ + 1) +
+                                  ": line: longer than the limit (limit " +
+                                  limits::byte_text(max_line_) + ")");
   return false;
 }
 
@@ -58,7 +58,7 @@ bool LineReader::refill() {
   if (n == 0) {
     eof_ = true;
     if (std::ferror(file_))
-      status_ = Status::Error(path_ + ": read error: " + std::strerror(errno));
+      status_ = Status::IoError(path_ + ": read error: " + std::strerror(errno));
     return false;
   }
   return true;

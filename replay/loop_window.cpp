@@ -50,19 +50,19 @@ LoopWindow loop_window(const Timeline& timeline, const LoopEpisode& episode,
 Status choose_loop_window(const Timeline& timeline, const LoopWindowOptions& options,
                           LoopWindow* out) {
   if (options.vehicle >= timeline.vehicle_count()) {
-    return Status::Error(timeline.path() + ": no vehicle " + std::to_string(options.vehicle) +
-                         " (" + std::to_string(timeline.vehicle_count()) + " vehicles)");
+    return Status::NotFound(timeline.path() + ": no vehicle " + std::to_string(options.vehicle) +
+                            " (" + std::to_string(timeline.vehicle_count()) + " vehicles)");
   }
   const std::vector<LoopEpisode> episodes = find_loops(timeline);
   const int k = clearest_loop_episode(episodes, options.vehicle);
   if (k < 0) {
     if (options.vehicle >= 0) {
-      return Status::Error(timeline.path() + ": vehicle " + std::to_string(options.vehicle) +
-                           " never loops (" + std::to_string(episodes.size()) +
-                           " loop episodes in all)");
+      return Status::NotFound(timeline.path() + ": vehicle " + std::to_string(options.vehicle) +
+                              " never loops (" + std::to_string(episodes.size()) +
+                              " loop episodes in all)");
     }
-    return Status::Error(timeline.path() +
-                         ": no routing loop (no vehicle is blocked twice at one obstacle)");
+    return Status::NotFound(timeline.path() +
+                            ": no routing loop (no vehicle is blocked twice at one obstacle)");
   }
   *out = loop_window(timeline, episodes[static_cast<size_t>(k)], options);
   return Status::Ok();

@@ -31,7 +31,7 @@ struct TraceReader::Impl {
   std::string where(int64_t line) const { return path + ":" + std::to_string(line); }
 
   bool fail(int64_t line, const std::string& message) {
-    status = Status::Error(where(line) + ": " + message);
+    status = Status::Corrupt(where(line) + ": " + message);
     done = true;
     return false;
   }
@@ -48,7 +48,7 @@ struct TraceReader::Impl {
     lines.set_max_line_bytes(limits::kMaxTraceHeaderLineBytes);
     std::string_view first;
     if (!lines.next(&first)) {
-      status = lines.status().ok() ? Status::Error(path + ": empty file: no trace header")
+      status = lines.status().ok() ? Status::Corrupt(path + ": empty file: no trace header")
                                    : lines.status();
       done = true;
       return status;

@@ -65,28 +65,29 @@ int Network::two_way_segment_count() const {
 Status check_network(const std::vector<Node>& nodes, const std::vector<Arc>& arcs,
                      const std::string& where) {
   const std::string prefix = where.empty() ? "" : where + ": ";
-  if (nodes.empty()) return Status::Error(prefix + "empty graph: no nodes");
+  if (nodes.empty()) return Status::Corrupt(prefix + "empty graph: no nodes");
   if (nodes.size() > static_cast<size_t>(limits::kMaxNodes)) {
-    return Status::Error(prefix + std::to_string(nodes.size()) + " nodes (limit " +
-                         std::to_string(limits::kMaxNodes) + ")");
+    return Status::LimitExceeded(prefix + std::to_string(nodes.size()) + " nodes (limit " +
+                                 std::to_string(limits::kMaxNodes) + ")");
   }
   if (static_cast<int64_t>(arcs.size()) > limits::kMaxArcs) {
-    return Status::Error(prefix + std::to_string(arcs.size()) + " arcs (limit " +
-                         std::to_string(limits::kMaxArcs) + ")");
+    return Status::LimitExceeded(prefix + std::to_string(arcs.size()) + " arcs (limit " +
+                                 std::to_string(limits::kMaxArcs) + ")");
   }
   std::unordered_set<std::string> ids;
   for (size_t i = 0; i < nodes.size(); ++i) {
     const Node& v = nodes[i];
     if (!ids.insert(v.id).second) {
-      return Status::Error(prefix + "duplicate node id '" + v.id + "' (node " + std::to_string(i) +
-                           ")");
+      return Status::Corrupt(prefix + "duplicate node id '" + v.id + "' (node " +
+                             std::to_string(i) + ")");
     }
     if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
-      return Status::Error(prefix + "node '" + v.id + "': coordinate x/y is not a finite number");
+      return Status::Corrupt(prefix + "node '" + v.id + "': coordinate x/y is not a finite number");
     }
     if (std::fabs(v.x) > limits::kMaxCoordinate || std::fabs(v.y) > limits::kMaxCoordinate) {
-      return Status::Error(prefix + "node '" + v.id + "': coordinate x/y is too large (limit " +
-                           std::to_string(static_cast<int64_t>(limits::kMaxCoordinate)) + ")");
+      return Status::LimitExceeded(
+          prefix + "node '" + v.id + "': coordinate x/y is too large (limit " +
+          std::to_string(static_cast<int64_t>(limits::kMaxCoordinate)) + ")");
     }
   }
   const int n = static_cast<int>(nodes.size());
@@ -94,17 +95,17 @@ Status check_network(const std::vector<Node>& nodes, const std::vector<Arc>& arc
     const Arc& a = arcs[i];
     const std::string name = "arc " + std::to_string(i);
     if (a.from < 0 || a.from >= n || a.to < 0 || a.to >= n) {
-      return Status::Error(prefix + name + ": endpoint out of range (" + std::to_string(a.from) +
-                           " -> " + std::to_string(a.to) + ", " + std::to_string(n) + " nodes)");
+      return Status::Corrupt(prefix + name + ": endpoint out of range (" + std::to_string(a.from) +
+                             " -> " + std::to_string(a.to) + ", " + std::to_string(n) + " nodes)");
     }
     if (!std::isfinite(a.travel_s) || !(a.travel_s > 0)) {
-      return Status::Error(prefix + name + " (" + nodes[a.from].id + " -> " + nodes[a.to].id +
-                           "): travel time must be a finite number > 0");
+      return Status::Corrupt(prefix + name + " (" + nodes[a.from].id + " -> " + nodes[a.to].id +
+                             "): travel time must be a finite number > 0");
     }
     if (a.travel_s > limits::kMaxSeconds) {
-      return Status::Error(prefix + name + " (" + nodes[a.from].id + " -> " + nodes[a.to].id +
-                           "): travel time is too large (limit " +
-                           std::to_string(static_cast<int64_t>(limits::kMaxSeconds)) + " s)");
+      return Status::Corrupt(prefix + name + " (" + nodes[a.from].id + " -> " + nodes[a.to].id +
+                             "): travel time is too large (limit " +
+                             std::to_string(static_cast<int64_t>(limits::kMaxSeconds)) + " s)");
     }
   }
   return Status::Ok();

@@ -21,8 +21,8 @@ Status figure_format_for_path(const std::string& path, FigureFormat* out) {
   } else if (ext == "pdf") {
     *out = FigureFormat::kPdf;
   } else {
-    return Status::Error(path + ": unknown figure format '" + ext +
-                         "' (the file name must end in .png, .svg or .pdf)");
+    return Status::InvalidArgument(path + ": unknown figure format '" + ext +
+                                   "' (the file name must end in .png, .svg or .pdf)");
   }
   return Status::Ok();
 }
@@ -42,7 +42,7 @@ Status write_figure_file(CairoCanvas& canvas, const DrawList& list, const std::s
   const double scale =
       options.width_px > 0 ? options.width_px / list.width : scale_for_dpi(options.dpi);
   if (!(scale > 0.0) || list.width * scale > 30000.0 || list.height * scale > 30000.0) {
-    return Status::Error(path + ": the image would be too large or empty (check --dpi)");
+    return Status::InvalidArgument(path + ": the image would be too large or empty (check --dpi)");
   }
   canvas.rasterize(list, scale);
   return canvas.write_png(path);

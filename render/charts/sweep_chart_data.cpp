@@ -65,24 +65,24 @@ Status find_columns(const CsvTable& table, const std::string& path, const std::s
   std::vector<std::string> sweep_columns;
   for (std::string_view c : split_csv_line(sweep_header)) sweep_columns.emplace_back(c);
   if (table.header.empty() || (table.header.size() == 1 && table.header[0].empty())) {
-    return Status::Error(path + ": empty, not a sweep's " + kind + " (its header is '" +
-                         sweep_header + "')");
+    return Status::Corrupt(path + ": empty, not a sweep's " + kind + " (its header is '" +
+                           sweep_header + "')");
   }
   size_t shared = 0;
   for (const std::string& c : sweep_columns) {
     shared += std::count(table.header.begin(), table.header.end(), c) > 0 ? 1 : 0;
   }
   if (2 * shared < sweep_columns.size()) {
-    return Status::Error(path + ":1: not a sweep's " + kind + ": its header is '" +
-                         shortened(joined(table.header), 100) + "', a sweep's is '" + sweep_header +
-                         "' (docs/sweep.md)");
+    return Status::Corrupt(path + ":1: not a sweep's " + kind + ": its header is '" +
+                           shortened(joined(table.header), 100) + "', a sweep's is '" +
+                           sweep_header + "' (docs/sweep.md)");
   }
   index->clear();
   for (const std::string& column : needed) {
     const auto it = std::find(table.header.begin(), table.header.end(), column);
     if (it == table.header.end()) {
-      return Status::Error(path + ":1: missing column '" + column + "' (a sweep's " + kind +
-                           " has " + sweep_header + ")");
+      return Status::Corrupt(path + ":1: missing column '" + column + "' (a sweep's " + kind +
+                             " has " + sweep_header + ")");
     }
     index->push_back(static_cast<size_t>(it - table.header.begin()));
   }
@@ -98,9 +98,9 @@ Status int_in_range(const std::string& field, const std::string& path, int line,
   int64_t v = 0;
   if (Status s = csv_int(field, path, line, column, &v); !s.ok()) return s;
   if (v < lo || v > hi) {
-    return Status::Error(at_line(path, line) + "field '" + column + "': " + std::to_string(v) +
-                         " is out of range (" + std::to_string(lo) + ".." + std::to_string(hi) +
-                         ")");
+    return Status::Corrupt(at_line(path, line) + "field '" + column + "': " + std::to_string(v) +
+                           " is out of range (" + std::to_string(lo) + ".." + std::to_string(hi) +
+                           ")");
   }
   *out = static_cast<int>(v);
   return Status::Ok();
@@ -134,8 +134,8 @@ Status read_samples(const std::string& path, const std::string& kind, std::strin
       return st;
     }
     if (!parse_pattern(f[col[2]], &s.pattern)) {
-      return Status::Error(at_line(path, line) + "field 'pattern': '" + f[col[2]] +
-                           "' is not left-right or random");
+      return Status::Corrupt(at_line(path, line) + "field 'pattern': '" + f[col[2]] +
+                             "' is not left-right or random");
     }
     if (st = int_in_range(f[col[3]], path, line, needed[3], 0, 1000000000, &s.trial); !st.ok()) {
       return st;
@@ -143,8 +143,8 @@ Status read_samples(const std::string& path, const std::string& kind, std::strin
     if (st = int_in_range(f[col[4]], path, line, needed[4], 1, 6, &s.config); !st.ok()) return st;
     if (st = csv_double(f[col[5]], path, line, value_column, &s.value); !st.ok()) return st;
     if (!std::isfinite(s.value)) {
-      return Status::Error(at_line(path, line) + "field '" + value_column + "': '" + f[col[5]] +
-                           "' is not a finite number");
+      return Status::Corrupt(at_line(path, line) + "field '" + value_column + "': '" + f[col[5]] +
+                             "' is not a finite number");
     }
     samples.push_back(s);
   }
@@ -243,8 +243,8 @@ Status make_sweep_boxplot(const std::vector<SweepSample>& samples, ChartMetric m
   const std::string scenario = scenario_words(sel.vehicles, sel.obstacles, sel.pattern) +
                                (sel.trial >= 0 ? ", trial " + std::to_string(sel.trial) : "");
   if (present.empty()) {
-    return Status::Error(source + ": no vehicles for " + scenario + " (the file has " +
-                         holdings(samples) + ")");
+    return Status::NotFound(source + ": no vehicles for " + scenario + " (the file has " +
+                            holdings(samples) + ")");
   }
   const ChartMetricInfo& info = chart_metric_info(metric);
   BoxplotSpec spec;
@@ -253,8 +253,8 @@ Status make_sweep_boxplot(const std::vector<SweepSample>& samples, ChartMetric m
   spec.y_label = axis_label(info, "");
   for (int config : ordered_configs(sel.configs, present, sel.order)) {
     if (!present.count(config)) {
-      return Status::Error(source + ": no vehicles of configuration " + std::to_string(config) +
-                           " for " + scenario);
+      return Status::NotFound(source + ": no vehicles of configuration " + std::to_string(config) +
+                              " for " + scenario);
     }
     BoxSeries box;
     box.label = config_tick_label(config);
@@ -285,24 +285,24 @@ Status make_sweep_line_chart(const std::vector<SweepSample>& samples, ChartMetri
   const std::string scenario =
       std::to_string(sel.obstacles) + " obstacles, " + pattern_name(sel.pattern);
   if (present_vehicles.empty()) {
-    return Status::Error(source + ": no runs for " + scenario + " (the file has " +
-                         holdings(samples) + ")");
+    return Status::NotFound(source + ": no runs for " + scenario + " (the file has " +
+                            holdings(samples) + ")");
   }
   std::vector<int> vehicle_counts = sel.vehicles;
   if (vehicle_counts.empty())
     vehicle_counts.assign(present_vehicles.begin(), present_vehicles.end());
   for (int v : vehicle_counts) {
     if (!present_vehicles.count(v)) {
-      return Status::Error(source + ": no runs for " +
-                           scenario_words(v, sel.obstacles, sel.pattern) + " (the file has " +
-                           holdings(samples) + ")");
+      return Status::NotFound(source + ": no runs for " +
+                              scenario_words(v, sel.obstacles, sel.pattern) + " (the file has " +
+                              holdings(samples) + ")");
     }
   }
   const std::vector<int> configs = ordered_configs(sel.configs, present_configs, sel.order);
   for (int c : configs) {
     if (!present_configs.count(c)) {
-      return Status::Error(source + ": no runs of configuration " + std::to_string(c) + " for " +
-                           scenario);
+      return Status::NotFound(source + ": no runs of configuration " + std::to_string(c) + " for " +
+                              scenario);
     }
   }
 

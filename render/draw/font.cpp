@@ -54,13 +54,13 @@ Status Font::load(const std::string& path, std::shared_ptr<const Font>* out) {
   font->data_.assign(bytes.begin(), bytes.end());
   font->ft_ = std::make_unique<FreeType>();
   FreeType& ft = *font->ft_;
-  if (FT_Init_FreeType(&ft.library) != 0) return Status::Error(path + ": FreeType did not start");
+  if (FT_Init_FreeType(&ft.library) != 0) return Status::IoError(path + ": FreeType did not start");
   if (FT_New_Memory_Face(ft.library, font->data_.data(), static_cast<FT_Long>(font->data_.size()),
                          0, &ft.face) != 0) {
-    return Status::Error(path + ": not a font FreeType can read");
+    return Status::Corrupt(path + ": not a font FreeType can read");
   }
   FT_Face face = ft.face;
-  if (!FT_IS_SCALABLE(face)) return Status::Error(path + ": not a scalable (outline) font");
+  if (!FT_IS_SCALABLE(face)) return Status::Corrupt(path + ": not a scalable (outline) font");
   font->units_per_em_ = face->units_per_EM;
   font->ascender_ = face->ascender / font->units_per_em_;
   font->descender_ = face->descender / font->units_per_em_;
@@ -69,7 +69,7 @@ Status Font::load(const std::string& path, std::shared_ptr<const Font>* out) {
   std::vector<FT_Fixed> advances(static_cast<size_t>(face->num_glyphs));
   if (FT_Get_Advances(face, 0, static_cast<FT_UInt>(face->num_glyphs), FT_LOAD_NO_SCALE,
                       advances.data()) != 0) {
-    return Status::Error(path + ": cannot read the glyph advances");
+    return Status::Corrupt(path + ": cannot read the glyph advances");
   }
   font->advances_.assign(advances.begin(), advances.end());
 

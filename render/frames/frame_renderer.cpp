@@ -69,9 +69,10 @@ Status FrameRenderer::render(const FrameLayers& layers, RgbaImage* out) {
   Impl& d = *impl_;
   const long width = std::lround(layers.shapes.width), height = std::lround(layers.shapes.height);
   if (width > max_side() || height > max_side()) {
-    return Status::Error("a " + std::to_string(width) + "x" + std::to_string(height) +
-                         " frame is too large for the " + frame_backend_name(d.backend) +
-                         " backend (at most " + std::to_string(max_side()) + " pixels a side)");
+    return Status::InvalidArgument("a " + std::to_string(width) + "x" + std::to_string(height) +
+                                   " frame is too large for the " + frame_backend_name(d.backend) +
+                                   " backend (at most " + std::to_string(max_side()) +
+                                   " pixels a side)");
   }
   if (d.backend == FrameBackend::kCairo) {
     d.combined.width = layers.shapes.width;

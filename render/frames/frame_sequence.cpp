@@ -38,7 +38,7 @@ Status plan_frame_sequence(const Timeline& timeline, const FrameSequenceOptions&
                            FrameOutput output) {
   const std::string& path = timeline.path();
   if (timeline.vehicle_count() == 0) {
-    return Status::Error(path + ": the trace has no vehicles: there is nothing to draw");
+    return Status::NotFound(path + ": the trace has no vehicles: there is nothing to draw");
   }
   if (Status s = check_frame_options(o, output); !s.ok()) return s;
   if (Status s = check_vehicles(timeline, o.frame); !s.ok()) return s;

@@ -12,7 +12,7 @@ namespace loopscope {
 Status write_source_video(int count, int workers, const FrameSourceFactory& make_source,
                           const VideoOptions& video, const std::string& path,
                           const std::function<void(int, int)>& progress, FrameVideoResult* result) {
-  if (count < 1) return Status::Error(path + ": a video needs at least one frame");
+  if (count < 1) return Status::InvalidArgument(path + ": a video needs at least one frame");
   std::unique_ptr<VideoEncoder> encoder;
   if (Status s = VideoEncoder::open(path, video, &encoder); !s.ok()) return s;
   workers = std::clamp(workers, 1, count);
@@ -37,11 +37,12 @@ Status write_source_video(int count, int workers, const FrameSourceFactory& make
     return source->render(index, frame->get());
   };
   const auto consume = [&](int index, Frame& frame) -> Status {
-    Status s = frame->width == video.width && frame->height == video.height
-                   ? encoder->add_frame(*frame)
-                   : Status::Error(path + ": frame " + std::to_string(index) + " is " +
-                                   std::to_string(frame->width) + "x" +
-                                   std::to_string(frame->height) + ", not the video's size");
+    Status s =
+        frame->width == video.width && frame->height == video.height
+            ? encoder->add_frame(*frame)
+            : Status::InvalidArgument(path + ": frame " + std::to_string(index) + " is " +
+                                      std::to_string(frame->width) + "x" +
+                                      std::to_string(frame->height) + ", not the video's size");
     {
       std::lock_guard lock(pool_mutex);
       pool.push_back(std::move(frame));

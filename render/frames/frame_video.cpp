@@ -28,8 +28,9 @@ Status write_frame_video(const Timeline& timeline, const FontSet& fonts,
   video.width = options.frame.width;
   video.height = options.frame.height;
   if (options.fps != std::round(options.fps)) {
-    return Status::Error(path + ": a video needs a whole number of frames a second (--fps " +
-                         std::to_string(options.fps) + ")");
+    return Status::InvalidArgument(path +
+                                   ": a video needs a whole number of frames a second (--fps " +
+                                   std::to_string(options.fps) + ")");
   }
   video.fps = static_cast<int>(options.fps);
   std::unique_ptr<VideoEncoder> encoder;

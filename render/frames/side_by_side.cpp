@@ -67,8 +67,9 @@ Status SideBySideRenderer::create(const Timeline& left, const Timeline& right, c
                                   const SideBySideOptions& options,
                                   std::unique_ptr<SideBySideRenderer>* out) {
   if (options.width < 2 || options.height < 3) {
-    return Status::Error("a side-by-side frame needs at least 2x3 pixels; got " +
-                         std::to_string(options.width) + "x" + std::to_string(options.height));
+    return Status::InvalidArgument("a side-by-side frame needs at least 2x3 pixels; got " +
+                                   std::to_string(options.width) + "x" +
+                                   std::to_string(options.height));
   }
   std::unique_ptr<SideBySideRenderer> r(new SideBySideRenderer(left, right, fonts));
   r->layout_ = side_by_side_layout(options.width, options.height);

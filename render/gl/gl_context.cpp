@@ -14,7 +14,8 @@ Status gl_context_kind_from_environment(GlContextKind* out) {
   } else if (kind == "none") {
     *out = GlContextKind::kNone;
   } else {
-    return Status::Error("LOOPSCOPE_GL: unknown GL context '" + kind + "' (known: osmesa, none)");
+    return Status::InvalidArgument("LOOPSCOPE_GL: unknown GL context '" + kind +
+                                   "' (known: osmesa, none)");
   }
   return Status::Ok();
 }
@@ -26,7 +27,7 @@ Status create_gl_context(GlContextKind kind, std::unique_ptr<GlContext>* out) {
     case GlContextKind::kNone:
       break;
   }
-  return Status::Error(
+  return Status::NotFound(
       "OpenGL is not available (LOOPSCOPE_GL=none): use --backend cairo, which needs no GL");
 }
 

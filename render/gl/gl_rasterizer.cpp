@@ -67,7 +67,7 @@ struct GlApi {
   Status load(const GlContext& context) {
 #define LOOPSCOPE_GL_LOAD(type, name)                              \
   name = reinterpret_cast<type>(context.proc_address("gl" #name)); \
-  if (!name) return Status::Error("OpenGL: the context has no gl" #name);
+  if (!name) return Status::IoError("OpenGL: the context has no gl" #name);
     LOOPSCOPE_GL_FUNCTIONS(LOOPSCOPE_GL_LOAD)
 #undef LOOPSCOPE_GL_LOAD
     return Status::Ok();
@@ -178,7 +178,7 @@ struct GlRasterizer::Impl {
 Status GlRasterizer::Impl::check(const char* what) {
   const GLenum e = gl.GetError();
   if (e == GL_NO_ERROR) return Status::Ok();
-  return Status::Error(std::string("OpenGL: ") + what + " failed (error 0x" + [&] {
+  return Status::IoError(std::string("OpenGL: ") + what + " failed (error 0x" + [&] {
     char buf[16];
     std::snprintf(buf, sizeof buf, "%04X", e);
     return std::string(buf);
@@ -195,7 +195,7 @@ Status GlRasterizer::Impl::compile(GLenum type, const char* source, GLuint* out)
     char log[2048] = "";
     gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
     gl.DeleteShader(shader);
-    return Status::Error(std::string("OpenGL: the shader does not compile: ") + log);
+    return Status::IoError(std::string("OpenGL: the shader does not compile: ") + log);
   }
   *out = shader;
   return Status::Ok();
@@ -219,7 +219,7 @@ Status GlRasterizer::Impl::build_program() {
   if (!ok) {
     char log[2048] = "";
     gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
-    return Status::Error(std::string("OpenGL: the shaders do not link: ") + log);
+    return Status::IoError(std::string("OpenGL: the shaders do not link: ") + log);
   }
   viewport_uniform = gl.GetUniformLocation(program, "viewport");
 
@@ -252,8 +252,8 @@ Status GlRasterizer::Impl::ensure_framebuffer(int width, int height) {
   gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
   if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     fbo_width = fbo_height = 0;
-    return Status::Error("OpenGL: cannot make a " + std::to_string(width) + "x" +
-                         std::to_string(height) + " framebuffer");
+    return Status::IoError("OpenGL: cannot make a " + std::to_string(width) + "x" +
+                           std::to_string(height) + " framebuffer");
   }
   fbo_width = width;
   fbo_height = height;
@@ -287,9 +287,9 @@ Status GlRasterizer::draw(const GlBatch& batch, RgbaImage* out) {
   Impl& d = *impl_;
   GlApi& gl = d.gl;
   if (batch.width > d.max_side || batch.height > d.max_side) {
-    return Status::Error("OpenGL: a " + std::to_string(batch.width) + "x" +
-                         std::to_string(batch.height) + " image is too large (at most " +
-                         std::to_string(d.max_side) + " pixels a side)");
+    return Status::IoError("OpenGL: a " + std::to_string(batch.width) + "x" +
+                           std::to_string(batch.height) + " image is too large (at most " +
+                           std::to_string(d.max_side) + " pixels a side)");
   }
   if (Status s = d.ensure_framebuffer(batch.width, batch.height); !s.ok()) return s;
   gl.BindFramebuffer(GL_FRAMEBUFFER, d.fbo);

@@ -35,7 +35,7 @@ class OsMesaContext final : public GlContext {
     // OSMesa insists on a colour buffer of its own; drawing goes to framebuffer objects,
     // so a few pixels do.
     if (!library_.make_current(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSide, kSide)) {
-      return Status::Error("OpenGL: OSMesaMakeCurrent failed");
+      return Status::IoError("OpenGL: OSMesaMakeCurrent failed");
     }
     return Status::Ok();
   }
@@ -89,8 +89,8 @@ Status load_osmesa_library(const std::string& name, OsMesaLibrary* out) {
   void* handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* why = dlerror();
-    return Status::Error("OpenGL is not available: cannot load OSMesa (" +
-                         std::string(why ? why : name) + "): " + kUseCairo);
+    return Status::NotFound("OpenGL is not available: cannot load OSMesa (" +
+                            std::string(why ? why : name) + "): " + kUseCairo);
   }
   OsMesaLibrary library;
   const char* missing = nullptr;  // the first entry point not found
@@ -103,8 +103,8 @@ Status load_osmesa_library(const std::string& name, OsMesaLibrary* out) {
   find("OSMesaGetProcAddress", &library.get_proc_address);
   find("OSMesaDestroyContext", &library.destroy_context);
   if (missing) {
-    return Status::Error("OpenGL is not available: " + name + " has no " + missing +
-                         " (not OSMesa?): " + kUseCairo);
+    return Status::NotFound("OpenGL is not available: " + name + " has no " + missing +
+                            " (not OSMesa?): " + kUseCairo);
   }
   *out = library;
   return Status::Ok();
@@ -130,7 +130,7 @@ Status create_osmesa_context(std::unique_ptr<GlContext>* out) {
                             0};
   OSMesaContext context = osmesa.library.create_context_attribs(attributes, nullptr);
   if (!context) {
-    return Status::Error(
+    return Status::NotFound(
         "OpenGL is not available: OSMesa could not create a 3.3 core context "
         "(use --backend cairo, which needs no GL)");
   }

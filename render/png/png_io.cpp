@@ -86,7 +86,8 @@ void encode_png(int width, int height, bool alpha, const RowSource& rows, unsign
 
 Status write_rows(const std::string& path, int width, int height, bool alpha, unsigned threads,
                   const RowSource& rows) {
-  if (width <= 0 || height <= 0) return Status::Error(path + ": cannot write an empty image");
+  if (width <= 0 || height <= 0)
+    return Status::InvalidArgument(path + ": cannot write an empty image");
   std::string bytes;
   encode_png(width, height, alpha, rows, threads, &bytes);
   return write_file(path, bytes);
@@ -197,14 +198,14 @@ Status read_png(const std::string& path, RgbaImage* out) {
   std::memset(&image, 0, sizeof image);
   image.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size())) {
-    return Status::Error(path + ": cannot read as PNG: " + image.message);
+    return Status::Corrupt(path + ": cannot read as PNG: " + image.message);
   }
   image.format = PNG_FORMAT_RGBA;
   RgbaImage result(static_cast<int>(image.width), static_cast<int>(image.height));
   if (!png_image_finish_read(&image, nullptr, result.pixels.data(), 0, nullptr)) {
     const std::string why = image.message;
     png_image_free(&image);
-    return Status::Error(path + ": cannot decode the PNG: " + why);
+    return Status::Corrupt(path + ": cannot decode the PNG: " + why);
   }
   *out = std::move(result);
   return Status::Ok();

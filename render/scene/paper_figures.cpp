@@ -207,11 +207,12 @@ void begin_page(double width_pt, double height_pt, const SceneStyle& style, Draw
 
 Status check_figure2(const Timeline& timeline, const Figure2Options& options) {
   if (timeline.vehicle_count() == 0) {
-    return Status::Error(timeline.path() + ": the trace has no vehicles: no trajectories to draw");
+    return Status::NotFound(timeline.path() +
+                            ": the trace has no vehicles: no trajectories to draw");
   }
   for (int v : options.vehicles) {
     if (v < 0 || v >= timeline.vehicle_count())
-      return Status::Error(range_error("--vehicles", v, timeline));
+      return Status::InvalidArgument(range_error("--vehicles", v, timeline));
   }
   return Status::Ok();
 }
@@ -426,22 +427,22 @@ int second_vehicle(const Timeline& timeline, const std::vector<LoopEpisode>& epi
 Status plan_figure4(const Timeline& timeline, const Figure4Options& options, Figure4Plan* out) {
   const int n = timeline.vehicle_count();
   if (n == 0)
-    return Status::Error(timeline.path() + ": the trace has no vehicles: no loop to draw");
+    return Status::NotFound(timeline.path() + ": the trace has no vehicles: no loop to draw");
   if (options.vehicles.size() > 2) {
-    return Status::Error("--vehicles: Figure 4 highlights one or two vehicles, not " +
-                         std::to_string(options.vehicles.size()));
+    return Status::InvalidArgument("--vehicles: Figure 4 highlights one or two vehicles, not " +
+                                   std::to_string(options.vehicles.size()));
   }
   for (int v : options.vehicles) {
-    if (v < 0 || v >= n) return Status::Error(range_error("--vehicles", v, timeline));
+    if (v < 0 || v >= n) return Status::InvalidArgument(range_error("--vehicles", v, timeline));
   }
   if (!options.times.empty() && options.times.size() != 6) {
-    return Status::Error("--times: Figure 4 has six panels: give six times, not " +
-                         std::to_string(options.times.size()));
+    return Status::InvalidArgument("--times: Figure 4 has six panels: give six times, not " +
+                                   std::to_string(options.times.size()));
   }
   for (double t : options.times) {
     if (!(t >= 0.0 && t <= timeline.end_s())) {
-      return Status::Error("--times: " + fmt_seconds(t) + " is outside the run (0 to " +
-                           fmt_seconds(timeline.end_s()) + ")");
+      return Status::InvalidArgument("--times: " + fmt_seconds(t) + " is outside the run (0 to " +
+                                     fmt_seconds(timeline.end_s()) + ")");
     }
   }
   Figure4Plan plan;
@@ -456,7 +457,7 @@ Status plan_figure4(const Timeline& timeline, const Figure4Options& options, Fig
     plan.episode = *e;
   }
   if (!plan.has_episode && options.times.empty()) {
-    return Status::Error(
+    return Status::NotFound(
         timeline.path() +
         ": no routing loop in this trace (no vehicle is blocked twice at one "
         "obstacle" +

@@ -42,7 +42,7 @@ struct Decoder {
   }
 
   Status error(const std::string& what, int code) const {
-    return Status::Error(path + ": " + what + ": " + av_error(code));
+    return Status::Corrupt(path + ": " + what + ": " + av_error(code));
   }
 
   // Opens the file and the decoder of its best video stream; fills in what the stream
@@ -53,10 +53,10 @@ struct Decoder {
     rc = avformat_find_stream_info(format, nullptr);
     if (rc < 0) return error("cannot read stream info", rc);
     stream_index = av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-    if (stream_index < 0) return Status::Error(path + ": no video stream");
+    if (stream_index < 0) return Status::Corrupt(path + ": no video stream");
     const AVStream* stream = format->streams[stream_index];
     const AVCodec* decoder = avcodec_find_decoder(stream->codecpar->codec_id);
-    if (!decoder) return Status::Error(path + ": no decoder for its codec");
+    if (!decoder) return Status::Corrupt(path + ": no decoder for its codec");
     codec = avcodec_alloc_context3(decoder);
     avcodec_parameters_to_context(codec, stream->codecpar);
     rc = avcodec_open2(codec, decoder, nullptr);

@@ -76,7 +76,7 @@ struct VideoEncoder::Impl {
   }
 
   Status fail(const std::string& what, int code) {
-    return Status::Error(path + ": " + what + ": " + av_error(code));
+    return Status::IoError(path + ": " + what + ": " + av_error(code));
   }
 
   // Sends `frame` (null: flush) and writes every packet the encoder hands back.
@@ -116,20 +116,20 @@ namespace {
 // Size, rate and quality within what the encoder takes (docs/rendering.md "Limits").
 Status check_video_options(const std::string& path, const VideoOptions& o) {
   if (o.width <= 0 || o.height <= 0 || o.width % 2 || o.height % 2) {
-    return Status::Error(path +
-                         ": video size must be positive and even (yuv420p halves the "
-                         "chroma planes); got " +
-                         std::to_string(o.width) + "x" + std::to_string(o.height));
+    return Status::InvalidArgument(path +
+                                   ": video size must be positive and even (yuv420p halves the "
+                                   "chroma planes); got " +
+                                   std::to_string(o.width) + "x" + std::to_string(o.height));
   }
   if (o.width > kMaxVideoSide || o.height > kMaxVideoSide) {
-    return Status::Error(path + ": video size " + std::to_string(o.width) + "x" +
-                         std::to_string(o.height) + " is larger than " +
-                         std::to_string(kMaxVideoSide) + "x" + std::to_string(kMaxVideoSide));
+    return Status::InvalidArgument(
+        path + ": video size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+        " is larger than " + std::to_string(kMaxVideoSide) + "x" + std::to_string(kMaxVideoSide));
   }
   if (o.fps < 1 || o.fps > kMaxVideoFps) {
-    return Status::Error(path + ": fps must be in 1.." + std::to_string(kMaxVideoFps));
+    return Status::InvalidArgument(path + ": fps must be in 1.." + std::to_string(kMaxVideoFps));
   }
-  if (o.crf < 0 || o.crf > 51) return Status::Error(path + ": crf must be in 0..51");
+  if (o.crf < 0 || o.crf > 51) return Status::InvalidArgument(path + ": crf must be in 0..51");
   return Status::Ok();
 }
 
@@ -142,11 +142,12 @@ Status find_video_codec(const std::string& path, const VideoOptions& o, const AV
   } else if (o.codec == "libx264" || o.codec == "mpeg4") {
     codec = avcodec_find_encoder_by_name(o.codec.c_str());
   } else {
-    return Status::Error(path + ": unknown codec '" + o.codec + "' (auto, libx264 or mpeg4)");
+    return Status::InvalidArgument(path + ": unknown codec '" + o.codec +
+                                   "' (auto, libx264 or mpeg4)");
   }
   if (!codec) {
-    return Status::Error(path + ": this FFmpeg has no '" + o.codec + "' encoder" +
-                         (o.codec == "libx264" ? " (install libx264 / use --codec mpeg4)" : ""));
+    return Status::NotFound(path + ": this FFmpeg has no '" + o.codec + "' encoder" +
+                            (o.codec == "libx264" ? " (install libx264 / use --codec mpeg4)" : ""));
   }
   *out = codec;
   return Status::Ok();
@@ -195,7 +196,7 @@ Status VideoEncoder::Impl::open_codec(const AVCodec* found) {
 // The video stream, the temporary file and the MP4 header (index at the front).
 Status VideoEncoder::Impl::open_file() {
   stream = avformat_new_stream(format, nullptr);
-  if (!stream) return Status::Error(path + ": cannot add a video stream");
+  if (!stream) return Status::IoError(path + ": cannot add a video stream");
   stream->time_base = codec->time_base;
   stream->avg_frame_rate = codec->framerate;
   int rc = avcodec_parameters_from_context(stream->codecpar, codec);
@@ -216,10 +217,10 @@ Status VideoEncoder::Impl::open_file() {
 Status VideoEncoder::Impl::allocate_frames() {
   if (codec_name == "libx264") {
     wrap = av_frame_alloc();
-    if (!wrap) return Status::Error(path + ": out of memory");
+    if (!wrap) return Status::IoError(path + ": out of memory");
   } else {
     yuv = av_frame_alloc();
-    if (!yuv) return Status::Error(path + ": out of memory");
+    if (!yuv) return Status::IoError(path + ": out of memory");
     yuv->format = AV_PIX_FMT_YUV420P;
     yuv->width = options.width;
     yuv->height = options.height;
@@ -255,9 +256,9 @@ Status VideoEncoder::open(const std::string& path, const VideoOptions& o,
 Status VideoEncoder::add_frame(const RgbaImage& frame) {
   Impl& m = *impl_;
   if (frame.width != m.options.width || frame.height != m.options.height) {
-    return Status::Error(m.path + ": frame is " + std::to_string(frame.width) + "x" +
-                         std::to_string(frame.height) + ", the video " +
-                         std::to_string(m.options.width) + "x" + std::to_string(m.options.height));
+    return Status::InvalidArgument(
+        m.path + ": frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+        ", the video " + std::to_string(m.options.width) + "x" + std::to_string(m.options.height));
   }
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   convert_in_bands(frame, std::min(m.threads, cores), &m.converted);
@@ -266,15 +267,15 @@ Status VideoEncoder::add_frame(const RgbaImage& frame) {
 
 Status VideoEncoder::add_frame(const Yuv420Image& frame) {
   Impl& m = *impl_;
-  if (m.finished) return Status::Error(m.path + ": frame added after finish()");
+  if (m.finished) return Status::InvalidArgument(m.path + ": frame added after finish()");
   if (frame.width != m.options.width || frame.height != m.options.height) {
-    return Status::Error(m.path + ": frame is " + std::to_string(frame.width) + "x" +
-                         std::to_string(frame.height) + ", the video " +
-                         std::to_string(m.options.width) + "x" + std::to_string(m.options.height));
+    return Status::InvalidArgument(
+        m.path + ": frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+        ", the video " + std::to_string(m.options.width) + "x" + std::to_string(m.options.height));
   }
   const size_t luma = static_cast<size_t>(frame.width) * frame.height;
   if (frame.y.size() != luma || frame.u.size() != luma / 4 || frame.v.size() != luma / 4) {
-    return Status::Error(m.path + ": a yuv420p frame's planes do not match its size");
+    return Status::InvalidArgument(m.path + ": a yuv420p frame's planes do not match its size");
   }
   uint8_t* planes[4] = {const_cast<uint8_t*>(frame.y.data()), const_cast<uint8_t*>(frame.u.data()),
                         const_cast<uint8_t*>(frame.v.data()), nullptr};
@@ -289,7 +290,7 @@ Status VideoEncoder::add_frame(const Yuv420Image& frame) {
       f->buf[p] = av_buffer_create(planes[p], sizes[p], no_free, nullptr, AV_BUFFER_FLAG_READONLY);
       if (!f->buf[p]) {
         av_frame_unref(f);
-        return Status::Error(m.path + ": out of memory");
+        return Status::IoError(m.path + ": out of memory");
       }
       f->data[p] = planes[p];
       f->linesize[p] = strides[p];
@@ -312,7 +313,8 @@ Status VideoEncoder::add_frame(const Yuv420Image& frame) {
 Status VideoEncoder::finish() {
   Impl& m = *impl_;
   if (m.finished) return Status::Ok();
-  if (m.next_pts == 0) return Status::Error(m.path + ": no frames to encode (empty time window?)");
+  if (m.next_pts == 0)
+    return Status::InvalidArgument(m.path + ": no frames to encode (empty time window?)");
   if (Status s = m.encode(nullptr); !s.ok()) return s;
   int rc = av_write_trailer(m.format);
   if (rc < 0) return m.fail("cannot finish the MP4 (faststart pass)", rc);

@@ -41,11 +41,6 @@ class Status {
     return Status(StatusKind::kLimit, std::move(message));
   }
 
-  // Transitional, while call sites are given their kinds: removed once none is left.
-  static Status Error(std::string message) {
-    return Status(StatusKind::kCorrupt, std::move(message));
-  }
-
   bool ok() const { return kind_ == StatusKind::kOk; }
   StatusKind kind() const { return kind_; }
   const std::string& message() const { return message_; }
@@ -53,6 +48,10 @@ class Status {
   // The same kind with `prefix` before the message ("grid.json: " + ...).
   Status prefixed(const std::string& prefix) const {
     return ok() ? *this : Status(kind_, prefix + message_);
+  }
+  // The same kind with `suffix` after the message.
+  Status suffixed(const std::string& suffix) const {
+    return ok() ? *this : Status(kind_, message_ + suffix);
   }
 
  private:

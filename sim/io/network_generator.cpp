@@ -143,28 +143,30 @@ std::vector<int> east_boundary(const Network& network) { return boundary(network
 
 Status check_generator_options(const NetworkGeneratorOptions& o) {
   if (o.columns < 3 || o.columns > kMaxColumns || o.rows < 3) {
-    return Status::Error("network generator: the grid needs 3 to " + std::to_string(kMaxColumns) +
-                         " columns and at least 3 rows (got " + std::to_string(o.columns) + " x " +
-                         std::to_string(o.rows) + ")");
+    return Status::InvalidArgument(
+        "network generator: the grid needs 3 to " + std::to_string(kMaxColumns) +
+        " columns and at least 3 rows (got " + std::to_string(o.columns) + " x " +
+        std::to_string(o.rows) + ")");
   }
   if (!std::isfinite(o.spacing_m) || !(o.spacing_m > 0)) {
-    return Status::Error("network generator: spacing_m must be a finite number > 0");
+    return Status::InvalidArgument("network generator: spacing_m must be a finite number > 0");
   }
   if (!std::isfinite(o.target_left_right_s) || !(o.target_left_right_s > 0)) {
-    return Status::Error("network generator: target_left_right_s must be a finite number > 0");
+    return Status::InvalidArgument(
+        "network generator: target_left_right_s must be a finite number > 0");
   }
   const Shape s = shape_of(o);
   if (s.removed < 0 || s.removed > s.max_removed) {
-    return Status::Error("network generator: target_nodes " + std::to_string(o.target_nodes) +
-                         " needs " + std::to_string(s.removed) + " grid points removed; a " +
-                         std::to_string(o.columns) + " x " + std::to_string(o.rows) +
-                         " grid allows 0 to " + std::to_string(s.max_removed));
+    return Status::InvalidArgument(
+        "network generator: target_nodes " + std::to_string(o.target_nodes) + " needs " +
+        std::to_string(s.removed) + " grid points removed; a " + std::to_string(o.columns) + " x " +
+        std::to_string(o.rows) + " grid allows 0 to " + std::to_string(s.max_removed));
   }
   if (s.diagonals < 0 || s.diagonals > s.complete_cells) {
-    return Status::Error("network generator: target_segments " + std::to_string(o.target_segments) +
-                         " is out of reach: the grid has " + std::to_string(s.grid_segments) +
-                         " segments and room for " + std::to_string(s.complete_cells) +
-                         " diagonals");
+    return Status::InvalidArgument(
+        "network generator: target_segments " + std::to_string(o.target_segments) +
+        " is out of reach: the grid has " + std::to_string(s.grid_segments) +
+        " segments and room for " + std::to_string(s.complete_cells) + " diagonals");
   }
   return Status::Ok();
 }

@@ -166,7 +166,7 @@ TEST(RenderFigure, ErrorsNameTheProblem) {
   EXPECT_FALSE(fs::exists(out));
   r = run_loopscope("render figure " + trace("render_loop") + " --figure 4 --times 1,2,3 -o " +
                     out);
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);  // a flag's value: a usage error
   EXPECT_NE(r.err.find("six times"), std::string::npos) << r.err;
 }
 

@@ -96,7 +96,7 @@ TEST(FrameSourceVideo, NoFramesOrAFrameOfTheWrongSizeLeaveNothing) {
   }
 
   const FrameSourceFactory failing = [](std::unique_ptr<FrameSource>*) {
-    return Status::Error("no renderer here");
+    return Status::IoError("no renderer here");
   };
   s = write_source_video(5, 2, failing, small_video(), out.string());
   EXPECT_EQ(s.message(), "no renderer here");

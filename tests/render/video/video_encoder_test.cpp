@@ -296,7 +296,7 @@ TEST(OrderedPipeline, StopsAtTheFirstError) {
       1000, 2, 4,
       [](int, int i, int* out) {
         *out = i;
-        return i == 37 ? Status::Error("frame 37 failed") : Status::Ok();
+        return i == 37 ? Status::IoError("frame 37 failed") : Status::Ok();
       },
       [&](int, int&) {
         ++consumed;

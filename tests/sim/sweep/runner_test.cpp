@@ -116,7 +116,7 @@ TEST(SweepRunner, SinkErrorStopsTheSweep) {
   int calls = 0;
   const Status s = run_sweep(
       sweep_network(), small_grid(), testing::run_options(1, 2),
-      [&](CellResult&&) { return ++calls == 2 ? Status::Error("disk full") : Status::Ok(); });
+      [&](CellResult&&) { return ++calls == 2 ? Status::IoError("disk full") : Status::Ok(); });
   EXPECT_EQ(s.message(), "disk full");
   EXPECT_EQ(calls, 2);
 }
