@@ -3,35 +3,32 @@
 // command that draws nothing) and the drawing module (cli/render_module.h). Both parse the
 // whole argv with the same description, version flag and exit codes, so a drawing command
 // reads and fails exactly as if it were built into the binary.
+//
+// An unknown word is named at every level of subcommands, with the valid ones and the
+// nearest of them: "loopscope replay: unknown subcommand 'lops' (one of: info, state,
+// events, loops, verify, clip); did you mean 'loops'?", "loopscope run: unknown option
+// '--vehicle'; did you mean '--vehicles'?".
 
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 namespace loopscope {
 
-inline void describe_loopscope_app(CLI::App* app) {
-  app->description("loopscope: routing loops in multi-agent vehicle rerouting");
-  app->set_version_flag("--version", std::string("loopscope ") + LOOPSCOPE_VERSION);
-  app->require_subcommand(1);
-}
+void describe_loopscope_app(CLI::App* app);
 
 // Parses argv into `app`: -1 when a command is to run; otherwise the exit status after
 // help or the version (0) or a usage message (2).
-inline int parse_loopscope_args(CLI::App& app, int argc, char** argv) {
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);  // prints the usage message
-    return 2;     // every usage error exits 2
-  }
-  return -1;
-}
+int parse_loopscope_args(CLI::App& app, int argc, char** argv);
+
+// The usage message for the first word of argv that `app` does not know (a subcommand or an
+// option), or "" when every word is known. Exposed for tests.
+std::string unknown_word_message(CLI::App& app, int argc, char** argv);
+
+// The candidate nearest to `word` (by edit distance, transpositions counting one) if it is
+// near enough to be a likely typo, else "".
+std::string nearest_word(std::string_view word, const std::vector<std::string>& candidates);
 
 }  // namespace loopscope

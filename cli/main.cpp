@@ -3,9 +3,6 @@
 // (plot, render) run in the drawing module, loaded only for them (cli/render_module.h):
 // the binary itself links nothing that draws.
 
-#include <iostream>
-#include <string>
-
 #include <CLI/CLI.hpp>
 
 #include "cli/command_line.h"
@@ -39,18 +36,6 @@ int main(int argc, char** argv) {
   loopscope::NetworkCommandOptions network_options;
   const loopscope::NetworkCommand network = loopscope::add_network_command(app, &network_options);
 
-  // CLI11 reports an unknown first word only as "A subcommand is required"; name it.
-  std::string known;
-  bool is_known = false;
-  for (CLI::App* sub : app.get_subcommands({})) {
-    known += " " + sub->get_name();
-    if (argc > 1 && sub->check_name(argv[1])) is_known = true;
-  }
-  if (argc > 1 && argv[1][0] != '-' && !is_known) {
-    std::cerr << "loopscope: unknown subcommand '" << argv[1] << "' (one of:" << known
-              << "); see loopscope --help\n";
-    return 2;
-  }
   if (const int code = loopscope::parse_loopscope_args(app, argc, argv); code >= 0) return code;
   if (run->parsed()) return loopscope::run_command(run_options);
   if (replay->parsed()) return loopscope::replay_command(replay_options);

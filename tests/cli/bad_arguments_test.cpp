@@ -52,10 +52,29 @@ const BadArguments kBadArguments[] = {
     // The command line itself.
     {"no_subcommand", "", 2, "A subcommand is required"},
     {"unknown_subcommand", "frobnicate", 2,
-     "loopscope: unknown subcommand 'frobnicate' (one of: run replay sweep merge plot render "
-     "network); see loopscope --help"},
+     "loopscope: unknown subcommand 'frobnicate' (one of: run, replay, sweep, merge, plot, "
+     "render, network) (see loopscope --help)"},
     {"unknown_flag", "run --vehicels 5", 2,
-     "The following arguments were not expected: 5 --vehicels"},
+     "loopscope run: unknown option '--vehicels'; did you mean '--vehicles'? (see loopscope run "
+     "--help)"},
+    // Typos at every level name the word, list the valid ones and suggest the nearest.
+    {"typo_top", "rn", 2, "loopscope: unknown subcommand 'rn' (one of: run, replay, sweep"},
+    {"typo_top_suggests", "rn", 2, "did you mean 'run'?"},
+    {"typo_replay", "replay lops x.jsonl", 2,
+     "loopscope replay: unknown subcommand 'lops' (one of: info, state, events, loops, verify, "
+     "clip); did you mean 'loops'? (see loopscope replay --help)"},
+    {"typo_render", "render frame x.jsonl -o {out}", 2,
+     "loopscope render: unknown subcommand 'frame' (one of: frames, video, figure, loop); did "
+     "you mean 'frames'?"},
+    {"typo_plot_prefix", "plot box --runs x -o {out}.png", 2, "did you mean 'boxplot'?"},
+    {"typo_network", "network inf", 2, "did you mean 'info'?"},
+    {"typo_option_singular", "run --vehicle 5", 2,
+     "loopscope run: unknown option '--vehicle'; did you mean '--vehicles'?"},
+    {"typo_option_sub", "sweep --trial 3 --out {out}", 2, "did you mean '--trials'?"},
+    {"typo_option_leaf", "replay state x.jsonl --att 5", 2,
+     "loopscope replay state: unknown option '--att'; did you mean '--at'?"},
+    {"typo_nothing_near", "run --zebra 1", 2,
+     "loopscope run: unknown option '--zebra' (see loopscope run --help)"},
     // run
     {"run_vehicles_negative", "run --vehicles -3", 2,
      "--vehicles: Value -3 not in range 1 to 100000"},
@@ -101,8 +120,7 @@ const BadArguments kBadArguments[] = {
      "cannot read /no/such/grid.json: No such file or directory"},
     {"sweep_bad_grid", "sweep --grid {data}/grids/bad/vehicles_twice.json --out {out}", 2,
      "vehicles_twice.json: vehicles: 15 is listed twice"},
-    {"sweep_grid_is_a_folder", "sweep --grid {data}/grids --out {out}", 1,
-     "grids: Is a directory"},
+    {"sweep_grid_is_a_folder", "sweep --grid {data}/grids --out {out}", 1, "grids: Is a directory"},
     // render
     {"render_no_subcommand", "render", 2, "A subcommand is required"},
     {"render_size_0x0", "render frames x.jsonl --size 0x0 -o {out}", 2,
