@@ -8,6 +8,7 @@
 #include "cli/assets.h"
 #include "cli/exit_code.h"
 #include "cli/seed_option.h"
+#include "sim/base/json_text.h"
 #include "sim/io/graphml.h"
 #include "sim/io/network_files.h"
 #include "sim/io/network_generator.h"
@@ -74,7 +75,7 @@ int network_info_command(const NetworkCommandOptions& o) {
   j["left_right_pairs"] = pairs;
   j["left_right_free_flow_s"] = {{"min", lo}, {"mean", pairs ? sum / pairs : 0.0}, {"max", hi}};
   if (o.json) {
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j, 2) << "\n";
   } else {
     std::cout << "network " << g.name() << " (" << path << ")\n"
               << "  nodes " << g.node_count() << ", arcs " << g.arc_count() << ", two-way segments "

@@ -14,6 +14,8 @@
 #include "replay/timeline.h"
 #include "replay/trace_reader.h"
 #include "replay/verify.h"
+#include "sim/base/json_text.h"
+#include "sim/base/number_text.h"
 #include "sim/io/trace_format.h"
 #include "sim/vehicle_phase.h"
 
@@ -121,7 +123,7 @@ int info(const ReplayCommandOptions& o) {
     j["event_types"] = types;
     j["end_s"] = end;
     j["summary"] = reader.complete() ? ojson::parse(reader.summary().text) : ojson(nullptr);
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j, 2) << "\n";
     return 0;
   }
   const Config& c = h.config;
@@ -190,7 +192,7 @@ int state(const ReplayCommandOptions& o) {
       vehicles.push_back(std::move(jv));
     }
     j["vehicles"] = std::move(vehicles);
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j, 2) << "\n";
     return 0;
   }
   const TimelineCounters& c = st.counters;
@@ -260,7 +262,7 @@ int loops(const ReplayCommandOptions& o) {
                       {"encounters", l.encounters},
                       {"repeat_encounters", l.repeat_encounters}});
     }
-    std::cout << ojson{{"trace", o.trace}, {"loops", std::move(list)}}.dump(2) << "\n";
+    std::cout << json_text(ojson{{"trace", o.trace}, {"loops", std::move(list)}}, 2) << "\n";
     return 0;
   }
   if (found.empty()) std::printf("no routing loops in %s\n", o.trace.c_str());
@@ -303,7 +305,7 @@ int verify(const ReplayCommandOptions& o) {
                  {"summary_mismatch_count", r.rerun_summary_mismatch_count},
                  {"summary_mismatches", r.rerun_summary_mismatches}}},
                {"warnings", r.warnings}};
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j, 2) << "\n";
     return r.ok() ? 0 : 1;
   }
   std::printf("trace %s: %lld events, %s\n", o.trace.c_str(), static_cast<long long>(r.events),
@@ -347,17 +349,17 @@ int clip(const ReplayCommandOptions& o) {
     return fail(s);
   }
   if (o.json) {
-    std::cout << ojson{{"output", o.output},
-                       {"events", result.events},
-                       {"vehicles", result.vehicles},
-                       {"from", o.from},
-                       {"to", result.to_s}}
-                     .dump(2)
+    std::cout << json_text(ojson{{"output", o.output},
+                                 {"events", result.events},
+                                 {"vehicles", result.vehicles},
+                                 {"from", o.from},
+                                 {"to", result.to_s}},
+                           2)
               << "\n";
   } else {
-    std::printf("wrote %s: %lld events, vehicles %s, up to t = %g s\n", o.output.c_str(),
+    std::printf("wrote %s: %lld events, vehicles %s, up to t = %s s\n", o.output.c_str(),
                 static_cast<long long>(result.events), nodes_text(result.vehicles).c_str(),
-                result.to_s);
+                shortest_number(result.to_s).c_str());
   }
   return 0;
 }

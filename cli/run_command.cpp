@@ -1,6 +1,7 @@
 #include "cli/run_command.h"
 
 #include "cli/exit_code.h"
+#include "sim/base/json_text.h"
 
 #include <cstdio>
 #include <iostream>
@@ -109,7 +110,7 @@ int run_command(const RunCommandOptions& o) {
     out["runs"] = nlohmann::ordered_json::array();
     for (size_t k = 0; k < configs.size(); ++k)
       out["runs"].push_back(run_json(configs[k], runs[k]));
-    std::cout << out.dump(2) << "\n";
+    std::cout << json_text(out, 2) << "\n";
   } else {
     std::printf(
         "network %s (%d nodes, %d arcs), %d vehicles, %d obstacles, %s, seed %llu, trial %d\n\n",

@@ -55,8 +55,8 @@ Status read_int(const json& obj, const std::string& path, const char* key, int* 
 Status read_uint64(const json& obj, const std::string& path, const char* key, uint64_t* out) {
   const json* v = nullptr;
   if (Status s = read_member(obj, path, key, &v); !s.ok()) return s;
-  if (!v->is_number_unsigned()) return expected(path, key, "an unsigned integer", *v);
-  *out = v->get<uint64_t>();
+  // A number, or the string json_text writes past 2^53.
+  if (!json_uint64(*v, out)) return expected(path, key, "an unsigned integer", *v);
   return Status::Ok();
 }
 

@@ -1,5 +1,6 @@
 #include "sim/base/json_text.h"
 
+#include <charconv>
 #include <cstdint>
 #include <string_view>
 
@@ -81,12 +82,18 @@ void append_value(std::string* out, const Json& v, int indent, int level) {
     case nlohmann::json::value_t::boolean:
       out->append(v.template get<bool>() ? "true" : "false");
       return;
-    case nlohmann::json::value_t::number_integer:
-      out->append(std::to_string(v.template get<int64_t>()));
+    case nlohmann::json::value_t::number_integer: {
+      const int64_t x = v.template get<int64_t>();
+      const bool exact = x >= -static_cast<int64_t>(kMaxExactJsonInteger) &&
+                         x <= static_cast<int64_t>(kMaxExactJsonInteger);
+      out->append(exact ? std::to_string(x) : "\"" + std::to_string(x) + "\"");
       return;
-    case nlohmann::json::value_t::number_unsigned:
-      out->append(std::to_string(v.template get<uint64_t>()));
+    }
+    case nlohmann::json::value_t::number_unsigned: {
+      const uint64_t x = v.template get<uint64_t>();
+      out->append(x <= kMaxExactJsonInteger ? std::to_string(x) : "\"" + std::to_string(x) + "\"");
       return;
+    }
     case nlohmann::json::value_t::number_float:
       append_json_number(out, v.template get<double>());
       return;
@@ -139,6 +146,17 @@ void append_json_string(std::string* out, std::string_view text) {
     i += n;
   }
   out->push_back('"');
+}
+
+bool json_uint64(const nlohmann::json& value, uint64_t* out) {
+  if (value.is_number_unsigned()) {
+    *out = value.get<uint64_t>();
+    return true;
+  }
+  if (!value.is_string()) return false;
+  const std::string& text = value.get_ref<const std::string&>();
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), *out);
+  return !text.empty() && ec == std::errc() && end == text.data() + text.size();
 }
 
 std::string json_text(const nlohmann::json& value, int indent) { return text_of(value, indent); }

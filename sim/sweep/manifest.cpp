@@ -103,7 +103,7 @@ Status parse_sweep_manifest(std::string_view text, const std::string& name, Swee
     m.network_nodes = net.at("nodes").get<int>();
     m.network_arcs = net.at("arcs").get<int>();
     m.network_fingerprint = net.at("fingerprint").get<std::string>();
-    m.seed = j.at("seed").get<uint64_t>();
+    if (!json_uint64(j.at("seed"), &m.seed)) return bad("seed", "not an unsigned integer");
     const auto& shard = j.at("shard");
     m.shard.index = shard.at("index").get<int>();
     m.shard.count = shard.at("count").get<int>();

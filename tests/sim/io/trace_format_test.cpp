@@ -141,7 +141,8 @@ TEST(TraceFormat, TheHeaderDescribesTheDrawOnlyWhenGiven) {
   info.scenario = draw;
   const json drawn = json::parse(trace_header(g, s, config_by_id(6), info));
   EXPECT_EQ(drawn[key::kScenario], json::parse(trace_scenario(draw)));
-  EXPECT_EQ(drawn[key::kScenario][key::kCellSeed].get<uint64_t>(), 12561167589804072461u);
+  // Past 2^53 a seed is a string, so jq and JavaScript do not round it.
+  EXPECT_EQ(drawn[key::kScenario][key::kCellSeed], "12561167589804072461");
   EXPECT_EQ(drawn[key::kScenario][key::kPattern], "left-right");
 }
 
