@@ -6,6 +6,7 @@
 #include "cli/assets.h"
 #include "cli/exit_code.h"
 #include "sim/sweep/merge.h"
+#include "sim/sweep/output.h"
 
 namespace loopscope {
 
@@ -16,6 +17,9 @@ CLI::App* add_merge_command(CLI::App& app, MergeCommandOptions* o) {
       ->required();
   cmd->add_option("--out", o->out, "Output directory")->required();
   cmd->add_flag("--quiet", o->quiet, "Print nothing on success");
+  cmd->add_flag("--overwrite", o->overwrite,
+                "Replace the files of an earlier sweep in --out (other files there are left "
+                "alone); without it such a directory is refused");
   return cmd;
 }
 
@@ -23,6 +27,11 @@ int merge_command(const MergeCommandOptions& o) {
   PaperData paper;
   if (Status s = load_paper_data(asset_dir() + "/paper", &paper); !s.ok()) {
     return report_failure("merge", s);
+  }
+  bool complete = false;  // (only a resume can find its sweep complete)
+  if (Status s = prepare_sweep_folder(o.out, SweepManifest{}, false, o.overwrite, &complete);
+      !s.ok()) {
+    return report_failure("merge", s.suffixed(" (--overwrite replaces them)"));
   }
   SweepTables tables;
   // Every shard problem is a runtime error: the shards are files, not arguments.

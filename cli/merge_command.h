@@ -13,6 +13,7 @@ struct MergeCommandOptions {
   std::vector<std::string> shards;
   std::string out;
   bool quiet = false;
+  bool overwrite = false;  // replace an earlier sweep's files in `out`
 };
 
 CLI::App* add_merge_command(CLI::App& app, MergeCommandOptions* options);

@@ -45,6 +45,9 @@ CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions* o) {
   cmd->add_option("--shard", o->shard, "Run only the K-th of N disjoint slices: K/N");
   cmd->add_option("--out", o->out, "Output directory (default outputs/sweep)");
   cmd->add_flag("--quiet", o->quiet, "No progress line and no summary on stdout");
+  cmd->add_flag("--overwrite", o->overwrite,
+                "Replace the files of an earlier sweep in the output directory (other files there "
+                "are left alone); without it such a directory is refused");
   cmd->add_flag("--resume", o->resume,
                 "Continue an interrupted sweep from <out>/checkpoint, running only its missing "
                 "runs (starts afresh when there is none)");
@@ -220,6 +223,7 @@ struct SweepPlan {
   SweepRunOptions run;
   Network network;
   PaperData paper;
+  bool complete = false;  // --resume found this sweep complete: nothing to run
 };
 
 Status plan_sweep(const SweepCommandOptions& o, SweepPlan* plan) {
@@ -237,9 +241,16 @@ Status plan_sweep(const SweepCommandOptions& o, SweepPlan* plan) {
     return s.prefixed("impossible grid on " + network_path + ": ");
   }
   if (Status s = load_paper_data(asset_dir() + "/paper", &plan->paper); !s.ok()) return s;
-  // A checkpoint left in --out is continued only with --resume, and only by the same sweep.
-  return check_checkpoint_use(
-      o.out, make_sweep_manifest(plan->network, plan->grid, o.seed, plan->run.shard), o.resume);
+  // An earlier sweep's files in --out would mix with this one's; a checkpoint left there is
+  // continued only with --resume, and only by the same sweep.
+  const SweepManifest manifest =
+      make_sweep_manifest(plan->network, plan->grid, o.seed, plan->run.shard);
+  if (Status s = prepare_sweep_folder(o.out, manifest, o.resume, o.overwrite, &plan->complete);
+      !s.ok()) {
+    return s.suffixed(" (--overwrite replaces them" +
+                      std::string(o.resume ? ")" : "; --resume continues an interrupted sweep)"));
+  }
+  return check_checkpoint_use(o.out, manifest, o.resume);
 }
 
 void print_resume_report(const SweepCommandOptions& o, const SweepWriteReport& report) {
@@ -289,6 +300,11 @@ void print_summary(const SweepCommandOptions& o, const SweepPlan& plan,
 int sweep_command(const SweepCommandOptions& o) {
   SweepPlan plan;
   if (Status s = plan_sweep(o, &plan); !s.ok()) return report_failure("sweep", s);
+  if (plan.complete) {
+    if (!o.quiet)
+      std::printf("resume: %s holds this sweep, complete: nothing to run\n", o.out.c_str());
+    return 0;
+  }
   const int64_t runs = plan.run.shard.cells_in(plan.grid.cell_count()) *
                        static_cast<int64_t>(plan.grid.configs.size());
   std::atomic<int64_t> done{0};

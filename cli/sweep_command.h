@@ -24,6 +24,7 @@ struct SweepCommandOptions {
   std::string out = "outputs/sweep";
   bool quiet = false;
   bool resume = false;  // continue <out>/checkpoint (docs/sweep.md "Interruptions")
+  bool overwrite = false;  // replace an earlier sweep's files in <out>
 };
 
 CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions* options);

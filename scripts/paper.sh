@@ -15,7 +15,7 @@ echo "wrote $out/comparison.txt, $out/comparison.json and $out/traces/" >&2
 # The paper's experiment (issue 3, docs/sweep.md): the full grid of 216 runs (3 trials),
 # with its tables and the comparison with the paper: runs.csv, vehicles.csv, summary.*,
 # table1.*, paper-comparison.md, manifest.json.
-"$bin" sweep --seed 1 --out "$out"
+"$bin" sweep --seed 1 --out "$out" --overwrite
 # The paper's Figures 5-8 (issue 7, docs/charts.md) from that sweep, as PNG (200 dpi) and PDF:
 # per-vehicle travel time boxplots (Figure 5: 15 vehicles, 6 obstacles; Figure 6: 55 vehicles,
 # 20 obstacles) and mean travel time per configuration, one line per vehicle count, with 95%

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -73,6 +74,28 @@ Status create_directories(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir.empty() ? "." : dir, ec);
   if (ec) return Status::IoError("cannot create the directory " + dir + ": " + ec.message());
+  return Status::Ok();
+}
+
+std::vector<std::string> entries_matching(const std::string& dir,
+                                          const std::function<bool(std::string_view)>& ours) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (ours(name)) names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Status remove_entries(const std::string& dir, const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    const std::string path = (std::filesystem::path(dir) / name).string();
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+    if (ec) return Status::IoError("cannot remove " + path + ": " + ec.message());
+  }
   return Status::Ok();
 }
 

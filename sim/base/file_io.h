@@ -14,8 +14,10 @@
 //   "cannot create the directory <path>: <why>"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "sim/base/status.h"
 
@@ -26,6 +28,14 @@ Status write_error(const std::string& path, int error_number);
 
 // Creates `dir` and its parents when missing.
 Status create_directories(const std::string& dir);
+
+// The names of the entries of `dir` for which `ours(name)` holds, sorted; none when `dir`
+// does not exist. Commands that write a folder use it to find an earlier run's files, which
+// would mix with theirs.
+std::vector<std::string> entries_matching(const std::string& dir,
+                                          const std::function<bool(std::string_view)>& ours);
+// Removes those entries of `dir` (a folder among them with all it holds).
+Status remove_entries(const std::string& dir, const std::vector<std::string>& names);
 
 // Reads the whole file at `path`, of at most `max_bytes`; a larger one is refused before it
 // is read: "<path>: <what> is 300 MiB, larger than the limit (limit 256 MiB)" (kLimit).

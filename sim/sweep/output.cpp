@@ -1,5 +1,6 @@
 #include "sim/sweep/output.h"
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <memory>
@@ -7,10 +8,54 @@
 #include <vector>
 
 #include "sim/base/file_io.h"
+#include "sim/base/input_limits.h"
 #include "sim/sweep/checkpoint.h"
 #include "sim/sweep/comparison.h"
 
 namespace loopscope {
+
+namespace {
+constexpr std::string_view kSweepFiles[] = {
+    "runs.csv",   "vehicles.csv", "manifest.json", "summary.csv",         "summary.md",
+    "table1.csv", "table1.md",    "table1.tex",    "paper-comparison.md", kCheckpointDirName};
+}  // namespace
+
+bool is_sweep_file(std::string_view name) {
+  for (std::string_view f : kSweepFiles) {
+    if (name == f) return true;
+  }
+  return false;
+}
+
+Status prepare_sweep_folder(const std::string& dir, const SweepManifest& manifest, bool resume,
+                            bool overwrite, bool* complete) {
+  *complete = false;
+  const std::string folder = dir.empty() ? "." : dir;
+  std::vector<std::string> found = entries_matching(folder, is_sweep_file);
+  if (found.empty()) return Status::Ok();
+  if (overwrite) return remove_entries(folder, found);
+  const bool has_checkpoint =
+      std::find(found.begin(), found.end(), kCheckpointDirName) != found.end();
+  // A checkpoint is check_checkpoint_use's business, resumed or refused there.
+  if (has_checkpoint) return Status::Ok();
+  if (resume) {
+    std::string text;
+    SweepManifest theirs;
+    const std::string name = (std::filesystem::path(folder) / "manifest.json").string();
+    if (read_file(name, limits::kMaxSweepFileBytes, "a sweep manifest", &text).ok() &&
+        parse_sweep_manifest(text, name, &theirs).ok() &&
+        sweep_difference(manifest, theirs).empty() && theirs.shard.index == manifest.shard.index) {
+      *complete = true;
+      return Status::Ok();
+    }
+  }
+  std::string list;
+  for (size_t k = 0; k < found.size() && k < 4; ++k) list += (k ? ", " : "") + found[k];
+  if (found.size() > 4) list += ", ...";
+  return Status::InvalidArgument(folder + " already holds " +
+                                 (resume ? "another sweep's files" : "an earlier sweep's files") +
+                                 " (" + list + "), which would mix with this sweep's");
+}
 
 Status add_sweep_reports(OutputFileSet* files, const SweepManifest& manifest,
                          std::span<const RunRecord> records, const PaperData& paper,

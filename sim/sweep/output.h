@@ -5,25 +5,39 @@
 //                     paper-comparison.md
 // A shard (N > 1) writes the first three, restricted to its runs; `loopscope merge` combines
 // shards into exactly the files one unsharded run writes. Every file appears only when all of
-// them are complete (sim/sweep_output_files.h). While the sweep runs, finished cells go to
-// <dir>/checkpoint (sim/sweep_checkpoint.h), from which the final files are written in grid
+// them are complete (sim/sweep/output_files.h). While the sweep runs, finished cells go to
+// <dir>/checkpoint (sim/sweep/checkpoint.h), from which the final files are written in grid
 // order at the end; an interrupted sweep resumes from it.
 
 #include <cstdint>
 #include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 
-#include "sim/network.h"
 #include "sim/base/status.h"
-#include "sim/sweep/records.h"
+#include "sim/network.h"
 #include "sim/sweep/manifest.h"
 #include "sim/sweep/output_files.h"
 #include "sim/sweep/paper_data.h"
+#include "sim/sweep/records.h"
 #include "sim/sweep/runner.h"
 #include "sim/sweep/tables.h"
 
 namespace loopscope {
+
+// Whether `name` is a file (or the checkpoint folder) that a sweep writes into its directory.
+bool is_sweep_file(std::string_view name);
+
+// What a folder holds before a sweep (or a merge) writes into it. An earlier sweep's files
+// would mix with this one's, so they are refused (InvalidArgument naming the folder and
+// files) unless `overwrite`, which removes them first and nothing else. A checkpoint is
+// check_checkpoint_use's business (resumed with `resume`, refused without). With `resume`,
+// the same sweep found complete (its manifest in place, no checkpoint) sets *complete:
+// nothing is left to run.
+// Other files in the folder are left alone either way.
+Status prepare_sweep_folder(const std::string& dir, const SweepManifest& manifest, bool resume,
+                            bool overwrite, bool* complete);
 
 // Adds the report files for a whole grid's `records` (in run order) to `files`, and returns
 // the tables in *tables (may be null).

@@ -44,6 +44,16 @@ TEST(MergeCommand, ShardsMergeIntoTheUnshardedFilesByteForByte) {
   EXPECT_EQ(
       static_cast<size_t>(std::distance(fs::directory_iterator(merged), fs::directory_iterator())),
       9u);
+  // Merging again into the same folder would mix two merges: refused unless --overwrite.
+  const std::string before = slurp((merged / "runs.csv").string());
+  auto again = run_loopscope("merge" + dirs + " --out " + merged.string());
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("already holds an earlier sweep's files"), std::string::npos)
+      << again.err;
+  EXPECT_NE(again.err.find("--overwrite replaces them"), std::string::npos) << again.err;
+  again = run_loopscope("merge" + dirs + " --overwrite --quiet --out " + merged.string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(slurp((merged / "runs.csv").string()), before);
 }
 
 TEST(MergeCommand, IncompleteShardSetIsARuntimeError) {

@@ -274,11 +274,13 @@ TEST(FullDisk, SweepReportsItKeepsFinishedRunsAndResumes) {
 
 TEST(FullDisk, SweepFinalFileThatCannotBeWrittenLeavesNoTemporary) {
   const fs::path out = scratch("final_blocked");
-  // A folder where summary.md must go: every file is written whole, then they are put in
-  // place in order and summary.md cannot be. The manifest, which goes last and marks a
-  // complete folder, is not there; the checkpoint is kept for --resume.
+  // An interrupted sweep, then a folder where its summary.md must go: on --resume every file
+  // is written whole, then they are put in place in order and summary.md cannot be. The
+  // manifest, which goes last and marks a complete folder, is not there; the checkpoint is
+  // kept for the next --resume.
+  ASSERT_EQ(interrupt_sweep(out, 1, 1, SIGTERM).exit_code, 143);
   fs::create_directories(out / "summary.md" / "occupied");
-  auto r = run_loopscope("sweep" + grid_args() + " --out " + out.string());
+  auto r = run_loopscope("sweep" + grid_args() + " --resume --quiet --out " + out.string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("cannot write " + (out / "summary.md").string() + ": Is a directory"),
             std::string::npos)
@@ -290,6 +292,36 @@ TEST(FullDisk, SweepFinalFileThatCannotBeWrittenLeavesNoTemporary) {
   r = run_loopscope("sweep" + grid_args() + " --resume --quiet --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_files(out, uninterrupted());
+}
+
+TEST(SweepFolder, AnEarlierSweepIsRefusedUnlessOverwriteAndOtherFilesAreKept) {
+  const fs::path out = scratch("earlier");
+  ASSERT_EQ(run_loopscope("sweep" + grid_args() + " --quiet --out " + out.string()).exit_code, 0);
+  std::ofstream(out / "notes.txt") << "mine";
+  const std::string runs_before = slurp((out / "runs.csv").string());
+  // Another sweep into the same folder would mix two sweeps' files: refused, nothing touched.
+  auto r = run_loopscope("sweep" + grid_args() + " --seed 2 --quiet --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(out.string() + " already holds an earlier sweep's files (manifest.json, "
+                                      "paper-comparison.md, runs.csv, summary.csv, ...)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("--overwrite replaces them"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp((out / "runs.csv").string()), runs_before);
+  // --resume of the same sweep, complete already: nothing to run, nothing changes.
+  r = run_loopscope("sweep" + grid_args() + " --resume --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("holds this sweep, complete: nothing to run"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp((out / "runs.csv").string()), runs_before);
+  // --resume of another sweep over a complete one is refused too.
+  r = run_loopscope("sweep" + grid_args() + " --seed 2 --resume --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("already holds another sweep's files"), std::string::npos) << r.err;
+  // --overwrite replaces the sweep's files and leaves the rest.
+  r = run_loopscope("sweep" + grid_args() + " --seed 2 --quiet --overwrite --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(slurp((out / "runs.csv").string()), runs_before);
+  EXPECT_EQ(slurp((out / "notes.txt").string()), "mine");
 }
 
 TEST(FullDisk, SweepFolderThatCannotBeCreatedIsARuntimeError) {

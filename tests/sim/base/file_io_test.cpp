@@ -119,6 +119,22 @@ TEST_F(FileIo, AFinishedFileWaitsUnderItsTemporaryName) {
   EXPECT_EQ(EntryCount(), 1u);
 }
 
+TEST_F(FileIo, AnEarlierRunsEntriesAreFoundAndRemovedAndNothingElse) {
+  ASSERT_TRUE(write_file(Path("frame_00001.png"), "a").ok());
+  ASSERT_TRUE(write_file(Path("frame_00000.png"), "b").ok());
+  ASSERT_TRUE(write_file(Path("notes.txt"), "mine").ok());
+  fs::create_directories(dir_ / "checkpoint" / "deep");
+  const auto ours = [](std::string_view n) {
+    return n.rfind("frame_", 0) == 0 || n == "checkpoint";
+  };
+  const std::vector<std::string> found = entries_matching(dir_.string(), ours);
+  EXPECT_EQ(found, (std::vector<std::string>{"checkpoint", "frame_00000.png", "frame_00001.png"}));
+  ASSERT_TRUE(remove_entries(dir_.string(), found).ok());
+  EXPECT_EQ(EntryCount(), 1u);
+  EXPECT_EQ(Slurp(Path("notes.txt")), "mine");
+  EXPECT_TRUE(entries_matching(Path("no_such_folder"), ours).empty());
+}
+
 TEST_F(FileIo, TemporaryNamesAreBesideThePathAndPerProcess) {
   EXPECT_EQ(temporary_path_for(Path("f.png")),
             Path("f.png") + ".tmp." + std::to_string(::getpid()));
