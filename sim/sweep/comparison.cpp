@@ -80,6 +80,11 @@ std::string cells(const MeanCi& ours, const PaperValues* paper, int metric, int 
          (paper ? fixed_number(paper_value(*paper, metric), decimals) : std::string("-"));
 }
 
+// Our share of trips unfinished at the horizon.
+std::string unfinished(const std::vector<MeanCi>& m, int decimals) {
+  return fixed_number(100.0 * (1.0 - m[kSuccessRate].mean), decimals) + "%";
+}
+
 std::string intro_md(const SweepTables& t, const SweepDescription& desc) {
   std::string patterns;
   for (Pattern p : t.grid.patterns)
@@ -92,21 +97,26 @@ std::string intro_md(const SweepTables& t, const SweepDescription& desc) {
          std::to_string(desc.seed) + ", network " + desc.network +
          ".\n\n"
          "Ours: the mean per vehicle over trials, then its 95% confidence interval over trials "
-         "(Student t; n/a with one trial). Paper: omm-routing-loops.tex, typed into "
-         "assets/paper/. The model is not tuned toward the paper's numbers; docs/sweep.md "
+         "(Student t; n/a with one trial). Paper: the Tables I and II of Saifullah and "
+         "Palmer, Multi-Agent Coordination in Autonomous Vehicle Routing (The College of "
+         "Wooster), typed into assets/paper/. The model is not tuned toward the paper's numbers; "
+         "docs/sweep.md "
          "discusses where and why they differ.\n\n";
 }
 
 std::string table2_md(const SweepTables& t, const PaperData& paper, const std::vector<int>& order) {
   std::string out =
       "## Table II: over all conditions\n\n"
-      "| Configuration | Travel (s) ours [95% CI] | paper | Wait (s) ours [95% CI] | paper | "
-      "Recalc. ours [95% CI] | paper |\n|---|---:|---:|---:|---:|---:|---:|\n";
+      "Unfinished: our trips still travelling at the horizon; their travel time counts the "
+      "horizon, so a mean with many of them is a floor (the paper reports no such share).\n\n"
+      "| Configuration | Travel (s) ours [95% CI] | paper | Unfinished ours | "
+      "Wait (s) ours [95% CI] | paper | Recalc. ours [95% CI] | paper |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (int id : order) {
     const ConfigSummary* s = t.find_summary(id);
     const PaperValues* p = &paper.table2[static_cast<size_t>(id - 1)];
     out += "| " + std::to_string(id) + ". " + config_by_id(id).name + " | " +
-           cells(s->metrics[kTravel], p, kTravel, 2) + " | " +
+           cells(s->metrics[kTravel], p, kTravel, 2) + " | " + unfinished(s->metrics, 1) + " | " +
            cells(s->metrics[kWait], p, kWait, 2) + " | " +
            cells(s->metrics[kRecalculations], p, kRecalculations, 2) + " |\n";
   }
@@ -149,8 +159,8 @@ std::string table1_md(const SweepTables& t, const PaperData& paper, const std::v
   std::string out =
       "\n## Table I: every condition\n\n"
       "| Cars | Obs | Pattern | Configuration | Travel (s) ours [95% CI] | paper | "
-      "Wait (s) ours [95% CI] | paper | Recalc. ours [95% CI] | paper |\n"
-      "|---:|---:|---|---|---:|---:|---:|---:|---:|---:|\n";
+      "Unfinished ours | Wait (s) ours [95% CI] | paper | Recalc. ours [95% CI] | paper |\n"
+      "|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (int v : t.grid.vehicles) {
     for (int o : t.grid.obstacles) {
       for (Pattern p : t.grid.patterns) {
@@ -160,7 +170,8 @@ std::string table1_md(const SweepTables& t, const PaperData& paper, const std::v
           const PaperValues* pv = row ? &row->configs[static_cast<size_t>(id - 1)] : nullptr;
           out += "| " + std::to_string(v) + " | " + std::to_string(o) + " | " + pattern_name(p) +
                  " | " + std::to_string(id) + " " + paper_config_label(id) + " | " +
-                 cells(m[kTravel], pv, kTravel, 1) + " | " + cells(m[kWait], pv, kWait, 1) + " | " +
+                 cells(m[kTravel], pv, kTravel, 1) + " | " + unfinished(m, 0) + " | " +
+                 cells(m[kWait], pv, kWait, 1) + " | " +
                  cells(m[kRecalculations], pv, kRecalculations, 1) + " |\n";
         }
       }

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's published numbers, typed in from omm-routing-loops.tex into assets/paper/:
+// The paper's published numbers, typed in from the paper (Saifullah and Palmer) into assets/paper/:
 //   table1.csv  the appendix's Table I: vehicles,obstacles,pattern,config,travel_s,wait_s,
 //               recalculations (72 rows; its columns No Obs, Obs, Comm, OMM, Self, Self+OMM
 //               are configs 1, 2, 3, 5, 4, 6);

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/config.h"
 #include "sim/base/csv.h"
+#include "sim/config.h"
 
 namespace loopscope {
 
@@ -56,7 +56,7 @@ Status build_sweep_tables(const SweepGrid& grid, std::span<const RunRecord> reco
                           SweepTables* out) {
   if (static_cast<int64_t>(records.size()) != grid.run_count()) {
     return Status::InvalidArgument("the tables need all " + std::to_string(grid.run_count()) +
-                         " runs of the grid, got " + std::to_string(records.size()));
+                                   " runs of the grid, got " + std::to_string(records.size()));
   }
   const size_t nconf = grid.configs.size();
   const auto trials = static_cast<size_t>(grid.trials);
@@ -162,21 +162,32 @@ std::string summary_csv(const SweepTables& t) {
   return out;
 }
 
+namespace {
+// The share of trips still travelling at the horizon: their travel time counts the horizon,
+// so a mean with many of them is a floor, not an average of trips (docs/sweep.md).
+std::string unfinished_percent(const std::vector<MeanCi>& m, int decimals) {
+  return fixed_number(100.0 * (1.0 - m[kSuccessRate].mean), decimals) + "%";
+}
+}  // namespace
+
 std::string summary_md(const SweepTables& t) {
   std::string out = "# Table II: mean over all " + std::to_string(t.grid.condition_count()) +
                     " conditions, per configuration\n\n"
                     "Means over conditions and trials (" +
                     std::to_string(t.grid.trials) +
-                    " trials); the 95% confidence intervals are in summary.csv.\n\n"
-                    "| Configuration | Travel time (s) | Wait time (s) | Recalc. per vehicle | "
-                    "Repeat encounters | Success |\n|---|---:|---:|---:|---:|---:|\n";
+                    " trials); the 95% confidence intervals are in summary.csv. Unfinished: the "
+                    "share of trips still travelling at the horizon, whose travel time counts "
+                    "the horizon (a mean with many of them is a floor).\n\n"
+                    "| Configuration | Travel time (s) | Unfinished | Wait time (s) | "
+                    "Recalc. per vehicle | Repeat encounters | Success |\n"
+                    "|---|---:|---:|---:|---:|---:|---:|\n";
   for (int id : paper_column_order(t.grid.configs)) {
     const ConfigSummary* s = t.find_summary(id);
     const auto& m = s->metrics;
     out += "| " + std::to_string(id) + ". " + config_by_id(id).name + " | " +
-           fixed_number(m[kTravel].mean, 2) + " | " + fixed_number(m[kWait].mean, 2) + " | " +
-           fixed_number(m[kRecalculations].mean, 2) + " | " +
-           fixed_number(m[kRepeatEncounters].mean, 2) + " | " +
+           fixed_number(m[kTravel].mean, 2) + " | " + unfinished_percent(m, 1) + " | " +
+           fixed_number(m[kWait].mean, 2) + " | " + fixed_number(m[kRecalculations].mean, 2) +
+           " | " + fixed_number(m[kRepeatEncounters].mean, 2) + " | " +
            fixed_number(100.0 * m[kSuccessRate].mean, 1) + "% |\n";
   }
   if (!t.comparisons.empty()) {
@@ -220,21 +231,25 @@ void for_each_row(const SweepTables& t, F&& f) {
 std::string table1_md(const SweepTables& t) {
   const std::vector<int> order = paper_column_order(t.grid.configs);
   std::string out = "# Table I: mean per vehicle over " + std::to_string(t.grid.trials) +
-                    " trials (T = travel time s, W = wait time s, R = recalculations)\n\n"
-                    "The 95% confidence intervals are in table1.csv.\n\n| Cars | Obs | Pattern |";
+                    " trials (T = travel time s, U = trips unfinished at the horizon, W = wait "
+                    "time s, R = recalculations)\n\n"
+                    "The 95% confidence intervals are in table1.csv. An unfinished trip's travel "
+                    "time counts the horizon, so a T with a large U is a floor.\n\n"
+                    "| Cars | Obs | Pattern |";
   std::string rule = "|---:|---:|---|";
   for (int id : order) {
     const std::string label = std::string(paper_config_label(id)) + " (" + std::to_string(id) + ")";
-    out += " " + label + " T | W | R |";
-    rule += "---:|---:|---:|";
+    out += " " + label + " T | U | W | R |";
+    rule += "---:|---:|---:|---:|";
   }
   out += "\n" + rule + "\n";
   for_each_row(t, [&](int v, int o, Pattern p) {
     out += "| " + std::to_string(v) + " | " + std::to_string(o) + " | " + short_pattern(p) + " |";
     for (int id : order) {
       const auto& m = t.find(v, o, p, id)->metrics;
-      out += " " + fixed_number(m[kTravel].mean, 1) + " | " + fixed_number(m[kWait].mean, 1) +
-             " | " + fixed_number(m[kRecalculations].mean, 1) + " |";
+      out += " " + fixed_number(m[kTravel].mean, 1) + " | " + unfinished_percent(m, 0) + " | " +
+             fixed_number(m[kWait].mean, 1) + " | " + fixed_number(m[kRecalculations].mean, 1) +
+             " |";
     }
     out += "\n";
   });
@@ -246,21 +261,22 @@ std::string table1_tex(const SweepTables& t) {
   std::string cols = "|l|l|l|";
   std::string groups;
   for (int id : order) {
-    cols += "ccc|";
-    groups += " & \\multicolumn{3}{c|}{\\textbf{" + std::string(paper_config_label(id)) + " (" +
+    cols += "cccc|";
+    groups += " & \\multicolumn{4}{c|}{\\textbf{" + std::string(paper_config_label(id)) + " (" +
               std::to_string(id) + ")}}";
   }
-  const std::string last = std::to_string(3 + 3 * order.size());
+  const std::string last = std::to_string(3 + 4 * order.size());
   std::string out = "% Table I as the sweep measured it (loopscope sweep; means over " +
                     std::to_string(t.grid.trials) +
-                    " trials).\n"
+                    " trials; U: the share of trips\n"
+                    "% unfinished at the horizon, whose T counts the horizon).\n"
                     "\\begin{tabular}{" +
                     cols +
                     "}\n\\hline\n"
                     "\\multirow{2}{*}{\\textbf{Cars}} & \\multirow{2}{*}{\\textbf{Obs}} & "
                     "\\multirow{2}{*}{\\textbf{Pattern}}" +
                     groups + " \\\\\n\\cline{4-" + last + "}\n& & &";
-  for (size_t k = 0; k < order.size(); ++k) out += std::string(k ? " &" : "") + " T & W & R";
+  for (size_t k = 0; k < order.size(); ++k) out += std::string(k ? " &" : "") + " T & U & W & R";
   out += " \\\\\n\\hline\n";
   int last_vehicles = -1;
   for_each_row(t, [&](int v, int o, Pattern p) {
@@ -269,8 +285,10 @@ std::string table1_tex(const SweepTables& t) {
     out += std::to_string(v) + " & " + std::to_string(o) + " & " + short_pattern(p);
     for (int id : order) {
       const auto& m = t.find(v, o, p, id)->metrics;
-      out += " & " + fixed_number(m[kTravel].mean, 1) + " & " + fixed_number(m[kWait].mean, 1) +
-             " & " + fixed_number(m[kRecalculations].mean, 1);
+      std::string unfinished = unfinished_percent(m, 0);
+      unfinished.insert(unfinished.size() - 1, "\\");  // "93\%"
+      out += " & " + fixed_number(m[kTravel].mean, 1) + " & " + unfinished + " & " +
+             fixed_number(m[kWait].mean, 1) + " & " + fixed_number(m[kRecalculations].mean, 1);
     }
     out += " \\\\\n";
   });

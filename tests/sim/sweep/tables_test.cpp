@@ -26,6 +26,8 @@ std::vector<RunRecord> records(const SweepGrid& g) {
       r.metrics.mean_travel_s = 10.0 * r.config + cell.trial + base;
       r.metrics.mean_wait_s = r.config == 2 ? 0.0 : 1.0;
       r.metrics.mean_recalculations = r.config == 2 ? 0.0 : r.config;
+      // Config 4 leaves a quarter of its trips at the horizon; the others finish.
+      r.metrics.success_rate = r.config == 4 ? 0.75 : 1.0;
       out.push_back(r);
     }
   }
@@ -84,12 +86,20 @@ TEST(SweepTables, TablesUseThePapersColumnOrder) {
   EXPECT_LT(md.find("Obs (2)"), md.find("Self (4)"));
   EXPECT_LT(md.find("Self (4)"), md.find("Self+OMM (6)"));
   EXPECT_NE(
-      md.find("| 15 | 6 | Rand | 120.5 | 0.0 | 0.0 | 140.5 | 1.0 | 4.0 | 160.5 | 1.0 | 6.0 |"),
+      md.find("| 15 | 6 | Rand | 120.5 | 0% | 0.0 | 0.0 | 140.5 | 25% | 1.0 | 4.0 | 160.5 | 0% | 1.0 "
+              "| 6.0 |"),
       std::string::npos)
       << md;
   const std::string tex = table1_tex(t);
-  EXPECT_NE(tex.find("15 & 6 & LR & 20.5 & 0.0 & 0.0 & 40.5"), std::string::npos) << tex;
-  EXPECT_NE(tex.find("\\begin{tabular}{|l|l|l|ccc|ccc|ccc|}"), std::string::npos);
+  EXPECT_NE(tex.find("15 & 6 & LR & 20.5 & 0\\% & 0.0 & 0.0 & 40.5 & 25\\% & "), std::string::npos)
+      << tex;
+  EXPECT_NE(tex.find("\\begin{tabular}{|l|l|l|cccc|cccc|cccc|}"), std::string::npos);
+  // Table II says how many trips a travel mean leaves at the horizon.
+  const std::string summary = summary_md(t);
+  EXPECT_NE(summary.find("| Configuration | Travel time (s) | Unfinished |"), std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("| 4. reroute-no-memory | 90.50 | 25.0% |"), std::string::npos)
+      << summary;
 }
 
 TEST(SweepTables, RefusesAnIncompleteSetOfRuns) {
