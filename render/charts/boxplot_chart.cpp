@@ -27,6 +27,13 @@ Color edge_color(Color c) {
   return Color{dim(c.r), dim(c.g), dim(c.b), 255};
 }
 
+// Where a box's values stop because trips were cut off by the horizon.
+Stroke horizon_cap_stroke() {
+  Stroke cap = solid_stroke(chart_colors::kMutedText, 1.2);
+  cap.dash = {3.0, 2.0};
+  return cap;
+}
+
 PathShape diamond(Point c, double r, Color fill, Stroke stroke) {
   PathShape p;
   p.points = {{c.x, c.y - r}, {c.x + r, c.y}, {c.x, c.y + r}, {c.x - r, c.y}};
@@ -41,13 +48,17 @@ PathShape diamond(Point c, double r, Color fill, Stroke stroke) {
 void draw_key(const BoxplotSpec& spec, const std::vector<BoxStats>& stats, const CategoryAxes& axes,
               const ChartStyle& style, const FontSet& fonts, DrawList* out) {
   struct Entry {
-    int kind;  // 0 median, 1 mean, 2 outlier
+    int kind;  // 0 median, 1 mean, 2 outlier, 3 the horizon's cap
     std::string label;
   };
   std::vector<Entry> entries{{0, "median"}};
   if (spec.show_mean) entries.push_back({1, "mean"});
   entries.push_back({2, "outlier (beyond 1.5 IQR)"});
   if (spec.whisker_iqr != 1.5) entries.back().label = "outlier";
+  if (std::any_of(spec.boxes.begin(), spec.boxes.end(),
+                  [](const BoxSeries& b) { return b.at_horizon > 0; })) {
+    entries.push_back({3, "cut off at the horizon"});
+  }
 
   const double swatch = 14.0, pad = 5.0, spacing = 12.0;
   double width = 2.0 * pad;
@@ -85,9 +96,11 @@ void draw_key(const BoxplotSpec& spec, const std::vector<BoxStats>& stats, const
     } else if (e.kind == 1) {
       out->add(
           diamond(c, 3.2, Color{255, 255, 255, 255}, solid_stroke(chart_colors::kMedian, 0.9)));
-    } else {
+    } else if (e.kind == 2) {
       out->add(CircleShape{c, 2.3, Color{255, 255, 255, 255},
                            solid_stroke(chart_colors::kMutedText, 0.9)});
+    } else {
+      out->add(line_shape({x, y}, {x + swatch, y}, horizon_cap_stroke()));
     }
     TextShape t;
     t.text = e.label;
@@ -114,6 +127,9 @@ DrawList build_boxplot(const BoxplotSpec& spec, const FontSet& fonts, const Char
   for (size_t i = 0; i < spec.boxes.size(); ++i) {
     std::vector<std::string> lines{spec.boxes[i].label};
     if (spec.show_counts) lines.push_back("n = " + std::to_string(stats[i].n));
+    if (spec.boxes[i].at_horizon > 0) {
+      lines.push_back(std::to_string(spec.boxes[i].at_horizon) + " at horizon");
+    }
     frame.category_lines.push_back(std::move(lines));
     if (stats[i].n > 0) {
       lo = std::min(lo, stats[i].min);
@@ -171,6 +187,12 @@ DrawList build_boxplot(const BoxplotSpec& spec, const FontSet& fonts, const Char
     if (spec.show_mean) {
       list.add(diamond({x, axes.y_of(s.mean)}, 3.2, Color{255, 255, 255, 255},
                        solid_stroke(chart_colors::kMedian, 0.9)));
+    }
+    if (spec.boxes[i].at_horizon > 0) {
+      // A dashed cap where the box's values stop: trips cut off by the horizon pile up there.
+      const double y_cap = axes.y_of(s.max);
+      list.add(line_shape({x - 1.4 * box_half, y_cap}, {x + 1.4 * box_half, y_cap},
+                          horizon_cap_stroke(), true));
     }
   }
   list.add(PopClip{});

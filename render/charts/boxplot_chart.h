@@ -17,6 +17,9 @@ struct BoxSeries {
   std::string label;           // under the tick, e.g. "1 No Obs"
   std::vector<double> values;  // finite
   Color color;
+  // How many of `values` belong to trips still travelling at the horizon, whose values are
+  // cut off there: shown under the box ("153 at horizon") so a capped box reads as one.
+  int at_horizon = 0;
 };
 
 struct BoxplotSpec {

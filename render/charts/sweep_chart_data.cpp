@@ -120,6 +120,10 @@ Status read_samples(const std::string& path, const std::string& kind, std::strin
   if (Status s = find_columns(table, path, kind, std::move(sweep_header), needed, &col); !s.ok()) {
     return s;
   }
+  // vehicles.csv says which trips were still travelling at the horizon.
+  const auto finished_col = std::find(table.header.begin(), table.header.end(), "finished");
+  const bool has_finished = kind == "vehicles.csv" && finished_col != table.header.end();
+  const size_t finished_index = static_cast<size_t>(finished_col - table.header.begin());
   std::vector<SweepSample> samples;
   samples.reserve(table.rows.size());
   for (size_t i = 0; i < table.rows.size(); ++i) {
@@ -145,6 +149,13 @@ Status read_samples(const std::string& path, const std::string& kind, std::strin
     if (!std::isfinite(s.value)) {
       return Status::Corrupt(at_line(path, line) + "field '" + value_column + "': '" + f[col[5]] +
                              "' is not a finite number");
+    }
+    if (has_finished) {
+      if (f[finished_index] != "0" && f[finished_index] != "1") {
+        return Status::Corrupt(at_line(path, line) + "field 'finished': '" +
+                               std::string(f[finished_index]) + "' is not 0 or 1");
+      }
+      s.finished = f[finished_index] == "1";
     }
     samples.push_back(s);
   }
@@ -263,6 +274,7 @@ Status make_sweep_boxplot(const std::vector<SweepSample>& samples, ChartMetric m
       if (s.config == config && s.vehicles == sel.vehicles && s.obstacles == sel.obstacles &&
           s.pattern == sel.pattern && (sel.trial < 0 || s.trial == sel.trial)) {
         box.values.push_back(s.value);
+        if (!s.finished) ++box.at_horizon;
       }
     }
     spec.boxes.push_back(std::move(box));

@@ -52,6 +52,9 @@ struct SweepSample {
   int trial = 0;
   int config = 0;
   double value = 0.0;  // the metric: per vehicle (vehicles.csv) or the run's mean (runs.csv)
+  // vehicles.csv: whether the trip ended before the horizon (an unfinished trip's values are
+  // cut off there). Always true for runs.csv rows.
+  bool finished = true;
 };
 
 // Reads `metric` from a sweep's vehicles.csv / runs.csv, rows in file order.

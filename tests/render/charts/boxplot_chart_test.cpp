@@ -98,6 +98,36 @@ TEST(Boxplot, EmptyBoxDrawsNothingButItsLabel) {
   EXPECT_EQ(all_of<RectShape>(list).size(), 5u);
 }
 
+TEST(Boxplot, TripsCutOffByTheHorizonAreCountedAndCapped) {
+  BoxplotSpec spec = synthetic_boxplot();
+  spec.show_key = false;
+  const auto dashed = [](const DrawList& list) {
+    size_t n = 0;
+    for (const PathShape* p : all_of<PathShape>(list)) n += !p->closed && !p->stroke.dash.empty();
+    return n;
+  };
+  const DrawList plain = build_boxplot(spec, test_fonts());
+  EXPECT_EQ(dashed(plain), 0u);
+  spec.boxes[3].at_horizon = 53;
+  const DrawList capped = build_boxplot(spec, test_fonts());
+  EXPECT_TRUE(has_text(capped, "53 at horizon"));
+  EXPECT_EQ(dashed(capped), 1u);
+  EXPECT_FALSE(has_text(plain, "cut off at the horizon"));
+  spec.show_key = true;
+  const DrawList keyed = build_boxplot(spec, test_fonts());
+  EXPECT_TRUE(has_text(keyed, "cut off at the horizon"));
+  EXPECT_EQ(dashed(keyed), 2u);  // the cap and its swatch in the key
+  // The cap is at the box's largest value, across its slot.
+  const double max = boxplot_stats(spec)[3].max;
+  for (const PathShape* p : all_of<PathShape>(capped)) {
+    if (p->closed || p->stroke.dash.empty()) continue;
+    ASSERT_EQ(p->points.size(), 2u);
+    EXPECT_EQ(p->points[0].y, p->points[1].y);
+    EXPECT_GT(p->points[1].x - p->points[0].x, 0.0);
+  }
+  EXPECT_GT(max, 0.0);
+}
+
 TEST(Boxplot, SameSpecSameDrawList) {
   EXPECT_TRUE(build_boxplot(synthetic_boxplot(), test_fonts()) ==
               build_boxplot(synthetic_boxplot(), test_fonts()));

@@ -49,7 +49,8 @@ FakeSweep write_fake_sweep(const std::string& name) {
         for (int k = 0; k < v; ++k) {
           metrics[static_cast<size_t>(k)].travel_s = 10.0 * config + k + trial;
           metrics[static_cast<size_t>(k)].wait_s = config == 1 ? 0.0 : 2.0 * k;
-          metrics[static_cast<size_t>(k)].finished = true;
+          // Config 4's last vehicle of each run is still travelling at the horizon.
+          metrics[static_cast<size_t>(k)].finished = !(config == 4 && k == v - 1);
           sum += metrics[static_cast<size_t>(k)].travel_s;
         }
         r.metrics.mean_travel_s = sum / v;
@@ -102,6 +103,10 @@ TEST(SweepBoxplot, PoolsTrialsPerConfiguration) {
   EXPECT_NE(spec.title.find("5 vehicles, 2 obstacles, left-right (2 trials)"), std::string::npos)
       << spec.title;
   EXPECT_EQ(spec.y_label, "Travel time (s)");
+  // One trip per run of Config 4 ends at the horizon: two in the box, none elsewhere.
+  EXPECT_EQ(spec.boxes[0].at_horizon, 0);
+  EXPECT_EQ(spec.boxes[1].at_horizon, 2);
+  EXPECT_EQ(spec.boxes[2].at_horizon, 0);
 }
 
 TEST(SweepBoxplot, OneTrialAndChosenConfigurationsInPaperOrder) {
