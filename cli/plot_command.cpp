@@ -33,7 +33,7 @@ void add_common_options(CLI::App* cmd, PlotCommandOptions* o) {
   cmd->add_option("--configs", o->configs, "Configurations to show: all or a list of 1..6");
   cmd->add_flag("--paper-order", o->paper_order,
                 "Order the configurations as the paper's Table I and Figures 7-8 (1,2,3,5,4,6)");
-  cmd->add_option("--title", o->title, "Replace the generated title");
+  cmd->add_option("--title", o->title, "Replace the generated title (--title \"\" removes it)");
   cmd->add_option("--width", o->width_in, "Figure width in inches")
       ->check(CLI::Range(1.0, 100.0))
       ->capture_default_str();
@@ -126,7 +126,12 @@ PlotCommand add_plot_command(CLI::App& app, PlotCommandOptions* o) {
   add_common_options(out.lines, o);
   out.lines->add_option("--vehicles", o->vehicles,
                         "Vehicle counts, one line each, e.g. 15,35,55 (default: all)");
-  out.lines->add_flag("--no-bands", o->no_bands, "Leave out the 95% confidence bands");
+  out.lines
+      ->add_option("--ci", o->ci,
+                   "How the 95% confidence intervals are drawn: auto (dodged error bars when "
+                   "the lines' intervals overlap, else bands), bands, bars or none")
+      ->check(CLI::IsMember({"auto", "bands", "bars", "none"}));
+  out.lines->add_flag("--no-bands", o->no_bands, "The same as --ci none");
   return out;
 }
 
@@ -155,7 +160,7 @@ int plot_boxplot_command(const PlotCommandOptions& o) {
   Status s = read_vehicle_samples(path, metric, &samples);
   if (s.ok()) s = make_sweep_boxplot(samples, metric, sel, path, &spec);
   if (!s.ok()) return report_failure("plot boxplot", s);
-  if (!o.title.empty()) spec.title = o.title;
+  if (o.title) spec.title = *o.title;
   spec.show_mean = !o.no_mean;
   spec.show_counts = !o.no_counts;
   spec.width_in = o.width_in;
@@ -178,7 +183,12 @@ int plot_lines_command(const PlotCommandOptions& o) {
   sel.obstacles = o.obstacles;
   sel.pattern = pattern_of(o.pattern);
   sel.order = o.paper_order ? ConfigOrder::kPaper : ConfigOrder::kNumeric;
-  sel.bands = !o.no_bands;
+  using Ci = LineSelection::Ci;
+  sel.ci = o.no_bands        ? Ci::kNone
+           : o.ci == "bands" ? Ci::kBands
+           : o.ci == "bars"  ? Ci::kBars
+           : o.ci == "none"  ? Ci::kNone
+                             : Ci::kAuto;
 
   const std::string path = o.runs + "/runs.csv";
   std::vector<SweepSample> samples;
@@ -186,7 +196,7 @@ int plot_lines_command(const PlotCommandOptions& o) {
   Status s = read_run_samples(path, metric, &samples);
   if (s.ok()) s = make_sweep_line_chart(samples, metric, sel, path, &spec);
   if (!s.ok()) return report_failure("plot lines", s);
-  if (!o.title.empty()) spec.title = o.title;
+  if (o.title) spec.title = *o.title;
   spec.width_in = o.width_in;
   spec.height_in = o.height_in;
   FontSet fonts;

@@ -3,6 +3,7 @@
 // (docs/charts.md). The format follows the output name: .png, .svg or .pdf. Runs in the
 // drawing module (cli/render_module.h).
 
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -16,13 +17,14 @@ struct PlotCommandOptions {
   std::string vehicles;  // boxplot: one count (default 55); lines: a list (default all)
   int obstacles = 20;
   std::string pattern = "left-right";
-  int trial = -1;            // boxplot: -1 pools every trial
-  std::string configs;       // "all" or a list of 1..6
-  bool paper_order = false;  // configurations as the paper orders them: 1, 2, 3, 5, 4, 6
-  std::string title;         // replaces the generated title
-  bool no_mean = false;      // boxplot
-  bool no_counts = false;    // boxplot
-  bool no_bands = false;     // lines
+  int trial = -1;                    // boxplot: -1 pools every trial
+  std::string configs;               // "all" or a list of 1..6
+  bool paper_order = false;          // configurations as the paper orders them: 1, 2, 3, 5, 4, 6
+  std::optional<std::string> title;  // replaces the generated title ("" removes it)
+  bool no_mean = false;              // boxplot
+  bool no_counts = false;            // boxplot
+  bool no_bands = false;             // lines: the same as ci = "none"
+  std::string ci = "auto";           // lines: auto, bands, bars or none
   double width_in = 8.0;
   double height_in = 5.0;
   double dpi = 200.0;

@@ -19,7 +19,7 @@ echo "wrote $out/comparison.txt, $out/comparison.json and $out/traces/" >&2
 # The paper's Figures 5-8 (issue 7, docs/charts.md) from that sweep, as PNG (200 dpi) and PDF:
 # per-vehicle travel time boxplots (Figure 5: 15 vehicles, 6 obstacles; Figure 6: 55 vehicles,
 # 20 obstacles) and mean travel time per configuration, one line per vehicle count, with 95%
-# CI bands (Figures 7 and 8: 6 and 20 obstacles, the paper's configuration order); all
+# CIs as error bars where they overlap (Figures 7 and 8: 6 and 20 obstacles, the paper's configuration order); all
 # left-right, as in the paper.
 mkdir -p "$out/figures"
 for ext in png pdf; do

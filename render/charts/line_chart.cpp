@@ -56,15 +56,25 @@ void add_marker(MarkerShape shape, Point c, Color color, DrawList* out) {
 
 bool finite(double v) { return std::isfinite(v); }
 
-// The runs of consecutive finite points of a series, as page points.
-std::vector<std::vector<Point>> segments_of(const LineSeries& s, const CategoryAxes& axes) {
+// Series k's sideways shift when the chart dodges: the series spread over a tenth of a slot
+// each side of the tick, at most 6 points apart.
+double dodge_offset(const LineChartSpec& spec, const CategoryAxes& axes, size_t k) {
+  const size_t n = spec.series.size();
+  if (!spec.dodge || n < 2) return 0.0;
+  const double step = std::min(6.0, 0.2 * axes.slot_width() / static_cast<double>(n - 1));
+  return (static_cast<double>(k) - 0.5 * static_cast<double>(n - 1)) * step;
+}
+
+// The runs of consecutive finite points of a series, as page points, shifted by `dx`.
+std::vector<std::vector<Point>> segments_of(const LineSeries& s, const CategoryAxes& axes,
+                                            double dx = 0.0) {
   std::vector<std::vector<Point>> runs(1);
   for (size_t i = 0; i < s.y.size(); ++i) {
     if (!finite(s.y[i])) {
       if (!runs.back().empty()) runs.emplace_back();
       continue;
     }
-    runs.back().push_back({axes.x_of(static_cast<int>(i)), axes.y_of(s.y[i])});
+    runs.back().push_back({axes.x_of(static_cast<int>(i)) + dx, axes.y_of(s.y[i])});
   }
   if (runs.back().empty()) runs.pop_back();
   return runs;
@@ -129,8 +139,9 @@ bool inside(const Rect& r, Point p, double margin) {
 // segment) and band corners inside it.
 int legend_overlap(const Rect& r, const LineChartSpec& spec, const CategoryAxes& axes) {
   int hits = 0;
-  for (const LineSeries& s : spec.series) {
-    for (const auto& run : segments_of(s, axes)) {
+  for (size_t k = 0; k < spec.series.size(); ++k) {
+    const LineSeries& s = spec.series[k];
+    for (const auto& run : segments_of(s, axes, dodge_offset(spec, axes, k))) {
       for (size_t i = 0; i < run.size(); ++i) {
         if (inside(r, run[i], kMarkerRadius)) ++hits;
         if (i + 1 == run.size()) break;
@@ -142,13 +153,27 @@ int legend_overlap(const Rect& r, const LineChartSpec& spec, const CategoryAxes&
         }
       }
     }
-    if (spec.show_bands) {
+    if (spec.ci != CiStyle::kNone) {
       for (const auto& poly : bands_of(s, axes)) {
         for (const Point& q : poly) hits += inside(r, q, 0.0) ? 1 : 0;
       }
     }
   }
   return hits;
+}
+
+// Error bars: lo..hi at each category with caps, shifted as the series' points are.
+void add_error_bars(const LineSeries& s, const CategoryAxes& axes, double dx, DrawList* out) {
+  const Stroke stroke = solid_stroke(s.color, 1.2);
+  const double cap = 3.0;
+  for (size_t i = 0; i < s.lo.size() && i < s.hi.size(); ++i) {
+    if (!finite(s.lo[i]) || !finite(s.hi[i])) continue;
+    const double x = axes.x_of(static_cast<int>(i)) + dx;
+    const double y0 = axes.y_of(s.lo[i]), y1 = axes.y_of(s.hi[i]);
+    out->add(line_shape({x, y0}, {x, y1}, stroke));
+    out->add(line_shape({x - cap, y0}, {x + cap, y0}, stroke));
+    out->add(line_shape({x - cap, y1}, {x + cap, y1}, stroke));
+  }
 }
 
 void draw_legend(const LineChartSpec& spec, const ChartStyle& style, const FontSet& fonts,
@@ -190,6 +215,20 @@ void draw_legend(const LineChartSpec& spec, const ChartStyle& style, const FontS
 
 }  // namespace
 
+bool intervals_overlap(const LineChartSpec& spec) {
+  for (size_t a = 0; a < spec.series.size(); ++a) {
+    for (size_t b = a + 1; b < spec.series.size(); ++b) {
+      const LineSeries &p = spec.series[a], &q = spec.series[b];
+      for (size_t i = 0; i < p.lo.size() && i < p.hi.size() && i < q.lo.size() && i < q.hi.size();
+           ++i) {
+        if (!finite(p.lo[i]) || !finite(p.hi[i]) || !finite(q.lo[i]) || !finite(q.hi[i])) continue;
+        if (p.lo[i] <= q.hi[i] && q.lo[i] <= p.hi[i]) return true;
+      }
+    }
+  }
+  return false;
+}
+
 DrawList build_line_chart(const LineChartSpec& spec, const FontSet& fonts,
                           const ChartStyle& style) {
   CategoryAxesSpec frame;
@@ -211,7 +250,7 @@ DrawList build_line_chart(const LineChartSpec& spec, const FontSet& fonts,
   // A band of a quantity that is never negative (times, counts) may reach below zero (a t
   // interval over few trials); the axis still starts at zero and the band is clipped there.
   const double band_floor = lo >= 0.0 ? 0.0 : -std::numeric_limits<double>::infinity();
-  if (spec.show_bands) {
+  if (spec.ci != CiStyle::kNone) {
     for (const LineSeries& s : spec.series) {
       widen(s.lo, band_floor);
       widen(s.hi, band_floor);
@@ -228,7 +267,7 @@ DrawList build_line_chart(const LineChartSpec& spec, const FontSet& fonts,
   draw_axes_grid(axes, style, &list);
 
   list.add(PushClip{axes.plot});
-  if (spec.show_bands) {
+  if (spec.ci == CiStyle::kBands) {
     for (const LineSeries& s : spec.series) {
       for (auto& poly : bands_of(s, axes)) {
         PathShape band;
@@ -239,18 +278,26 @@ DrawList build_line_chart(const LineChartSpec& spec, const FontSet& fonts,
       }
     }
   }
-  for (const LineSeries& s : spec.series) {
-    for (auto& run : segments_of(s, axes)) {
+  if (spec.ci == CiStyle::kBars) {
+    for (size_t k = 0; k < spec.series.size(); ++k) {
+      add_error_bars(spec.series[k], axes, dodge_offset(spec, axes, k), &list);
+    }
+  }
+  for (size_t k = 0; k < spec.series.size(); ++k) {
+    for (auto& run : segments_of(spec.series[k], axes, dodge_offset(spec, axes, k))) {
       PathShape line;
       line.points = std::move(run);
-      line.stroke = solid_stroke(s.color, kLineWidth, true);
+      line.stroke = solid_stroke(spec.series[k].color, kLineWidth, true);
       list.add(std::move(line));
     }
   }
   list.add(PopClip{});
-  // Markers over every line, unclipped so a point on the frame shows whole.
-  for (const LineSeries& s : spec.series) {
-    for (const auto& run : segments_of(s, axes)) {
+  // Markers over every line, unclipped so a point on the frame shows whole. Lines are drawn
+  // in series order, so the first series' line is the one others hide: markers go in
+  // reverse, and the hidden line's markers end up on top.
+  for (size_t k = spec.series.size(); k-- > 0;) {
+    const LineSeries& s = spec.series[k];
+    for (const auto& run : segments_of(s, axes, dodge_offset(spec, axes, k))) {
       for (const Point& p : run) add_marker(s.marker, p, s.color, &list);
     }
   }

@@ -320,10 +320,7 @@ Status make_sweep_line_chart(const std::vector<SweepSample>& samples, ChartMetri
 
   const ChartMetricInfo& info = chart_metric_info(metric);
   LineChartSpec spec;
-  spec.title = "Mean " + lower_first(info.label) + ": " + scenario + " (" +
-               trials_words(trials.size()) + (sel.bands ? ", bands: 95% CI)" : ")");
   spec.y_label = axis_label(info, "Mean");
-  spec.show_bands = sel.bands;
   for (int c : configs) spec.categories.push_back({config_tick_label(c)});
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (size_t k = 0; k < vehicle_counts.size(); ++k) {
@@ -346,6 +343,16 @@ Status make_sweep_line_chart(const std::vector<SweepSample>& samples, ChartMetri
     }
     spec.series.push_back(std::move(series));
   }
+  using Ci = LineSelection::Ci;
+  const bool overlap = intervals_overlap(spec);
+  const Ci ci = sel.ci == Ci::kAuto ? (overlap ? Ci::kBars : Ci::kBands) : sel.ci;
+  spec.ci = ci == Ci::kBands ? CiStyle::kBands : ci == Ci::kBars ? CiStyle::kBars : CiStyle::kNone;
+  spec.dodge = ci == Ci::kBars;
+  const char* ci_words = ci == Ci::kBands  ? ", bands: 95% CI"
+                         : ci == Ci::kBars ? ", bars: 95% CI"
+                                           : "";
+  spec.title = "Mean " + lower_first(info.label) + ": " + scenario + " (" +
+               trials_words(trials.size()) + ci_words + ")";
   *out = std::move(spec);
   return Status::Ok();
 }

@@ -82,7 +82,9 @@ struct LineSelection {
   std::vector<int> vehicles;  // one line each; empty: every vehicle count in the data
   std::vector<int> configs;   // empty: every configuration in the data
   ConfigOrder order = ConfigOrder::kNumeric;
-  bool bands = true;  // 95% CI over trials where there are two or more
+  // The 95% CI over trials (where there are two or more): bands, bars, none, or kAuto:
+  // dodged error bars when the series' intervals overlap (bands would merge), else bands.
+  enum class Ci { kAuto, kBands, kBars, kNone } ci = Ci::kAuto;
 };
 
 // The tick label of a configuration: "3 Comm" (the paper's Table I names,

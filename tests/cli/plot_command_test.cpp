@@ -1,10 +1,12 @@
 // `loopscope plot`, run as a user runs it: on a tiny sweep made by `loopscope sweep`.
 #include <gtest/gtest.h>
+
 #include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "tests/cli/cli_support.h"
 
@@ -91,6 +93,28 @@ TEST(PlotCommand, LinesSvgAndPdfAndOtherMetrics) {
   uint32_t w = 0, h = 0;
   ASSERT_TRUE(png_size(slurp((out / "b.png").string()), &w, &h));
   EXPECT_EQ(w, 300u);
+}
+
+TEST(PlotCommand, LinesCiStylesAndAnEmptyTitleDrawDifferentCharts) {
+  const fs::path out = plot_scratch("lines_ci");
+  const std::string base = "plot lines --runs " + tiny_sweep().string() + " --obstacles 3 ";
+  std::map<std::string, std::string> pngs;
+  for (const std::string& opts : {"--ci bands", "--ci bars", "--ci none", "--ci auto",
+                                  "--ci bars --title ''", "--ci bars --title X"}) {
+    const std::string name = "c" + std::to_string(pngs.size()) + ".png";
+    const auto r = run_loopscope(base + opts + " -o " + (out / name).string());
+    ASSERT_EQ(r.exit_code, 0) << opts << ": " << r.err;
+    pngs[opts] = slurp((out / name).string());
+  }
+  EXPECT_NE(pngs["--ci bands"], pngs["--ci bars"]);
+  EXPECT_NE(pngs["--ci bands"], pngs["--ci none"]);
+  EXPECT_NE(pngs["--ci bars"], pngs["--ci none"]);
+  EXPECT_NE(pngs["--ci bars --title ''"], pngs["--ci bars --title X"]);
+  EXPECT_NE(pngs["--ci bars --title ''"], pngs["--ci bars"]);
+  const auto r = run_loopscope(base + "--ci dots -o " + (out / "x.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--ci"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "x.png"));
 }
 
 TEST(PlotCommand, VectorOutputsAreTheSameFromRunToRun) {

@@ -69,8 +69,62 @@ TEST(LineChart, BandsOnlyWhenAsked) {
     return n;
   };
   EXPECT_EQ(count_bands(build_line_chart(spec, test_fonts())), 3u);
-  spec.show_bands = false;
+  spec.ci = CiStyle::kNone;
   EXPECT_EQ(count_bands(build_line_chart(spec, test_fonts())), 0u);
+}
+
+TEST(LineChart, ErrorBarsDodgedApartShowEverySeries) {
+  LineChartSpec spec = synthetic_line_chart();
+  // Two series with the same values: undodged, their markers fall on one another.
+  spec.series[1].y = spec.series[0].y;
+  spec.series[1].lo = spec.series[0].lo;
+  spec.series[1].hi = spec.series[0].hi;
+  EXPECT_TRUE(intervals_overlap(spec));
+  spec.ci = CiStyle::kBars;
+  spec.dodge = true;
+  const DrawList list = build_line_chart(spec, test_fonts());
+  size_t bands = 0, bars = 0;
+  for (const PathShape* p : all_of<PathShape>(list)) {
+    bands += p->closed && p->points.size() == 12;
+    bars += !p->closed && p->points.size() == 2 && p->points[0].x == p->points[1].x &&
+            p->stroke.width == 1.2;
+  }
+  EXPECT_EQ(bands, 0u);
+  EXPECT_EQ(bars, 3u * 6u);  // one vertical bar per series and category
+  // The first two series' lines run side by side, not on one another.
+  const auto lines = data_lines(list);
+  ASSERT_GE(lines.size(), 2u);
+  EXPECT_NE(lines[0]->points[0].x, lines[1]->points[0].x);
+  EXPECT_EQ(lines[0]->points[0].y, lines[1]->points[0].y);
+}
+
+TEST(LineChart, IntervalsThatDoNotOverlapAreSaidSo) {
+  LineChartSpec spec = synthetic_line_chart();
+  for (size_t k = 0; k < spec.series.size(); ++k) {
+    for (size_t i = 0; i < spec.series[k].y.size(); ++i) {
+      spec.series[k].lo[i] = 100.0 * static_cast<double>(k);
+      spec.series[k].hi[i] = 100.0 * static_cast<double>(k) + 50.0;
+    }
+  }
+  EXPECT_FALSE(intervals_overlap(spec));
+}
+
+TEST(LineChart, EmptyTitleDrawsNoTitleAndGivesThePlotTheRoom) {
+  LineChartSpec spec = synthetic_line_chart();
+  const DrawList titled = build_line_chart(spec, test_fonts());
+  const std::string title = spec.title;
+  ASSERT_FALSE(title.empty());
+  spec.title.clear();
+  const DrawList untitled = build_line_chart(spec, test_fonts());
+  auto has_text = [](const DrawList& list, const std::string& s) {
+    for (const TextShape* t : all_of<TextShape>(list)) {
+      if (t->text == s) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(has_text(titled, title));
+  EXPECT_FALSE(has_text(untitled, title));
+  EXPECT_EQ(all_of<TextShape>(untitled).size() + 1, all_of<TextShape>(titled).size());
 }
 
 TEST(LineChart, BandBelowZeroKeepsTheAxisAtZero) {
@@ -108,7 +162,7 @@ TEST(LineChart, LegendAvoidsTheData) {
   }
   // Data high on the left instead: the legend moves right.
   LineChartSpec high_left = spec;
-  high_left.show_bands = false;
+  high_left.ci = CiStyle::kNone;
   for (LineSeries& s : high_left.series) s.y = {100, 100, 30, 20, 10, 10};
   const DrawList moved_list = build_line_chart(high_left, test_fonts());
   const auto moved = all_of<RectShape>(moved_list);

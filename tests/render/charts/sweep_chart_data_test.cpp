@@ -183,6 +183,32 @@ TEST(SweepLines, MeanAndCiOverTrialsPerVehicleCount) {
   EXPECT_NE(s.message().find("55 vehicles"), std::string::npos) << s.message();
 }
 
+TEST(SweepLines, OverlappingIntervalsGetDodgedErrorBarsUnlessAsked) {
+  // Two trials give t intervals wide enough that the 3- and 5-vehicle lines' overlap.
+  const FakeSweep f = write_fake_sweep("lines-ci");
+  std::vector<SweepSample> samples;
+  ASSERT_TRUE(read_run_samples(f.runs_path, ChartMetric::kTravel, &samples).ok());
+  LineSelection sel;
+  sel.obstacles = 2;
+  LineChartSpec spec;
+  ASSERT_TRUE(make_sweep_line_chart(samples, ChartMetric::kTravel, sel, "runs.csv", &spec).ok());
+  ASSERT_TRUE(intervals_overlap(spec));
+  EXPECT_EQ(spec.ci, CiStyle::kBars);
+  EXPECT_TRUE(spec.dodge);
+  EXPECT_NE(spec.title.find("bars: 95% CI"), std::string::npos) << spec.title;
+
+  sel.ci = LineSelection::Ci::kBands;
+  ASSERT_TRUE(make_sweep_line_chart(samples, ChartMetric::kTravel, sel, "runs.csv", &spec).ok());
+  EXPECT_EQ(spec.ci, CiStyle::kBands);
+  EXPECT_FALSE(spec.dodge);
+  EXPECT_NE(spec.title.find("bands: 95% CI"), std::string::npos) << spec.title;
+
+  sel.ci = LineSelection::Ci::kNone;
+  ASSERT_TRUE(make_sweep_line_chart(samples, ChartMetric::kTravel, sel, "runs.csv", &spec).ok());
+  EXPECT_EQ(spec.ci, CiStyle::kNone);
+  EXPECT_EQ(spec.title.find("95% CI"), std::string::npos) << spec.title;
+}
+
 TEST(SweepCsv, MissingColumnIsNamed) {
   const FakeSweep f = write_fake_sweep("csv_missing");
   std::string text;
