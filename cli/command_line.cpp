@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <iostream>
 
+#include "sim/base/number_text.h"
+
 namespace loopscope {
 
 namespace {
@@ -143,6 +145,18 @@ std::string unknown_word_message(CLI::App& app, int argc, char** argv) {
   return "";
 }
 
+CLI::Validator number_range(double lo, double hi) {
+  const std::string bounds = shortest_number(lo) + " to " + shortest_number(hi);
+  return CLI::Validator(
+      [lo, hi, bounds](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value)) return "'" + text + "' is not a number";
+        if (!(value >= lo && value <= hi)) return text + " is out of range (" + bounds + ")";
+        return "";
+      },
+      "in " + bounds, "NUMBER_RANGE");
+}
+
 void describe_loopscope_app(CLI::App* app) {
   app->description("loopscope: routing loops in multi-agent vehicle rerouting");
   app->set_version_flag("--version", std::string("loopscope ") + LOOPSCOPE_VERSION);
@@ -163,8 +177,14 @@ int parse_loopscope_args(CLI::App& app, int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);  // prints the usage message
-    return 2;     // every usage error exits 2
+    // Named as every other failure is: by the command that was being parsed.
+    const CLI::App* command = &app;
+    for (auto subs = app.get_subcommands(); !subs.empty(); subs = subs.front()->get_subcommands()) {
+      command = subs.front();
+    }
+    std::cerr << command_path(command) << ": " << e.what() << " (see " << command_path(command)
+              << " --help)\n";
+    return 2;  // every usage error exits 2
   }
   return -1;
 }

@@ -27,6 +27,10 @@ int parse_loopscope_args(CLI::App& app, int argc, char** argv);
 // option), or "" when every word is known. Exposed for tests.
 std::string unknown_word_message(CLI::App& app, int argc, char** argv);
 
+// A check that a number lies in lo..hi, as CLI::Range does, but naming the bounds as the
+// shortest text that reads back as them ("1 to 100", not "1.000000 to 100.000000").
+CLI::Validator number_range(double lo, double hi);
+
 // The candidate nearest to `word` (by edit distance, transpositions counting one) if it is
 // near enough to be a likely typo, else "".
 std::string nearest_word(std::string_view word, const std::vector<std::string>& candidates);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/assets.h"
+#include "cli/command_line.h"
 #include "cli/exit_code.h"
 #include "cli/render_module.h"
 #include "render/cairo/cairo_canvas.h"
@@ -25,7 +26,7 @@ void add_common_options(CLI::App* cmd, PlotCommandOptions* o) {
                   "repeat-encounters, backtracks or distance")
       ->capture_default_str();
   cmd->add_option("--obstacles", o->obstacles, "Obstacle count of the scenario")
-      ->check(CLI::Range(0, 100000000))
+      ->check(number_range(0, 100000000))
       ->capture_default_str();
   cmd->add_option("--pattern", o->pattern, "Trip pattern")
       ->check(CLI::IsMember({"left-right", "random"}))
@@ -35,16 +36,16 @@ void add_common_options(CLI::App* cmd, PlotCommandOptions* o) {
                 "Order the configurations as the paper's Table I and Figures 7-8 (1,2,3,5,4,6)");
   cmd->add_option("--title", o->title, "Replace the generated title (--title \"\" removes it)");
   cmd->add_option("--width", o->width_in, "Figure width in inches")
-      ->check(CLI::Range(1.0, 100.0))
+      ->check(number_range(1.0, 100.0))
       ->capture_default_str();
   cmd->add_option("--height", o->height_in, "Figure height in inches")
-      ->check(CLI::Range(1.0, 100.0))
+      ->check(number_range(1.0, 100.0))
       ->capture_default_str();
   cmd->add_option("--dpi", o->dpi, "PNG resolution in pixels an inch")
-      ->check(CLI::Range(10.0, 2400.0))
+      ->check(number_range(10.0, 2400.0))
       ->capture_default_str();
   cmd->add_option("--width-px", o->width_px, "PNG width in pixels (instead of --dpi)")
-      ->check(CLI::Range(16, 30000));
+      ->check(number_range(16, 30000));
 }
 
 // The checks CLI11 cannot make: 2 (usage) with a message on failure, else 0.
@@ -117,7 +118,7 @@ PlotCommand add_plot_command(CLI::App& app, PlotCommandOptions* o) {
   add_common_options(out.boxplot, o);
   out.boxplot->add_option("--vehicles", o->vehicles, "Vehicle count of the scenario (default 55)");
   out.boxplot->add_option("--trial", o->trial, "Only this trial (default: every trial, pooled)")
-      ->check(CLI::Range(0, 1000000000));
+      ->check(number_range(0, 1000000000));
   out.boxplot->add_flag("--no-mean", o->no_mean, "Leave out the mean markers");
   out.boxplot->add_flag("--no-counts", o->no_counts, "Leave out the sample sizes");
 

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "cli/assets.h"
+#include "cli/command_line.h"
 #include "cli/exit_code.h"
 #include "cli/progress_line.h"
 #include "cli/render_module.h"
@@ -18,6 +19,7 @@
 #include "render/frames/frame_sequence.h"
 #include "render/frames/frame_video.h"
 #include "render/scene/paper_figures.h"
+#include "render/video/video_encoder.h"
 #include "replay/timeline.h"
 
 namespace loopscope {
@@ -34,16 +36,16 @@ void add_frame_sequence_options(CLI::App* sub, RenderFramesOptions* f) {
   sub->add_option("--backend", f->backend, "gl (OpenGL via OSMesa) or cairo")
       ->check(CLI::IsMember({"gl", "cairo"}));
   sub->add_option("--follow", f->follow, "Keep vehicle V centred (and in focus)")
-      ->check(CLI::Range(0, 100000000));
+      ->check(number_range(0, 100000000));
   sub->add_option("--zoom", f->zoom, "Zoom (default 1; 2.5 when following)");
   sub->add_option("--focus", f->focus, "Vehicles whose route and memory are drawn: 3,8")
       ->delimiter(',');
   sub->add_option("--trail", f->trail_s, "Trail length, sim seconds (default 10; 0: none)")
-      ->check(CLI::Range(0.0, 1e9));
+      ->check(number_range(0.0, 1e9));
   sub->add_flag("--labels", f->labels, "Node and vehicle ids");
   sub->add_flag("--no-hud", f->no_hud, "No clock, counters and legend");
   sub->add_option("--threads", f->threads, "Worker threads; 0: one per core")
-      ->check(CLI::Range(0, 256));
+      ->check(number_range(0, 256));
   sub->add_flag("--quiet", f->quiet, "No progress line");
 }
 }  // namespace
@@ -61,9 +63,10 @@ RenderCommand add_render_command(CLI::App& app, RenderFramesOptions* f, RenderFi
   if (v) {
     out.video = cmd->add_subcommand("video", "Encode a stretch of a trace as an MP4 (H.264)");
     add_frame_sequence_options(out.video, &v->frames);
-    out.video->add_option("-o,--out", v->frames.out, "Output file (.mp4)")->required();
+    out.video->add_option("-o,--out", v->frames.out, "Output file: .mp4 (or .m4v), .mov or .mkv")
+        ->required();
     out.video->add_option("--crf", v->crf, "H.264 quality, 0 (lossless) to 51 (default 20)")
-        ->check(CLI::Range(0, 51));
+        ->check(number_range(0, 51));
     out.video->add_option("--preset", v->preset, "x264 preset (default veryfast)")
         ->check(CLI::IsMember({"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
                                "slow", "slower", "veryslow"}));
@@ -85,7 +88,7 @@ RenderCommand add_render_command(CLI::App& app, RenderFramesOptions* f, RenderFi
                    "Figure 2: trajectories to draw; Figure 4: the one or two highlighted")
       ->delimiter(',');
   out.figure->add_option("--dpi", g->dpi, "PNG resolution (default 200)")
-      ->check(CLI::Range(10.0, 2400.0));
+      ->check(number_range(10.0, 2400.0));
   out.figure->add_flag("--labels", g->labels, "Figure 2: node ids");
   return out;
 }
@@ -200,6 +203,7 @@ int render_video_command(const RenderVideoOptions& v) {
   const RenderFramesOptions& o = v.frames;
   FrameSequenceOptions options;
   if (const int rc = frame_sequence_options(o, FrameOutput::kVideo, &options); rc != 0) return rc;
+  if (Status s = check_video_container(o.out); !s.ok()) return fail(s);
   SequenceInputs in;
   if (const int rc = load_sequence_inputs(o, options, FrameOutput::kVideo, &in); rc != 0) {
     return rc;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/assets.h"
+#include "cli/command_line.h"
 #include "cli/exit_code.h"
 #include "cli/progress_line.h"
 #include "cli/render_command.h"
@@ -18,6 +19,7 @@
 #include "render/frames/frame_source_video.h"
 #include "render/frames/frame_video.h"
 #include "render/frames/side_by_side.h"
+#include "render/video/video_encoder.h"
 #include "replay/loop_window.h"
 #include "replay/run_timeline.h"
 #include "sim/base/number_text.h"
@@ -28,16 +30,16 @@ namespace loopscope {
 CLI::App* add_render_loop_command(CLI::App* render, RenderLoopOptions* o) {
   CLI::App* cmd = render->add_subcommand(
       "loop", "Run Config 4, find its clearest routing loop and film it as an MP4");
-  cmd->add_option("-o,--out", o->out, "Output file (.mp4)")->required();
+  cmd->add_option("-o,--out", o->out, "Output file: .mp4 (or .m4v), .mov or .mkv")->required();
   add_scenario_options(cmd, &o->scenario);
   cmd->add_option("--vehicle", o->vehicle, "Film this vehicle's clearest loop")
-      ->check(CLI::Range(0, 100000000));
+      ->check(number_range(0, 100000000));
   cmd->add_option("--cycles", o->cycles, "Loop cycles to show (default 2)")
-      ->check(CLI::Range(1, 1000000));
+      ->check(number_range(1, 1000000));
   cmd->add_option("--lead", o->lead_s, "Sim seconds before the first encounter (default 5)")
-      ->check(CLI::Range(0.0, 1e9));
+      ->check(number_range(0.0, 1e9));
   cmd->add_option("--tail", o->tail_s, "Sim seconds after the last encounter shown (default 3)")
-      ->check(CLI::Range(0.0, 1e9));
+      ->check(number_range(0.0, 1e9));
   cmd->add_option("--from", o->from, "First frame's sim time (default: the episode's window)");
   cmd->add_option("--to", o->to, "Last sim time (default: the episode's window)");
   cmd->add_flag("--side-by-side", o->side_by_side,
@@ -48,18 +50,18 @@ CLI::App* add_render_loop_command(CLI::App* render, RenderLoopOptions* o) {
   cmd->add_option("--speed", o->speed, "Sim seconds a video second (default 5)");
   cmd->add_option("--zoom", o->zoom, "Zoom about the followed vehicle (default 2.5)");
   cmd->add_option("--trail", o->trail_s, "Trail length, sim seconds (default 10; 0: none)")
-      ->check(CLI::Range(0.0, 1e9));
+      ->check(number_range(0.0, 1e9));
   cmd->add_option("--backend", o->backend, "gl (OpenGL via OSMesa) or cairo")
       ->check(CLI::IsMember({"gl", "cairo"}));
   cmd->add_option("--crf", o->crf, "H.264 quality, 0 (lossless) to 51 (default 20)")
-      ->check(CLI::Range(0, 51));
+      ->check(number_range(0, 51));
   cmd->add_option("--preset", o->preset, "x264 preset (default veryfast)")
       ->check(CLI::IsMember({"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
                              "slow", "slower", "veryslow"}));
   cmd->add_option("--codec", o->codec, "auto (libx264, else mpeg4), libx264 or mpeg4")
       ->check(CLI::IsMember({"auto", "libx264", "mpeg4"}));
   cmd->add_option("--threads", o->threads, "Frame worker threads; 0: one per core")
-      ->check(CLI::Range(0, 256));
+      ->check(number_range(0, 256));
   cmd->add_flag("--quiet", o->quiet, "No progress line");
   return cmd;
 }
@@ -217,6 +219,7 @@ int render_loop_command(const RenderLoopOptions& o) {
   FrameSequenceOptions options;
   double from = 0.0, to = 0.0;
   if (const int code = loop_frame_options(o, &options, &from, &to); code != 0) return code;
+  if (Status s = check_video_container(o.out); !s.ok()) return fail(s);
   if (o.codec != "auto" && !has_video_encoder(o.codec)) {
     return fail(
         Status::NotFound(o.out + ": this FFmpeg has no '" + o.codec + "' encoder" +

@@ -160,6 +160,13 @@ int state(const ReplayCommandOptions& o) {
   Timeline timeline;
   if (Status s = Timeline::load(o.trace, &timeline); !s.ok()) return fail(s);
   print_warnings(timeline.warnings());
+  // A time outside the run would print a state the trace never had (all parked before 0,
+  // frozen after the end) as if it were one.
+  if (o.at < 0.0 || o.at > timeline.end_s()) {
+    return fail(Status::InvalidArgument(
+        "--at " + shortest_number(o.at) + " s is outside the trace's time span (0 to " +
+        shortest_number(timeline.end_s()) + " s in " + timeline.path() + ")"));
+  }
   TraceState st;
   state_at(timeline, o.at, &st);
   if (o.json) {

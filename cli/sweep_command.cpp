@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "cli/assets.h"
+#include "cli/command_line.h"
 #include "cli/exit_code.h"
 #include "cli/seed_option.h"
 #include "sim/base/file_io.h"
@@ -41,7 +42,7 @@ CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions* o) {
   cmd->add_option("--trials", o->trials, "Trials per cell (default 3)");
   cmd->add_option("--seed", o->seed, "Master seed (default 1)")->check(seed_validator());
   cmd->add_option("--threads", o->threads, "Worker threads; 0: one per core")
-      ->check(CLI::Range(0, 4096));
+      ->check(number_range(0, 4096));
   cmd->add_option("--shard", o->shard, "Run only the K-th of N disjoint slices: K/N");
   cmd->add_option("--out", o->out, "Output directory (default outputs/sweep)");
   cmd->add_flag("--quiet", o->quiet, "No progress line and no summary on stdout");

@@ -23,7 +23,7 @@ struct SweepCommandOptions {
   std::string shard;  // "K/N"; empty: the whole grid
   std::string out = "outputs/sweep";
   bool quiet = false;
-  bool resume = false;  // continue <out>/checkpoint (docs/sweep.md "Interruptions")
+  bool resume = false;     // continue <out>/checkpoint (docs/sweep.md "Interruptions")
   bool overwrite = false;  // replace an earlier sweep's files in <out>
 };
 

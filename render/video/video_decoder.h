@@ -11,12 +11,12 @@
 namespace loopscope {
 
 struct VideoInfo {
-  std::string codec;       // e.g. "h264", "mpeg4"
+  std::string codec;         // e.g. "h264", "mpeg4"
   std::string pixel_format;  // e.g. "yuv420p"
   int width = 0, height = 0;
-  double duration_s = 0.0;   // of the stream
+  double duration_s = 0.0;  // of the stream
   double fps = 0.0;
-  int frames = 0;            // decoded
+  int frames = 0;  // decoded
 };
 
 // Decodes every frame in order, calling on_frame(index, rgba) (may be empty to only

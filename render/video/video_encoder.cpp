@@ -1,7 +1,9 @@
 #include "render/video/video_encoder.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <thread>
 #include <vector>
 
@@ -133,6 +135,26 @@ Status check_video_options(const std::string& path, const VideoOptions& o) {
   return Status::Ok();
 }
 
+// The muxer the output's extension names: MP4 (.mp4, .m4v), QuickTime (.mov) or Matroska
+// (.mkv). Anything else is refused rather than written as MP4 under another name.
+Status find_container(const std::string& path, const char** muxer) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  std::string lower;
+  for (char c : ext) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == ".mp4" || lower == ".m4v") {
+    *muxer = "mp4";
+  } else if (lower == ".mov") {
+    *muxer = "mov";
+  } else if (lower == ".mkv") {
+    *muxer = "matroska";
+  } else {
+    return Status::InvalidArgument(path + ": cannot write a video as '" +
+                                   (ext.empty() ? std::string("(no extension)") : ext) +
+                                   "': name it .mp4 (or .m4v), .mov or .mkv");
+  }
+  return Status::Ok();
+}
+
 // The encoder o.codec names: auto is libx264, else MPEG-4 Part 2.
 Status find_video_codec(const std::string& path, const VideoOptions& o, const AVCodec** out) {
   const AVCodec* codec = nullptr;
@@ -205,10 +227,13 @@ Status VideoEncoder::Impl::open_file() {
   rc = avio_open(&format->pb, temporary.c_str(), AVIO_FLAG_WRITE);
   if (rc < 0) return fail("cannot write the video", rc);
   AVDictionary* mux_options = nullptr;
-  av_dict_set(&mux_options, "movflags", "+faststart", 0);
+  // MP4 and QuickTime: the index at the front, so a browser plays the file while it loads.
+  if (std::string(format->oformat->name) != "matroska") {
+    av_dict_set(&mux_options, "movflags", "+faststart", 0);
+  }
   rc = avformat_write_header(format, &mux_options);
   av_dict_free(&mux_options);
-  if (rc < 0) return fail("cannot write the MP4 header", rc);
+  if (rc < 0) return fail("cannot write the video header", rc);
   header_written = true;
   return Status::Ok();
 }
@@ -231,9 +256,16 @@ Status VideoEncoder::Impl::allocate_frames() {
   return Status::Ok();
 }
 
+Status check_video_container(const std::string& path) {
+  const char* muxer = nullptr;
+  return find_container(path, &muxer);
+}
+
 Status VideoEncoder::open(const std::string& path, const VideoOptions& o,
                           std::unique_ptr<VideoEncoder>* out) {
   if (Status s = check_video_options(path, o); !s.ok()) return s;
+  const char* muxer = nullptr;
+  if (Status s = find_container(path, &muxer); !s.ok()) return s;
   av_log_set_level(AV_LOG_ERROR);  // x264's banner and statistics are not for our users
   const AVCodec* codec = nullptr;
   if (Status s = find_video_codec(path, o, &codec); !s.ok()) return s;
@@ -244,8 +276,9 @@ Status VideoEncoder::open(const std::string& path, const VideoOptions& o,
   impl->codec_name = codec->name;
   impl->temporary = temporary_path_for(path);
   const int rc =
-      avformat_alloc_output_context2(&impl->format, nullptr, "mp4", impl->temporary.c_str());
-  if (rc < 0 || !impl->format) return impl->fail("cannot set up the MP4 muxer", rc);
+      avformat_alloc_output_context2(&impl->format, nullptr, muxer, impl->temporary.c_str());
+  if (rc < 0 || !impl->format)
+    return impl->fail(std::string("cannot set up the ") + muxer + " muxer", rc);
   if (Status s = impl->open_codec(codec); !s.ok()) return s;
   if (Status s = impl->open_file(); !s.ok()) return s;
   if (Status s = impl->allocate_frames(); !s.ok()) return s;
@@ -317,7 +350,7 @@ Status VideoEncoder::finish() {
     return Status::InvalidArgument(m.path + ": no frames to encode (empty time window?)");
   if (Status s = m.encode(nullptr); !s.ok()) return s;
   int rc = av_write_trailer(m.format);
-  if (rc < 0) return m.fail("cannot finish the MP4 (faststart pass)", rc);
+  if (rc < 0) return m.fail("cannot finish the video (its index)", rc);
   rc = avio_closep(&m.format->pb);
   if (rc < 0) return m.fail("cannot close the video", rc);
   m.finished = true;

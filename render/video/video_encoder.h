@@ -1,9 +1,9 @@
 #pragma once
-// MP4 video through FFmpeg's libraries (never the ffmpeg program): H.264 (libx264,
-// yuv420p, CRF and preset) with MPEG-4 Part 2 as the fallback when libx264 is missing.
-// The index goes at the front (faststart) so browsers play the file while it loads.
-// The file appears at its path only when finish() succeeds; until then it is a
-// temporary beside it, removed if the encoder is destroyed unfinished.
+// MP4 (or QuickTime, Matroska: by the output's extension) video through FFmpeg's libraries (never
+// the ffmpeg program): H.264 (libx264, yuv420p, CRF and preset) with MPEG-4 Part 2 as the fallback
+// when libx264 is missing. The index goes at the front (faststart) so browsers play the file while
+// it loads. The file appears at its path only when finish() succeeds; until then it is a temporary
+// beside it, removed if the encoder is destroyed unfinished.
 //
 // Determinism: the bytes depend on the frames, the options and x264's thread count (x264
 // splits its work by thread count), never on the machine: `threads` 0 means a fixed count,
@@ -40,6 +40,11 @@ constexpr int kMaxVideoFps = 240;
 // x264 threads when VideoOptions::threads is 0. Enough to keep 2 cores busy while frames
 // are drawn; a fixed number because x264's output bytes change with it.
 constexpr int kDefaultVideoThreads = 4;
+
+// Whether the output's extension names a container we write: .mp4 or .m4v (MP4), .mov
+// (QuickTime) or .mkv (Matroska); anything else is refused, never written as MP4 under
+// another name. open() checks it too; commands call it before any work.
+Status check_video_container(const std::string& path);
 
 class VideoEncoder {
  public:

@@ -41,6 +41,24 @@ TEST(ReplayCommand, InfoDescribesTheTrace) {
   EXPECT_NE(text.out.find("reroute-memory"), std::string::npos) << text.out;
 }
 
+TEST(ReplayCommand, StateOutsideTheTracesTimeSpanIsRefused) {
+  // two_c6.jsonl ends at t = 41 s; its ends themselves are states it had.
+  for (const char* at : {"0", "41"}) {
+    EXPECT_EQ(run_loopscope("replay state " + trace("two_c6.jsonl") + " --at " + at).exit_code, 0)
+        << at;
+  }
+  for (const char* at : {"41.5", "-3", "5000"}) {
+    const auto r = run_loopscope("replay state " + trace("two_c6.jsonl") + " --at " + at);
+    EXPECT_EQ(r.exit_code, 2) << at;
+    EXPECT_NE(r.err.find(std::string("loopscope replay: --at ") + at +
+                         " s is outside the trace's time span (0 to 41 s in " +
+                         trace("two_c6.jsonl") + ")"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+}
+
 TEST(ReplayCommand, StateAtTGivesEveryVehicle) {
   const auto r = run_loopscope("replay state " + trace("two_c6.jsonl") + " --at 13 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -206,6 +206,35 @@ TEST(VideoEncoder, BadRequestsFailClearlyAndLeaveNoFile) {
   EXPECT_FALSE(VideoEncoder::open("/no/such/dir/v.mp4", small, &enc).ok());
 }
 
+TEST(VideoEncoder, TheContainerFollowsTheExtensionAndAnUnknownOneIsRefused) {
+  VideoOptions o;
+  o.width = 64;
+  o.height = 64;
+  // Matroska starts with the EBML magic; QuickTime's ftyp brand is "qt  ", MP4's is not.
+  ASSERT_TRUE(encode(scratch("c.mkv"), o, 3).ok());
+  EXPECT_EQ(read_bytes(scratch("c.mkv")).substr(0, 4), std::string("\x1a\x45\xdf\xa3"));
+  ASSERT_TRUE(encode(scratch("c.mov"), o, 3).ok());
+  EXPECT_EQ(read_bytes(scratch("c.mov")).substr(4, 8), "ftypqt  ");
+  ASSERT_TRUE(encode(scratch("c.MP4"), o, 3).ok());
+  EXPECT_EQ(read_bytes(scratch("c.MP4")).substr(4, 4), "ftyp");
+  EXPECT_NE(read_bytes(scratch("c.MP4")).substr(8, 4), "qt  ");
+  VideoInfo info;
+  ASSERT_TRUE(decode_video(scratch("c.mkv").string(), &info, [](int, const RgbaImage&) {}).ok());
+  EXPECT_EQ(info.frames, 3);
+
+  for (const char* name : {"c.avi", "c.webm", "c"}) {
+    const fs::path out = scratch(name);
+    std::unique_ptr<VideoEncoder> enc;
+    const Status s = VideoEncoder::open(out.string(), o, &enc);
+    ASSERT_FALSE(s.ok()) << name;
+    EXPECT_EQ(s.kind(), StatusKind::kInvalidArgument);
+    EXPECT_NE(s.message().find(out.string() + ": cannot write a video as"), std::string::npos)
+        << s.message();
+    EXPECT_NE(s.message().find(".mp4 (or .m4v), .mov or .mkv"), std::string::npos);
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
 TEST(VideoEncoder, ZeroFramesOrAnAbandonedEncoderLeaveNothingAtThePath) {
   VideoOptions o;
   o.width = 64;
