@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
+
+#include "render/scene/vehicle_labels.h"
 
 namespace loopscope {
 
@@ -158,11 +161,16 @@ void append_scene_labels(const Scene& scene, const Camera& camera, const SceneSt
     }
   }
   if (scene.vehicle_labels) {
+    std::vector<LabelledVehicle> shown;
     for (const SceneVehicle& v : scene.vehicles) {
-      if (v.muted) continue;
-      const Point p = camera.to_page(v.x, v.y);
+      if (!v.muted) shown.push_back({v.id, camera.to_page(v.x, v.y)});
+    }
+    // Labels closer than about three digits sideways or a line and a half up or down overlap.
+    const double size = style.u(style.label_size);
+    for (const VehicleLabel& label : group_vehicle_labels(shown, 1.8 * size, 1.4 * size)) {
+      const Point p = label.at;
       TextShape t;
-      t.text = std::to_string(v.id);
+      t.text = label.text;
       t.position = {p.x, p.y - style.u(style.vehicle_length) * 0.75};
       t.size = style.u(style.label_size);
       t.weight = FontWeight::kBold;
