@@ -17,6 +17,7 @@
 #include "sim/base/json_text.h"
 #include "sim/base/number_text.h"
 #include "sim/io/trace_format.h"
+#include "sim/node_names.h"
 #include "sim/vehicle_phase.h"
 
 namespace loopscope {
@@ -47,48 +48,55 @@ void print_warnings(const std::vector<std::string>& warnings) {
 
 int fail(const Status& s) { return report_failure("replay", s); }
 
-std::string nodes_text(const std::vector<int>& nodes) {
-  if (nodes.empty()) return "-";
+// Vehicle indices as a list ("0 3 7", or "-").
+std::string ids_text(const std::vector<int>& ids) {
+  if (ids.empty()) return "-";
   std::string s;
-  for (int n : nodes) s += (s.empty() ? "" : " ") + std::to_string(n);
+  for (int n : ids) s += (s.empty() ? "" : " ") + std::to_string(n);
   return s;
 }
 
-std::string describe(const Event& e) {
+// The names of `nodes`, as JSON strings beside their indices.
+std::vector<std::string> node_name_list(const NodeNames& names, const std::vector<int>& nodes) {
+  std::vector<std::string> out;
+  for (int v : nodes) out.push_back(names(v));
+  return out;
+}
+
+// One event as a line of text, nodes named as the network file names them (sim/node_names.h).
+std::string describe(const Event& e, const NodeNames& name) {
   const std::string v = "v" + std::to_string(e.vehicle);
   char buf[64];
   switch (e.type) {
     case EventType::kDepart:
-      return v + " departs from " + std::to_string(e.node) + ", route " +
-             nodes_text({e.route.begin(), e.route.end()});
+      return v + " departs from " + name(e.node) + ", route " +
+             name.list({e.route.begin(), e.route.end()});
     case EventType::kMove:
     case EventType::kBacktrack:
       std::snprintf(buf, sizeof buf, ", arrives %.3f", e.arrive_s);
-      return v + (e.type == EventType::kMove ? " moves " : " backtracks ") +
-             std::to_string(e.from) + " -> " + std::to_string(e.to) + buf;
+      return v + (e.type == EventType::kMove ? " moves " : " backtracks ") + name(e.from) + " -> " +
+             name(e.to) + buf;
     case EventType::kArrive:
-      return v + " arrives at " + std::to_string(e.node);
+      return v + " arrives at " + name(e.node);
     case EventType::kBlocked:
-      return v + " is blocked at " + std::to_string(e.node);
+      return v + " is blocked at " + name(e.node);
     case EventType::kBroadcast:
-      return v + " broadcasts obstacle " + std::to_string(e.node);
+      return v + " broadcasts obstacle " + name(e.node);
     case EventType::kReceive:
-      return v + " receives obstacle " + std::to_string(e.node) + " from v" +
-             std::to_string(e.sender);
+      return v + " receives obstacle " + name(e.node) + " from v" + std::to_string(e.sender);
     case EventType::kReroute:
-      return v + " reroutes (" + reroute_reason_name(e.reroute_reason) + ") from " +
-             std::to_string(e.node) + " avoiding " +
-             nodes_text({e.excluded.begin(), e.excluded.end()}) + ": " +
-             (e.route_found ? nodes_text({e.route.begin(), e.route.end()}) : "no route");
+      return v + " reroutes (" + reroute_reason_name(e.reroute_reason) + ") from " + name(e.node) +
+             " avoiding " + name.list({e.excluded.begin(), e.excluded.end()}) + ": " +
+             (e.route_found ? name.list({e.route.begin(), e.route.end()}) : "no route");
     case EventType::kUnblocked:
-      return v + " is unblocked at " + std::to_string(e.node) + " (" +
-             unblock_reason_name(e.unblock_reason) + ")";
+      return v + " is unblocked at " + name(e.node) + " (" + unblock_reason_name(e.unblock_reason) +
+             ")";
     case EventType::kFinish:
-      return v + " finishes at " + std::to_string(e.node);
+      return v + " finishes at " + name(e.node);
     case EventType::kObstacleOn:
-      return "obstacle at " + std::to_string(e.node) + " appears";
+      return "obstacle at " + name(e.node) + " appears";
     case EventType::kObstacleOff:
-      return "obstacle at " + std::to_string(e.node) + " clears";
+      return "obstacle at " + name(e.node) + " clears";
   }
   return "?";
 }
@@ -139,7 +147,7 @@ int info(const ReplayCommandOptions& o) {
               h.scenario.obstacles.size(), h.receive_events ? "yes" : "no");
   if (h.clip.present) {
     std::printf("clip      of %s, [%g, %g] s, vehicles %s\n", h.clip.source.c_str(), h.clip.from_s,
-                h.clip.to_s, nodes_text(h.clip.vehicles).c_str());
+                h.clip.to_s, ids_text(h.clip.vehicles).c_str());
   }
   std::printf("events    %lld, ending at t = %g s\n", static_cast<long long>(reader.event_count()),
               end);
@@ -208,21 +216,20 @@ int state(const ReplayCommandOptions& o) {
       "(%d repeats), %d messages so far\n",
       st.t, c.departed, c.finished, c.blocked, c.recalculations, c.encounters, c.repeat_encounters,
       c.messages);
-  std::printf("active obstacles: %s\n\n", nodes_text(st.active_obstacles).c_str());
+  const NodeNames names(timeline.header().network);
+  std::printf("active obstacles: %s\n\n", names.list(st.active_obstacles).c_str());
   std::printf("%-7s %-13s %10s %10s %8s %-22s %s | memory\n", "vehicle", "status", "x", "y",
               "heading", "where", "route");
   for (size_t i = 0; i < st.vehicles.size(); ++i) {
     const VehicleState& v = st.vehicles[i];
     if (v.status == VehiclePhase::kNotInTrace) continue;
-    char where[64];
-    if (v.from >= 0) {
-      std::snprintf(where, sizeof where, "%d->%d [%.2f, %.2f]", v.from, v.to, v.t0, v.t1);
-    } else {
-      std::snprintf(where, sizeof where, "node %d", v.node);
-    }
+    char span[48];
+    std::snprintf(span, sizeof span, " [%.2f, %.2f]", v.t0, v.t1);
+    const std::string where =
+        v.from >= 0 ? names(v.from) + "->" + names(v.to) + span : "node " + names(v.node);
     std::printf("%-7zu %-13s %10.2f %10.2f %8.3f %-22s %s | %s\n", i, vehicle_phase_name(v.status),
-                v.x, v.y, v.heading, where, nodes_text(v.route).c_str(),
-                nodes_text(v.memory).c_str());
+                v.x, v.y, v.heading, where.c_str(), names.list(v.route).c_str(),
+                names.list(v.memory).c_str());
   }
   return 0;
 }
@@ -235,6 +242,7 @@ int events(const ReplayCommandOptions& o) {
               << reader.header().vehicle_count() << " vehicles)\n";
     return 2;
   }
+  const NodeNames names(reader.header().network);
   TraceEventLine e;
   while (reader.next(&e)) {
     if (e.event.t > o.to) break;  // t never decreases: nothing later can match
@@ -244,7 +252,7 @@ int events(const ReplayCommandOptions& o) {
       std::fputc('\n', stdout);
     } else {
       std::printf("%10.3f  line %-7lld %s\n", e.event.t, static_cast<long long>(e.line),
-                  describe(e.event).c_str());
+                  describe(e.event, names).c_str());
     }
   }
   if (!reader.status().ok()) return fail(reader.status());
@@ -257,12 +265,14 @@ int loops(const ReplayCommandOptions& o) {
   if (Status s = Timeline::load(o.trace, &timeline); !s.ok()) return fail(s);
   print_warnings(timeline.warnings());
   const std::vector<LoopEpisode> found = find_loops(timeline);
+  const NodeNames names(timeline.header().network);
   if (o.json) {
     ojson list = ojson::array();
     for (const LoopEpisode& l : found) {
       list.push_back({{"vehicle", l.vehicle},
                       {"kind", l.oscillation() ? "oscillation" : "repeat"},
                       {"obstacles", l.obstacles},
+                      {"obstacle_names", node_name_list(names, l.obstacles)},
                       {"start_s", l.start_s},
                       {"end_s", l.end_s},
                       {"cycles", l.cycles},
@@ -277,7 +287,7 @@ int loops(const ReplayCommandOptions& o) {
     std::printf(
         "vehicle %d: %s %s from %.2f s to %.2f s, %d cycle(s), %d encounters (%d repeats)\n",
         l.vehicle, l.oscillation() ? "oscillates between obstacles" : "blocked again at",
-        nodes_text(l.obstacles).c_str(), l.start_s, l.end_s, l.cycles, l.encounters,
+        names.list(l.obstacles).c_str(), l.start_s, l.end_s, l.cycles, l.encounters,
         l.repeat_encounters);
   }
   return 0;
@@ -365,7 +375,7 @@ int clip(const ReplayCommandOptions& o) {
               << "\n";
   } else {
     std::printf("wrote %s: %lld events, vehicles %s, up to t = %s s\n", o.output.c_str(),
-                static_cast<long long>(result.events), nodes_text(result.vehicles).c_str(),
+                static_cast<long long>(result.events), ids_text(result.vehicles).c_str(),
                 shortest_number(result.to_s).c_str());
   }
   return 0;

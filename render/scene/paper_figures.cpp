@@ -14,6 +14,7 @@
 #include "render/scene/scene_draw_list.h"
 #include "render/scene/scene_style.h"
 #include "replay/state.h"
+#include "sim/node_names.h"
 
 namespace loopscope {
 
@@ -508,16 +509,17 @@ std::string figure4_caption(const Timeline& timeline, const Figure4Plan& plan, i
   state_at(timeline, t, &state);
   const int v = plan.vehicles.front();
   const VehicleState& s = state.vehicles[static_cast<size_t>(v)];
+  const NodeNames names(timeline.header().network);
   std::string what;
   switch (s.status) {
     case VehiclePhase::kMoving:
-      what = "to node " + std::to_string(s.to);
+      what = "to node " + names(s.to);
       break;
     case VehiclePhase::kBacktracking:
-      what = "backing off to node " + std::to_string(s.to);
+      what = "backing off to node " + names(s.to);
       break;
     case VehiclePhase::kBlocked:
-      what = "blocked at node " + std::to_string(s.node);
+      what = "blocked at node " + names(s.node);
       break;
     case VehiclePhase::kFinished:
       what = "arrived";
@@ -526,7 +528,7 @@ std::string figure4_caption(const Timeline& timeline, const Figure4Plan& plan, i
       what = "not yet departed";
       break;
     default:
-      what = "at node " + std::to_string(s.node);
+      what = "at node " + names(s.node);
       break;
   }
   return std::to_string(k + 1) + "   t = " + fmt_seconds(t) + "   vehicle " + std::to_string(v) +
@@ -617,11 +619,11 @@ void append_figure4_panel(const Timeline& timeline, const Figure4Plan& plan, siz
   const Camera camera = Camera::fit(view, co);
   append_scene_map(scene, camera, style, out);
   out->add(PushClip{map});
+  const NodeNames names(g);
   for (int node : labelled) {
     const Point p = camera.to_page(g.node(node).x, g.node(node).y);
-    out->add(text_at(std::to_string(node),
-                     {p.x + style.obstacle_radius + 1.0, p.y - style.obstacle_radius}, 6.0,
-                     style.obstacle_edge, HAlign::kLeft, VAlign::kBottom, FontWeight::kBold));
+    out->add(text_at(names(node), {p.x + style.obstacle_radius + 1.0, p.y - style.obstacle_radius},
+                     6.0, style.obstacle_edge, HAlign::kLeft, VAlign::kBottom, FontWeight::kBold));
   }
   out->add(PopClip{});
   RectShape frame;

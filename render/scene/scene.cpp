@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <utility>
 
 #include "render/scene/scene_style.h"
@@ -117,6 +118,7 @@ SceneBuilder::SceneBuilder(const Timeline& timeline) : timeline_(timeline) {
   const Network& g = timeline.header().network;
   nodes_.reserve(static_cast<size_t>(g.node_count()));
   for (const Node& n : g.nodes()) nodes_.push_back({n.x, n.y});
+  node_names_ = std::make_shared<const NodeNames>(g);
   // Each road once, in the order of its first arc; two-way when both directions exist.
   std::map<std::pair<int, int>, size_t> seen;
   for (const Arc& arc : g.arcs()) {
@@ -142,6 +144,7 @@ void SceneBuilder::build(double t, const SceneOptions& options, Scene* out) {
   out->max_x = g.max_x();
   out->max_y = g.max_y();
   out->nodes = nodes_;
+  out->node_names = node_names_;
   out->roads = roads_;
   out->trail_s = options.trail_s;
   out->fade_trails = options.fade_trails;

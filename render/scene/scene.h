@@ -7,6 +7,7 @@
 // A scene is in the network's coordinates (metres, y up). It knows nothing of pages,
 // pixels, Cairo or GL, so tests compare scenes exactly.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "render/scene/vehicle_path.h"
 #include "replay/state.h"
 #include "replay/timeline.h"
+#include "sim/node_names.h"
 
 namespace loopscope {
 
@@ -88,6 +90,7 @@ struct Scene {
   double t_s = 0.0;
   double min_x = 0.0, min_y = 0.0, max_x = 0.0, max_y = 0.0;  // the network's extent
   std::vector<Point> nodes;                                   // by index, metres
+  std::shared_ptr<const NodeNames> node_names;  // what node labels say (sim/node_names.h)
   std::vector<SceneRoad> roads;
   std::vector<SceneObstacle> obstacles;  // ascending nodes
   std::vector<SceneTrail> trails;        // by vehicle
@@ -116,6 +119,7 @@ class SceneBuilder {
  private:
   const Timeline& timeline_;
   std::vector<Point> nodes_;
+  std::shared_ptr<const NodeNames> node_names_;
   std::vector<SceneRoad> roads_;
   TraceState state_;
   std::vector<int> active_;

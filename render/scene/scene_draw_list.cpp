@@ -152,7 +152,7 @@ void append_scene_labels(const Scene& scene, const Camera& camera, const SceneSt
     for (size_t v = 0; v < scene.nodes.size(); ++v) {
       const Point p = camera.to_page(scene.nodes[v].x, scene.nodes[v].y);
       TextShape t;
-      t.text = std::to_string(v);
+      t.text = scene.node_names ? (*scene.node_names)(static_cast<int>(v)) : std::to_string(v);
       t.position = {p.x + style.u(2.2), p.y - style.u(1.6)};
       t.size = style.u(style.label_size);
       t.color = style.label;

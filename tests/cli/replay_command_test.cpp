@@ -2,7 +2,9 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -57,6 +59,46 @@ TEST(ReplayCommand, StateOutsideTheTracesTimeSpanIsRefused) {
         << r.err;
     EXPECT_EQ(r.out, "");
   }
+}
+
+// A copy of `name` whose network calls its nodes as a user's file would.
+std::string trace_with_node_ids(const std::string& name, const std::vector<std::string>& ids) {
+  std::ifstream in(trace(name));
+  std::string header, rest, line;
+  std::getline(in, header);
+  while (std::getline(in, line)) rest += line + "\n";
+  auto j = nlohmann::json::parse(header);
+  for (size_t k = 0; k < ids.size(); ++k) j["network"]["nodes"][k]["id"] = ids[k];
+  const fs::path out = scratch("ids_" + name);
+  std::ofstream(out) << j.dump() << "\n" << rest;
+  return out.string();
+}
+
+TEST(ReplayCommand, NodesAreNamedByTheFilesIds) {
+  const std::vector<std::string> ids = {"home", "P", "A", "Q", "B", "goal"};
+  const std::string loop = trace_with_node_ids("loop_c4.jsonl", ids);
+  auto r = run_loopscope("replay loops " + loop);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("oscillates between obstacles A B from 4.00 s"), std::string::npos) << r.out;
+  r = run_loopscope("replay loops --json " + loop);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["loops"][0]["obstacles"], nlohmann::json::parse("[2,4]"));  // indices stay
+  EXPECT_EQ(j["loops"][0]["obstacle_names"], nlohmann::json::parse(R"(["A","B"])"));
+
+  const std::string two = trace_with_node_ids("two_c6.jsonl", ids);
+  r = run_loopscope("replay events " + two + " --to 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("obstacle at A appears"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("v0 departs from home, route home P A Q"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("v0 moves home -> P, arrives 2.000"), std::string::npos) << r.out;
+  r = run_loopscope("replay state " + two + " --at 13");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("active obstacles: A B"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("A->P [12.00, 14.00]"), std::string::npos) << r.out;
+  // The generator's own ids (n0, n1, ...) say no more than the index: numbers, as before.
+  r = run_loopscope("replay loops " + trace("loop_c4.jsonl"));
+  EXPECT_NE(r.out.find("obstacles 2 4 from"), std::string::npos) << r.out;
 }
 
 TEST(ReplayCommand, StateAtTGivesEveryVehicle) {

@@ -2,6 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "render/scene/scene_draw_list.h"
 #include "render/scene/scene_style.h"
 #include "tests/render/render_fixtures.h"
 
@@ -94,6 +101,40 @@ TEST(Scene, ObstaclesArePendingThenActiveThenClearedAndMemoryIsShown) {
   for (const SceneMemory& m : scene.memories) {
     EXPECT_EQ(m.nodes, builder.state().vehicles[m.vehicle].memory);
   }
+}
+
+TEST(Scene, NodeLabelsSayTheFilesIds) {
+  // The loop trace with its nodes named as a user's GraphML would name them.
+  std::ifstream in(testing::render_trace_path("render_loop"));
+  std::string header, rest, line;
+  std::getline(in, header);
+  while (std::getline(in, line)) rest += line + "\n";
+  auto j = nlohmann::json::parse(header);
+  for (auto& node : j["network"]["nodes"]) node["id"] = "x" + node["id"].get<std::string>();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "loopscope_scene_node_ids.jsonl").string();
+  std::ofstream(path) << j.dump() << "\n" << rest;
+  Timeline timeline;
+  ASSERT_TRUE(Timeline::load(path, &timeline).ok());
+  std::filesystem::remove(path);
+
+  SceneBuilder builder(timeline);
+  SceneOptions options;
+  options.node_labels = true;
+  Scene scene;
+  builder.build(13.5, options, &scene);
+  CameraOptions co;
+  co.viewport = {0, 0, 640, 360};
+  DrawList list;
+  append_scene_labels(scene, Camera::fit({scene.min_x, scene.min_y, scene.max_x, scene.max_y}, co),
+                      SceneStyle(), &list);
+  std::vector<std::string> texts;
+  for (const DrawCommand& item : list.commands) {
+    if (const auto* t = std::get_if<TextShape>(&item)) texts.push_back(t->text);
+  }
+  ASSERT_EQ(texts.size(), scene.nodes.size());
+  EXPECT_EQ(texts[testing::kRenderLoopA], "xn" + std::to_string(testing::kRenderLoopA));
+  EXPECT_EQ(texts[0], "xn0");
 }
 
 TEST(Scene, TheSameMomentGivesTheSameScene) {
