@@ -289,6 +289,16 @@ std::vector<Arc> segment_arcs(const NetworkGeneratorOptions& o, const std::vecto
 
 }  // namespace
 
+std::string generated_network_name(const NetworkGeneratorOptions& o) {
+  const NetworkGeneratorOptions paper;
+  const bool paper_shape =
+      o.columns == paper.columns && o.rows == paper.rows && o.target_nodes == paper.target_nodes &&
+      o.target_segments == paper.target_segments && o.spacing_m == paper.spacing_m &&
+      o.target_left_right_s == paper.target_left_right_s;
+  if (paper_shape && o.seed == paper.seed) return "paper86";
+  return "generated" + std::to_string(o.target_nodes) + "-seed" + std::to_string(o.seed);
+}
+
 Network generate_network(const NetworkGeneratorOptions& o) {
   if (Status status = check_generator_options(o); !status.ok()) {
     throw std::invalid_argument(status.message());
@@ -317,7 +327,8 @@ Network generate_network(const NetworkGeneratorOptions& o) {
   std::sort(edges.segments.begin(), edges.segments.end());
   std::vector<Arc> arcs = segment_arcs(o, nodes, edges.segments);
 
-  const Network raw("paper86", nodes, arcs);
+  const std::string name = generated_network_name(o);
+  const Network raw(name, nodes, arcs);
   const std::vector<int> west = west_boundary(raw), east = east_boundary(raw);
   if (static_cast<int>(west.size()) != grid.rows || west.back() != grid.rows - 1 ||
       static_cast<int>(east.size()) != grid.rows || east.front() != raw.node_count() - grid.rows) {
@@ -325,7 +336,7 @@ Network generate_network(const NetworkGeneratorOptions& o) {
   }
   const double scale = o.target_left_right_s / mean_left_right_s(raw);
   for (Arc& arc : arcs) arc.travel_s *= scale;
-  return Network("paper86", std::move(nodes), std::move(arcs));
+  return Network(name, std::move(nodes), std::move(arcs));
 }
 
 }  // namespace loopscope

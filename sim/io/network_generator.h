@@ -5,6 +5,7 @@
 // on any machine.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "sim/base/status.h"
@@ -28,7 +29,12 @@ Status check_generator_options(const NetworkGeneratorOptions& options);
 // to north within a column), removed grid points skipped; arcs are the segments in order of
 // (lower node index, higher node index), each as its forward then its reverse arc.
 // REQUIRES: check_generator_options(options).ok(); throws std::invalid_argument otherwise.
-Network generate_network(const NetworkGeneratorOptions& options = {});  // named "paper86"
+Network generate_network(const NetworkGeneratorOptions& options = {});
+
+// The generated network's name: "paper86" for the default options only (the shipped
+// network); otherwise "generated<nodes>-seed<seed>", so another seed's network is never
+// taken for the paper's.
+std::string generated_network_name(const NetworkGeneratorOptions& options);
 
 // The boundary columns of the left-right pattern (docs/model.md): the nodes whose x lies within 5%
 // of the network's width from its least (west) or greatest (east) x, in index order.

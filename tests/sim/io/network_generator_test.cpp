@@ -196,6 +196,9 @@ TEST(NetworkGenerator, DifferentSeedGivesADifferentNetwork) {
   options.seed = 86162;
   const Network other = generate_network(options);
   EXPECT_FALSE(identical(generate_network(), other));
+  // Another seed's network is not the paper's, and is not named as if it were.
+  EXPECT_EQ(other.name(), "generated86-seed86162");
+  EXPECT_EQ(generated_network_name(NetworkGeneratorOptions{}), "paper86");
   EXPECT_NE(fingerprint(generate_network()), fingerprint(other));
   // Counts and calibration hold for any seed, not just the shipped one.
   EXPECT_EQ(other.node_count(), 86);
