@@ -10,8 +10,12 @@
 
 namespace loopscope {
 
-Network::Network(std::string name, std::vector<Node> nodes, std::vector<Arc> arcs)
-    : name_(std::move(name)), nodes_(std::move(nodes)), arcs_(std::move(arcs)) {
+Network::Network(std::string name, std::vector<Node> nodes, std::vector<Arc> arcs,
+                 NetworkExtras extras)
+    : name_(std::move(name)),
+      nodes_(std::move(nodes)),
+      arcs_(std::move(arcs)),
+      extras_(std::move(extras)) {
   const int n = node_count();
   first_out_.assign(n + 1, 0);
   for (const Arc& a : arcs_) ++first_out_[a.from + 1];
@@ -19,10 +23,13 @@ Network::Network(std::string name, std::vector<Node> nodes, std::vector<Arc> arc
   head_.resize(arcs_.size());
   travel_.resize(arcs_.size());
   std::vector<int> fill(first_out_.begin(), first_out_.end() - 1);
-  for (const Arc& a : arcs_) {  // stable: input order kept within a tail node
+  if (has_shapes()) arc_of_slot_.resize(arcs_.size());
+  for (size_t i = 0; i < arcs_.size(); ++i) {  // stable: input order kept within a tail node
+    const Arc& a = arcs_[i];
     const int slot = fill[a.from]++;
     head_[slot] = a.to;
     travel_[slot] = a.travel_s;
+    if (has_shapes()) arc_of_slot_[slot] = static_cast<int>(i);
   }
   if (n > 0) {
     min_x_ = max_x_ = nodes_[0].x;
@@ -44,8 +51,46 @@ double Network::arc_travel_s(int u, int v) const {
   return best;
 }
 
+namespace {
+// The CSR slot of the fastest arc u->v (the first of equally fast ones), or -1.
+int fastest_slot(const std::vector<int>& first_out, const std::vector<int>& head,
+                 const std::vector<double>& travel, int u, int v) {
+  int best = -1;
+  for (int a = first_out[u]; a < first_out[u + 1]; ++a) {
+    if (head[a] == v && (best < 0 || travel[a] < travel[best])) best = a;
+  }
+  return best;
+}
+}  // namespace
+
 double Network::distance_m(int u, int v) const {
+  if (has_shapes()) {
+    int slot = fastest_slot(first_out_, head_, travel_, u, v);
+    if (slot < 0) slot = fastest_slot(first_out_, head_, travel_, v, u);
+    if (slot >= 0) return arc_length_m(arc_of_slot_[slot]);
+  }
   return std::hypot(nodes_[u].x - nodes_[v].x, nodes_[u].y - nodes_[v].y);
+}
+
+double Network::arc_length_m(int arc) const {
+  const Arc& a = arcs_[arc];
+  const std::span<const ShapePoint> via = arc_via(arc);
+  if (via.empty()) {
+    return std::hypot(nodes_[a.from].x - nodes_[a.to].x, nodes_[a.from].y - nodes_[a.to].y);
+  }
+  double length = 0.0;
+  double x = nodes_[a.from].x, y = nodes_[a.from].y;
+  for (const ShapePoint& p : via) {
+    length += std::hypot(p.x - x, p.y - y);
+    x = p.x;
+    y = p.y;
+  }
+  return length + std::hypot(nodes_[a.to].x - x, nodes_[a.to].y - y);
+}
+
+std::span<const ShapePoint> Network::arc_via(int arc) const {
+  if (extras_.arc_via.empty()) return {};
+  return extras_.arc_via[static_cast<size_t>(arc)];
 }
 
 int Network::two_way_segment_count() const {
@@ -106,6 +151,30 @@ Status check_network(const std::vector<Node>& nodes, const std::vector<Arc>& arc
       return Status::Corrupt(prefix + name + " (" + nodes[a.from].id + " -> " + nodes[a.to].id +
                              "): travel time is too large (limit " +
                              std::to_string(static_cast<int64_t>(limits::kMaxSeconds)) + " s)");
+    }
+  }
+  return Status::Ok();
+}
+
+Status check_network_extras(const NetworkExtras& extras, size_t node_count, size_t arc_count,
+                            const std::string& where) {
+  const std::string prefix = where.empty() ? "" : where + ": ";
+  if (!extras.arc_via.empty() && extras.arc_via.size() != arc_count) {
+    return Status::Corrupt(prefix + "arc shapes: " + std::to_string(extras.arc_via.size()) +
+                           " lists for " + std::to_string(arc_count) + " arcs");
+  }
+  if (!extras.no_through.empty() && extras.no_through.size() != node_count) {
+    return Status::Corrupt(prefix +
+                           "no-through flags: " + std::to_string(extras.no_through.size()) +
+                           " for " + std::to_string(node_count) + " nodes");
+  }
+  for (size_t i = 0; i < extras.arc_via.size(); ++i) {
+    for (const ShapePoint& p : extras.arc_via[i]) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::fabs(p.x) > limits::kMaxCoordinate ||
+          std::fabs(p.y) > limits::kMaxCoordinate) {
+        return Status::Corrupt(prefix + "arc " + std::to_string(i) +
+                               ": a shape point is not a finite coordinate within the limit");
+      }
     }
   }
   return Status::Ok();

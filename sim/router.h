@@ -1,43 +1,70 @@
 #pragma once
-// Dijkstra with node exclusion: the paper's Algorithm 1 without copying the graph.
+// Shortest paths with node exclusion: the paper's Algorithm 1 without copying the graph.
 // One Router per thread: it owns its heap and distance buffers and reuses them, so a
 // query allocates nothing once the buffers have grown to the network's size.
+//
+// Two searches give the same answers, path for path and tie for tie:
+//  - plain Dijkstra (no landmarks): the reference, and what small networks need;
+//  - A* with landmark lower bounds (sim/landmarks.h), for city networks: it settles the
+//    nodes towards the destination only. Its bounds hold with any exclusion set, and ties
+//    are broken by Dijkstra's own rule (below), so its paths are Dijkstra's.
+// Nodes the network marks "no through traffic" (sim/network.h) are never passed: a route
+// may start or end at one, and both searches treat them alike.
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "sim/landmarks.h"
 #include "sim/network.h"
 
 namespace loopscope {
 
 class Router {
  public:
-  // "network" must outlive the Router.
-  explicit Router(const Network& network);
+  // "network" (and "landmarks", when given) must outlive the Router. `landmarks` must have
+  // been computed for this network; it is only read, so one serves every thread's Router.
+  explicit Router(const Network& network, const Landmarks* landmarks = nullptr);
 
   // Shortest path from s to d avoiding the nodes in `excluded` (s and d are never
   // excluded: O' = O \ {s, d}). On success writes the node sequence s..d to *path and
   // returns true; returns false (path cleared) when d cannot be reached.
-  // Ties: the heap is keyed by (distance, node index) and a node's predecessor changes
-  // only on a strictly shorter distance, so the result is deterministic.
+  // Ties: Dijkstra's heap is keyed by (distance, node index) and a node's predecessor
+  // changes only on a strictly shorter distance, so of the nodes u with
+  // dist(u) + travel(u, v) == dist(v), v's predecessor is the one first in (dist, index)
+  // order. The A* search applies that rule explicitly and keeps going until every node that
+  // could be such a u has been settled.
   bool shortest_path(int s, int d, std::span<const int> excluded, std::vector<int>* path);
 
   // Free-flow time of the last path found (seconds).
   double last_distance() const { return last_distance_; }
+  // Nodes settled by the last query (a node settled again after a shorter distance was
+  // found counts again): what the landmarks save.
+  int64_t last_settled() const { return last_settled_; }
+  bool uses_landmarks() const { return landmarks_ != nullptr; }
 
  private:
   struct HeapItem {
+    double key;  // Dijkstra: the distance; A*: distance + lower bound
     double dist;
     int node;
   };
   static bool before(const HeapItem& a, const HeapItem& b) {
-    return a.dist < b.dist || (a.dist == b.dist && a.node < b.node);
+    return a.key < b.key || (a.key == b.key && a.node < b.node);
   }
   void push(HeapItem item);
   HeapItem pop();
+  void begin_query(int s, int d, std::span<const int> excluded);
+  bool dijkstra(int s, int d);
+  bool astar(int s, int d);
+  void choose_landmarks(int s, int d);
+  double lower_bound(int v) const;  // to the current destination; +infinity: unreachable
+  void relax_astar(int u, double du);
+  void write_path(int d, std::vector<int>* path) const;
 
   const Network& network_;
+  const Landmarks* landmarks_;
+  const std::vector<char>& no_through_;
   // Stamped buffers: an entry is valid only when its stamp equals the current query's,
   // which resets all of them in O(1) per query.
   std::vector<uint32_t> seen_stamp_;
@@ -45,9 +72,15 @@ class Router {
   std::vector<uint32_t> settled_stamp_;
   std::vector<double> dist_;
   std::vector<int> pred_;
+  std::vector<double> bound_;  // A*: the lower bound of a seen node
   std::vector<HeapItem> heap_;
+  // A*: the landmarks used for this query and the destination's times to and from them.
+  std::vector<int> active_;
+  std::vector<double> from_to_d_, d_to_;
   uint32_t stamp_ = 0;
+  int source_ = 0;
   double last_distance_ = 0.0;
+  int64_t last_settled_ = 0;
 };
 
 }  // namespace loopscope

@@ -4,7 +4,12 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
+#include <tuple>
 #include <vector>
+
+#include "sim/io/network_generator.h"
+#include "sim/landmarks.h"
 
 namespace loopscope {
 namespace {
@@ -19,8 +24,8 @@ struct Lcg {
 
 // Brute force: enumerate every simple path s..d that avoids `blocked` nodes.
 void enumerate(const Network& g, int u, int d, std::vector<char>& on_path,
-               const std::vector<char>& blocked, double cost, std::vector<int>& path,
-               double* best, std::vector<int>* best_path) {
+               const std::vector<char>& blocked, double cost, std::vector<int>& path, double* best,
+               std::vector<int>* best_path) {
   if (u == d) {
     if (cost < *best) {
       *best = cost;
@@ -116,6 +121,131 @@ TEST(Router, TiesBreakTowardSmallerNodeIndexAndFirstFound) {
   EXPECT_EQ(path, (std::vector<int>{0, 2, 3}));
   ASSERT_TRUE(router.shortest_path(0, 3, {}, &path));
   EXPECT_EQ(path, (std::vector<int>{0, 1, 3}));
+}
+
+// ---------------------------------------------------------------------------------------
+// A* with landmarks against plain Dijkstra, the reference: same found/not found, same path,
+// same distance to the bit, for random exclusion sets.
+
+// A random network: n jittered points, each joined to a few near ones, both ways or one way.
+// `integer_times`: travel times 1..4, so that equal-time routes abound and ties are tested.
+Network random_network(uint64_t seed, int n, bool integer_times) {
+  Lcg rng{seed};
+  std::vector<Node> nodes(n);
+  for (int i = 0; i < n; ++i)
+    nodes[i] = {"v" + std::to_string(i), rng.unit() * 100, rng.unit() * 100};
+  std::vector<Arc> arcs;
+  for (int u = 0; u < n; ++u) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = rng.below(n);
+      if (v == u) continue;
+      const double t = integer_times ? 1.0 + rng.below(4) : 0.5 + rng.unit() * 10;
+      arcs.push_back({u, v, t});
+      if (rng.below(5) != 0) arcs.push_back({v, u, integer_times ? t : 0.5 + rng.unit() * 10});
+    }
+  }
+  return Network("random", std::move(nodes), std::move(arcs));
+}
+
+// Every query on `g` with `queries` random (s, d, exclusion) triples.
+void expect_same_answers(const Network& g, uint64_t seed, int queries, int max_excluded) {
+  const Landmarks landmarks(g);
+  Router plain(g), alt(g, &landmarks);
+  ASSERT_TRUE(alt.uses_landmarks());
+  ASSERT_FALSE(plain.uses_landmarks());
+  Lcg rng{seed};
+  std::vector<int> a, b;
+  int found = 0;
+  int64_t settled_plain = 0, settled_alt = 0;
+  for (int q = 0; q < queries; ++q) {
+    const int s = rng.below(g.node_count()), d = rng.below(g.node_count());
+    std::vector<int> excluded;
+    const int count = rng.below(max_excluded + 1);
+    for (int k = 0; k < count; ++k) excluded.push_back(rng.below(g.node_count()));
+    const bool fa = plain.shortest_path(s, d, excluded, &a);
+    const bool fb = alt.shortest_path(s, d, excluded, &b);
+    ASSERT_EQ(fa, fb) << "query " << q << ": " << s << " -> " << d;
+    ASSERT_EQ(a, b) << "query " << q << ": " << s << " -> " << d;
+    if (fa) {
+      ++found;
+      ASSERT_EQ(plain.last_distance(), alt.last_distance()) << "query " << q;
+      settled_plain += plain.last_settled();
+      settled_alt += alt.last_settled();
+    }
+  }
+  EXPECT_GT(found, queries / 3) << "too few reachable queries to prove much";
+  EXPECT_LT(settled_alt, settled_plain) << "the landmarks should save work";
+}
+
+TEST(Router, LandmarksGiveDijkstrasAnswersOnRandomNetworksWithDistinctTimes) {
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    expect_same_answers(random_network(seed, 300, false), seed * 7, 400, 30);
+  }
+}
+
+TEST(Router, LandmarksGiveDijkstrasAnswersWhenRoutesTie) {
+  for (uint64_t seed = 11; seed <= 16; ++seed) {
+    expect_same_answers(random_network(seed, 300, true), seed * 3, 400, 30);
+  }
+  // A plain grid of unit arcs: almost every query has many equal routes.
+  std::vector<Node> nodes;
+  std::vector<Arc> arcs;
+  const int w = 20;
+  for (int i = 0; i < w * w; ++i) {
+    nodes.push_back(
+        {"g" + std::to_string(i), static_cast<double>(i % w), static_cast<double>(i / w)});
+  }
+  for (int i = 0; i < w * w; ++i) {
+    if (i % w + 1 < w) arcs.push_back({i, i + 1, 1.0}), arcs.push_back({i + 1, i, 1.0});
+    if (i + w < w * w) arcs.push_back({i, i + w, 1.0}), arcs.push_back({i + w, i, 1.0});
+  }
+  expect_same_answers(Network("grid", nodes, arcs), 99, 500, 40);
+}
+
+TEST(Router, LandmarksGiveDijkstrasAnswersOnTheDefaultNetwork) {
+  expect_same_answers(generate_network(), 86, 3000, 20);
+}
+
+TEST(Router, NoThroughNodesAreEndsButNeverPassed) {
+  // 0 - 1 - 2 along the bottom (fast), 0 - 3 - 4 - 2 along the top (slow); 1 is a centroid.
+  std::vector<Node> nodes{{"a", 0, 0}, {"b", 1, 0}, {"c", 2, 0}, {"d", 0, 1}, {"e", 2, 1}};
+  std::vector<Arc> arcs;
+  for (auto [u, v, t] : std::vector<std::tuple<int, int, double>>{
+           {0, 1, 1.0}, {1, 2, 1.0}, {0, 3, 2.0}, {3, 4, 2.0}, {4, 2, 2.0}}) {
+    arcs.push_back({u, v, t});
+    arcs.push_back({v, u, t});
+  }
+  NetworkExtras extras;
+  extras.no_through = {0, 1, 0, 0, 0};
+  const Network g("centroid", nodes, arcs, extras);
+  const Landmarks landmarks(g);
+  Router plain(g), alt(g, &landmarks);
+  for (Router* router : {&plain, &alt}) {
+    std::vector<int> path;
+    ASSERT_TRUE(router->shortest_path(0, 2, {}, &path));
+    EXPECT_EQ(path, (std::vector<int>{0, 3, 4, 2})) << "not through the centroid 1";
+    ASSERT_TRUE(router->shortest_path(1, 2, {}, &path));
+    EXPECT_EQ(path, (std::vector<int>{1, 2})) << "a route may start at a centroid";
+    ASSERT_TRUE(router->shortest_path(0, 1, {}, &path));
+    EXPECT_EQ(path, (std::vector<int>{0, 1})) << "and end at one";
+    const std::vector<int> top{3};
+    EXPECT_FALSE(router->shortest_path(0, 2, top, &path)) << "the only other way is closed";
+  }
+  // Without the flag the bottom road is taken.
+  const Network open("open", nodes, arcs);
+  Router router(open);
+  std::vector<int> path;
+  ASSERT_TRUE(router.shortest_path(0, 2, {}, &path));
+  EXPECT_EQ(path, (std::vector<int>{0, 1, 2}));
+}
+
+TEST(Router, LandmarksGiveDijkstrasAnswersWithNoThroughNodes) {
+  Network base = random_network(21, 300, false);
+  NetworkExtras extras;
+  extras.no_through.assign(300, 0);
+  for (int v = 0; v < 30; ++v) extras.no_through[v] = 1;  // zones first, as TNTP numbers them
+  const Network g("zones", base.nodes(), base.arcs(), extras);
+  expect_same_answers(g, 5, 400, 20);
 }
 
 }  // namespace

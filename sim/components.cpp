@@ -1,0 +1,102 @@
+#include "sim/components.h"
+
+#include <algorithm>
+
+namespace loopscope {
+
+namespace {
+
+// The state of one iterative Tarjan run; see strongly_connected_components.
+class Tarjan {
+ public:
+  explicit Tarjan(const Network& g)
+      : g_(g),
+        index_(static_cast<size_t>(g.node_count()), -1),
+        low_(static_cast<size_t>(g.node_count()), 0),
+        on_stack_(static_cast<size_t>(g.node_count()), 0) {
+    out_.of_node.assign(static_cast<size_t>(g.node_count()), -1);
+  }
+
+  Components Run() {
+    for (int v = 0; v < g_.node_count(); ++v) {
+      if (index_[v] < 0) Visit(v);
+    }
+    for (int c = 0; c < out_.count(); ++c) {
+      if (out_.largest < 0 || out_.sizes[c] > out_.sizes[out_.largest]) out_.largest = c;
+    }
+    return std::move(out_);
+  }
+
+ private:
+  struct Frame {
+    int node;
+    int next_arc;
+  };
+
+  void Open(int v) {
+    index_[v] = low_[v] = next_index_++;
+    stack_.push_back(v);
+    on_stack_[v] = 1;
+    calls_.push_back({v, g_.first_out(v)});
+  }
+
+  void Visit(int root) {
+    Open(root);
+    while (!calls_.empty()) {
+      Frame& f = calls_.back();
+      const int v = f.node;
+      if (f.next_arc < g_.first_out(v + 1)) {
+        const int w = g_.head(f.next_arc++);
+        if (index_[w] < 0) {
+          Open(w);  // invalidates f
+        } else if (on_stack_[w]) {
+          low_[v] = std::min(low_[v], index_[w]);
+        }
+        continue;
+      }
+      calls_.pop_back();
+      if (!calls_.empty()) low_[calls_.back().node] = std::min(low_[calls_.back().node], low_[v]);
+      if (low_[v] == index_[v]) Close(v);
+    }
+  }
+
+  // v is the root of a component: everything above it on the stack belongs to it.
+  void Close(int v) {
+    const int c = out_.count();
+    int size = 0;
+    for (;;) {
+      const int w = stack_.back();
+      stack_.pop_back();
+      on_stack_[w] = 0;
+      out_.of_node[w] = c;
+      ++size;
+      if (w == v) break;
+    }
+    out_.sizes.push_back(size);
+  }
+
+  const Network& g_;
+  std::vector<int> index_, low_;
+  std::vector<char> on_stack_;
+  std::vector<int> stack_;
+  std::vector<Frame> calls_;
+  int next_index_ = 0;
+  Components out_;
+};
+
+}  // namespace
+
+Components strongly_connected_components(const Network& network) { return Tarjan(network).Run(); }
+
+std::vector<int> largest_component_nodes(const Network& network) {
+  const Components c = strongly_connected_components(network);
+  std::vector<int> nodes;
+  if (c.largest < 0) return nodes;
+  nodes.reserve(static_cast<size_t>(c.sizes[c.largest]));
+  for (int v = 0; v < network.node_count(); ++v) {
+    if (c.of_node[v] == c.largest) nodes.push_back(v);
+  }
+  return nodes;
+}
+
+}  // namespace loopscope

@@ -1,0 +1,61 @@
+#pragma once
+// Landmarks for A* search (ALT: A*, Landmarks, Triangle inequality; Goldberg and Harrelson):
+// the free-flow times from and to a few well spread nodes, computed once per network and
+// shared read-only by every thread's Router (sim/router.h).
+//
+// For a landmark L and any nodes v, t, the triangle inequality gives two lower bounds on the
+// time from v to t: d(L,t) - d(L,v) and d(v,L) - d(t,L). Excluding nodes (all the simulator
+// ever does to a query) only removes paths, so times only grow and the bounds stay valid;
+// the same holds for no-through nodes (sim/network.h), which only forbid paths as well.
+//
+// Landmarks are chosen by farthest selection inside the largest strongly connected
+// component: the first is the node farthest (there and back) from that component's
+// lowest-index node, each next one the node whose round trip to the nearest chosen landmark
+// is longest. Ties go to the lowest index, so the choice is a function of the network.
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "sim/network.h"
+
+namespace loopscope {
+
+class Landmarks {
+ public:
+  // How many landmarks a network gets by default (fewer when it has fewer nodes): enough
+  // for tight bounds on city networks at 32 times per node of memory.
+  static constexpr int kDefaultCount = 16;
+
+  Landmarks() = default;
+  // Runs 2 * count Dijkstra searches over the whole network (no exclusions).
+  explicit Landmarks(const Network& network, int count = kDefaultCount);
+
+  int count() const { return count_; }
+  int node_count() const { return node_count_; }
+  const std::vector<int>& nodes() const { return landmarks_; }
+  // Free-flow time from landmark k to v, and from v to landmark k; +infinity when there is
+  // no path.
+  double from_landmark(int k, int v) const { return from_[index(v, k)]; }
+  double to_landmark(int k, int v) const { return to_[index(v, k)]; }
+  // All count() values of node v, landmark order: what a query reads per node.
+  const double* from_row(int v) const { return from_.data() + index(v, 0); }
+  const double* to_row(int v) const { return to_.data() + index(v, 0); }
+
+ private:
+  size_t index(int v, int k) const {
+    return static_cast<size_t>(v) * static_cast<size_t>(count_) + static_cast<size_t>(k);
+  }
+
+  int count_ = 0;
+  int node_count_ = 0;
+  std::vector<int> landmarks_;
+  std::vector<double> from_;  // node-major: node v's count_ values together
+  std::vector<double> to_;
+};
+
+// Free-flow times from `source` to every node (+infinity where unreachable); along reversed
+// arcs when `reverse` (times to `source`). Plain Dijkstra, no exclusions.
+std::vector<double> free_flow_times(const Network& network, int source, bool reverse);
+
+}  // namespace loopscope
