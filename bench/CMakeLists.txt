@@ -19,3 +19,10 @@ loopscope_add_bench(charts_bench SOURCES charts_bench.cpp LIBS loopscope_charts 
 loopscope_add_bench(frames_bench SOURCES frames_bench.cpp LIBS loopscope_frames Threads::Threads)
 # Video encoding in-process against PNG frames + the ffmpeg program, in the same run.
 loopscope_add_bench(video_bench SOURCES video_bench.cpp LIBS loopscope_frames Threads::Threads)
+# The real networks benchmarks may read (../shared/networks beside the project, never needed
+# by the product); a benchmark skips, saying why, when they are absent.
+set(LOOPSCOPE_SHARED_NETWORKS "${CMAKE_SOURCE_DIR}/../shared/networks" CACHE PATH
+    "The shared real networks (TNTP, OSM) for tests and benchmarks")
+# The router on Berlin-Center: plain Dijkstra against A* with landmarks.
+loopscope_add_bench(router_bench SOURCES router_bench.cpp LIBS loopscope_sim_io)
+target_compile_definitions(router_bench PRIVATE LOOPSCOPE_SHARED_NETWORKS="${LOOPSCOPE_SHARED_NETWORKS}")

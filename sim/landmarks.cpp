@@ -14,12 +14,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Arcs by head: the reversed graph's CSR, for times to a node.
-struct ReverseArcs {
-  std::vector<int> first_in;  // node_count + 1
-  std::vector<int> tail;
-  std::vector<double> travel;
-};
+}  // namespace
 
 ReverseArcs reverse_arcs(const Network& g) {
   ReverseArcs r;
@@ -42,9 +37,13 @@ ReverseArcs reverse_arcs(const Network& g) {
   return r;
 }
 
-// One Dijkstra over the CSR `first`/`other`/`travel` (forward or reversed arcs).
+namespace {
+
+// One Dijkstra over the CSR `first`/`other`/`travel` (forward or reversed arcs). A no-through
+// node is reached but never passed, unless it is the source.
 std::vector<double> dijkstra(int n, int source, const std::vector<int>& first,
-                             const std::vector<int>& other, const std::vector<double>& travel) {
+                             const std::vector<int>& other, const std::vector<double>& travel,
+                             const std::vector<char>& no_through) {
   std::vector<double> dist(static_cast<size_t>(n), kInf);
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
@@ -54,6 +53,7 @@ std::vector<double> dijkstra(int n, int source, const std::vector<int>& first,
     const auto [d, u] = heap.top();
     heap.pop();
     if (d > dist[u]) continue;
+    if (u != source && !no_through.empty() && no_through[u]) continue;
     for (int a = first[u]; a < first[u + 1]; ++a) {
       const double nd = d + travel[a];
       if (nd < dist[other[a]]) {
@@ -88,10 +88,12 @@ ForwardArcs forward_arcs(const Network& g) {
 std::vector<double> free_flow_times(const Network& network, int source, bool reverse) {
   if (reverse) {
     const ReverseArcs r = reverse_arcs(network);
-    return dijkstra(network.node_count(), source, r.first_in, r.tail, r.travel);
+    return dijkstra(network.node_count(), source, r.first_in, r.tail, r.travel,
+                    network.no_through_flags());
   }
   const ForwardArcs f = forward_arcs(network);
-  return dijkstra(network.node_count(), source, f.first_out, f.head, f.travel);
+  return dijkstra(network.node_count(), source, f.first_out, f.head, f.travel,
+                  network.no_through_flags());
 }
 
 Landmarks::Landmarks(const Network& network, int count) : node_count_(network.node_count()) {
@@ -102,7 +104,9 @@ Landmarks::Landmarks(const Network& network, int count) : node_count_(network.no
   to_.assign(from_.size(), kInf);
   if (count_ == 0) return;
   const ForwardArcs f = forward_arcs(network);
-  const ReverseArcs r = reverse_arcs(network);
+  reverse_ = reverse_arcs(network);
+  const ReverseArcs& r = reverse_;
+  const std::vector<char>& no_through = network.no_through_flags();
   // round_trip[v]: the round trip from v to its nearest chosen landmark (to the seed at
   // first); the next landmark is the component's node where it is longest.
   std::vector<double> round_trip(static_cast<size_t>(n), kInf);
@@ -115,15 +119,17 @@ Landmarks::Landmarks(const Network& network, int count) : node_count_(network.no
   };
   {
     const int seed = component.front();
-    const std::vector<double> out = dijkstra(n, seed, f.first_out, f.head, f.travel);
-    const std::vector<double> back = dijkstra(n, seed, r.first_in, r.tail, r.travel);
+    const std::vector<double> out = dijkstra(n, seed, f.first_out, f.head, f.travel, no_through);
+    const std::vector<double> back = dijkstra(n, seed, r.first_in, r.tail, r.travel, no_through);
     for (int v : component) round_trip[v] = out[v] + back[v];
   }
   for (int k = 0; k < count_; ++k) {
     const int landmark = farthest();
     landmarks_.push_back(landmark);
-    const std::vector<double> out = dijkstra(n, landmark, f.first_out, f.head, f.travel);
-    const std::vector<double> back = dijkstra(n, landmark, r.first_in, r.tail, r.travel);
+    const std::vector<double> out =
+        dijkstra(n, landmark, f.first_out, f.head, f.travel, no_through);
+    const std::vector<double> back =
+        dijkstra(n, landmark, r.first_in, r.tail, r.travel, no_through);
     for (int v = 0; v < n; ++v) {
       from_[index(v, k)] = out[v];
       to_[index(v, k)] = back[v];

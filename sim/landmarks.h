@@ -5,8 +5,11 @@
 //
 // For a landmark L and any nodes v, t, the triangle inequality gives two lower bounds on the
 // time from v to t: d(L,t) - d(L,v) and d(v,L) - d(t,L). Excluding nodes (all the simulator
-// ever does to a query) only removes paths, so times only grow and the bounds stay valid;
-// the same holds for no-through nodes (sim/network.h), which only forbid paths as well.
+// ever does to a query) only removes paths, so times only grow and the bounds stay valid.
+// Times here respect no-through nodes (sim/network.h) as routes do: such a node ends a path
+// but is never passed. A bound then needs its joining node (v, or t) to be passable, which
+// the router checks (zone centroids with near-free connectors would otherwise make every
+// bound near zero).
 //
 // Landmarks are chosen by farthest selection inside the largest strongly connected
 // component: the first is the node farthest (there and back) from that component's
@@ -20,6 +23,14 @@
 #include "sim/network.h"
 
 namespace loopscope {
+
+// The arcs by head: the reversed graph as CSR arrays, for searches towards a node.
+struct ReverseArcs {
+  std::vector<int> first_in;  // node_count + 1: in-arcs of v are [first_in[v], first_in[v+1])
+  std::vector<int> tail;
+  std::vector<double> travel;
+};
+ReverseArcs reverse_arcs(const Network& network);
 
 class Landmarks {
  public:
@@ -41,6 +52,8 @@ class Landmarks {
   // All count() values of node v, landmark order: what a query reads per node.
   const double* from_row(int v) const { return from_.data() + index(v, 0); }
   const double* to_row(int v) const { return to_.data() + index(v, 0); }
+  // The network's reversed arcs, kept for the router's search back from the destination.
+  const ReverseArcs& reverse() const { return reverse_; }
 
  private:
   size_t index(int v, int k) const {
@@ -52,10 +65,12 @@ class Landmarks {
   std::vector<int> landmarks_;
   std::vector<double> from_;  // node-major: node v's count_ values together
   std::vector<double> to_;
+  ReverseArcs reverse_;
 };
 
 // Free-flow times from `source` to every node (+infinity where unreachable); along reversed
-// arcs when `reverse` (times to `source`). Plain Dijkstra, no exclusions.
+// arcs when `reverse` (times to `source`). Plain Dijkstra, no exclusions; no-through nodes
+// are reached, never passed.
 std::vector<double> free_flow_times(const Network& network, int source, bool reverse);
 
 }  // namespace loopscope

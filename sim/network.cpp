@@ -23,13 +23,13 @@ Network::Network(std::string name, std::vector<Node> nodes, std::vector<Arc> arc
   head_.resize(arcs_.size());
   travel_.resize(arcs_.size());
   std::vector<int> fill(first_out_.begin(), first_out_.end() - 1);
-  if (has_shapes()) arc_of_slot_.resize(arcs_.size());
+  if (has_arc_lengths()) arc_of_slot_.resize(arcs_.size());
   for (size_t i = 0; i < arcs_.size(); ++i) {  // stable: input order kept within a tail node
     const Arc& a = arcs_[i];
     const int slot = fill[a.from]++;
     head_[slot] = a.to;
     travel_[slot] = a.travel_s;
-    if (has_shapes()) arc_of_slot_[slot] = static_cast<int>(i);
+    if (has_arc_lengths()) arc_of_slot_[slot] = static_cast<int>(i);
   }
   if (n > 0) {
     min_x_ = max_x_ = nodes_[0].x;
@@ -64,7 +64,7 @@ int fastest_slot(const std::vector<int>& first_out, const std::vector<int>& head
 }  // namespace
 
 double Network::distance_m(int u, int v) const {
-  if (has_shapes()) {
+  if (has_arc_lengths()) {
     int slot = fastest_slot(first_out_, head_, travel_, u, v);
     if (slot < 0) slot = fastest_slot(first_out_, head_, travel_, v, u);
     if (slot >= 0) return arc_length_m(arc_of_slot_[slot]);
@@ -73,6 +73,7 @@ double Network::distance_m(int u, int v) const {
 }
 
 double Network::arc_length_m(int arc) const {
+  if (!extras_.arc_length_m.empty()) return extras_.arc_length_m[static_cast<size_t>(arc)];
   const Arc& a = arcs_[arc];
   const std::span<const ShapePoint> via = arc_via(arc);
   if (via.empty()) {
@@ -162,6 +163,17 @@ Status check_network_extras(const NetworkExtras& extras, size_t node_count, size
   if (!extras.arc_via.empty() && extras.arc_via.size() != arc_count) {
     return Status::Corrupt(prefix + "arc shapes: " + std::to_string(extras.arc_via.size()) +
                            " lists for " + std::to_string(arc_count) + " arcs");
+  }
+  if (!extras.arc_length_m.empty() && extras.arc_length_m.size() != arc_count) {
+    return Status::Corrupt(prefix + "arc lengths: " + std::to_string(extras.arc_length_m.size()) +
+                           " for " + std::to_string(arc_count) + " arcs");
+  }
+  for (size_t i = 0; i < extras.arc_length_m.size(); ++i) {
+    const double m = extras.arc_length_m[i];
+    if (!std::isfinite(m) || m < 0 || m > limits::kMaxCoordinate) {
+      return Status::Corrupt(prefix + "arc " + std::to_string(i) +
+                             ": length must be a finite number >= 0 within the limit");
+    }
   }
   if (!extras.no_through.empty() && extras.no_through.size() != node_count) {
     return Status::Corrupt(prefix +

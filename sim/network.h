@@ -48,6 +48,9 @@ struct NetworkExtras {
   // By arc (input order), empty or one list per arc: the points between the arc's ends; an
   // empty list is a straight arc.
   std::vector<std::vector<ShapePoint>> arc_via;
+  // By arc, empty or one per arc: the road's length in metres when the file gives it (TNTP),
+  // which then counts instead of the shape's or the Euclidean one. >= 0.
+  std::vector<double> arc_length_m;
   // By node, empty or one flag per node: 1 = no through traffic (a route may start or end
   // there, never pass it).
   std::vector<char> no_through;
@@ -81,11 +84,14 @@ class Network {
   // v->u's, the way a backtrack goes), which is its shape's length when it has one and
   // otherwise, as for a pair with no arc, the Euclidean distance between the two nodes.
   double distance_m(int u, int v) const;
-  // An arc's length (input order): its shape's, else Euclidean between its ends.
+  // An arc's length (input order): the one the file gave, else its shape's, else Euclidean
+  // between its ends.
   double arc_length_m(int arc) const;
 
   // Optional data (NetworkExtras); empty spans and lists when the network has none.
   bool has_shapes() const { return !extras_.arc_via.empty(); }
+  // Whether arcs have lengths of their own (shapes or given lengths).
+  bool has_arc_lengths() const { return has_shapes() || !extras_.arc_length_m.empty(); }
   // The points between arc `arc`'s ends (input order); empty for a straight arc.
   std::span<const ShapePoint> arc_via(int arc) const;
   bool has_no_through() const { return !extras_.no_through.empty(); }
@@ -110,7 +116,7 @@ class Network {
   std::vector<int> first_out_;  // node_count + 1
   std::vector<int> head_;
   std::vector<double> travel_;
-  std::vector<int> arc_of_slot_;  // CSR slot -> input arc, only when there are shapes
+  std::vector<int> arc_of_slot_;  // CSR slot -> input arc, only when arcs have lengths
   NetworkExtras extras_;
   double min_x_ = 0, max_x_ = 0, min_y_ = 0, max_y_ = 0;
 };

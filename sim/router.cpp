@@ -31,33 +31,39 @@ Router::Router(const Network& network, const Landmarks* landmarks)
       dist_(network.node_count(), 0.0),
       pred_(network.node_count(), -1) {
   heap_.reserve(network.arc_count() + 1);
-  if (landmarks_) bound_.resize(network.node_count(), 0.0);
+  if (landmarks_) {
+    bound_.resize(network.node_count(), 0.0);
+    back_settled_stamp_.resize(network.node_count(), 0);
+    back_seen_stamp_.resize(network.node_count(), 0);
+    back_dist_.resize(network.node_count(), 0.0);
+    back_bound_.resize(network.node_count(), 0.0);
+  }
 }
 
-void Router::push(HeapItem item) {
-  heap_.push_back(item);
-  size_t i = heap_.size() - 1;
+void Router::push(std::vector<HeapItem>& heap, HeapItem item) {
+  heap.push_back(item);
+  size_t i = heap.size() - 1;
   while (i > 0) {
     const size_t parent = (i - 1) / 2;
-    if (!before(heap_[i], heap_[parent])) break;
-    std::swap(heap_[i], heap_[parent]);
+    if (!before(heap[i], heap[parent])) break;
+    std::swap(heap[i], heap[parent]);
     i = parent;
   }
 }
 
-Router::HeapItem Router::pop() {
-  const HeapItem top = heap_.front();
-  heap_.front() = heap_.back();
-  heap_.pop_back();
-  const size_t n = heap_.size();
+Router::HeapItem Router::pop(std::vector<HeapItem>& heap) {
+  const HeapItem top = heap.front();
+  heap.front() = heap.back();
+  heap.pop_back();
+  const size_t n = heap.size();
   size_t i = 0;
   for (;;) {
     const size_t l = 2 * i + 1;
     if (l >= n) break;
     size_t best = l;
-    if (l + 1 < n && before(heap_[l + 1], heap_[l])) best = l + 1;
-    if (!before(heap_[best], heap_[i])) break;
-    std::swap(heap_[i], heap_[best]);
+    if (l + 1 < n && before(heap[l + 1], heap[l])) best = l + 1;
+    if (!before(heap[best], heap[i])) break;
+    std::swap(heap[i], heap[best]);
     i = best;
   }
   return top;
@@ -68,6 +74,8 @@ void Router::begin_query(int s, int d, std::span<const int> excluded) {
     std::fill(seen_stamp_.begin(), seen_stamp_.end(), 0);
     std::fill(excluded_stamp_.begin(), excluded_stamp_.end(), 0);
     std::fill(settled_stamp_.begin(), settled_stamp_.end(), 0);
+    std::fill(back_settled_stamp_.begin(), back_settled_stamp_.end(), 0);
+    std::fill(back_seen_stamp_.begin(), back_seen_stamp_.end(), 0);
     stamp_ = 1;
   }
   for (int v : excluded) {
@@ -98,9 +106,9 @@ void Router::write_path(int d, std::vector<int>* path) const {
 
 bool Router::dijkstra(int s, int d) {
   const uint32_t stamp = stamp_;
-  push({0.0, 0.0, s});
+  push(heap_, {0.0, 0.0, s});
   while (!heap_.empty()) {
-    const HeapItem item = pop();
+    const HeapItem item = pop(heap_);
     const int u = item.node;
     if (settled_stamp_[u] == stamp || item.dist > dist_[u]) continue;  // stale entry
     settled_stamp_[u] = stamp;
@@ -115,25 +123,30 @@ bool Router::dijkstra(int s, int d) {
         seen_stamp_[v] = stamp;
         dist_[v] = nd;
         pred_[v] = u;
-        push({nd, nd, v});
+        push(heap_, {nd, nd, v});
       }
     }
   }
   return false;
 }
 
-// The landmarks whose bounds are best at the source; the destination's rows read once.
+// The landmarks whose bounds are best at the source; the source's and the destination's rows
+// read once.
 void Router::choose_landmarks(int s, int d) {
   const int k_count = landmarks_->count();
   from_to_d_.assign(landmarks_->from_row(d), landmarks_->from_row(d) + k_count);
   d_to_.assign(landmarks_->to_row(d), landmarks_->to_row(d) + k_count);
+  from_to_s_.assign(landmarks_->from_row(s), landmarks_->from_row(s) + k_count);
+  s_to_.assign(landmarks_->to_row(s), landmarks_->to_row(s) + k_count);
+  // A bound through a landmark joins two paths at a node, which must be passable: at d for
+  // d(v,L) - d(d,L), at s for d(L,v) - d(L,s).
+  use_to_bounds_ = no_through_.empty() || !no_through_[d];
+  use_from_bounds_ = no_through_.empty() || !no_through_[s];
   std::vector<std::pair<double, int>> ranked;
   ranked.reserve(static_cast<size_t>(k_count));
-  const double* from_s = landmarks_->from_row(s);
-  const double* to_s = landmarks_->to_row(s);
   for (int k = 0; k < k_count; ++k) {
-    const double a = from_s[k] == kInf ? -kInf : from_to_d_[k] - from_s[k];
-    const double b = d_to_[k] == kInf ? -kInf : to_s[k] - d_to_[k];
+    const double a = from_to_s_[k] == kInf ? -kInf : from_to_d_[k] - from_to_s_[k];
+    const double b = d_to_[k] == kInf || !use_to_bounds_ ? -kInf : s_to_[k] - d_to_[k];
     ranked.push_back({-std::max(a, b), k});  // best first, then the lower index
   }
   std::sort(ranked.begin(), ranked.end());
@@ -141,17 +154,69 @@ void Router::choose_landmarks(int s, int d) {
   for (int k = 0; k < std::min(k_count, kActiveLandmarks); ++k) active_.push_back(ranked[k].second);
 }
 
-// max over the active landmarks L of d(L,d) - d(L,v) and d(v,L) - d(d,L), where defined
-// (docs in sim/landmarks.h); +infinity when v provably cannot reach d.
-double Router::lower_bound(int v) const {
+bool Router::passable(int v) const { return no_through_.empty() || !no_through_[v]; }
+
+// A lower bound on the time from v to d: max over the active landmarks L of d(L,d) - d(L,v)
+// and d(v,L) - d(d,L), where defined (sim/landmarks.h); +infinity when v provably cannot
+// reach d. Not shrunk.
+double Router::bound_to_d(int v) const {
   const double* from_v = landmarks_->from_row(v);
   const double* to_v = landmarks_->to_row(v);
   double best = 0.0;
   for (int k : active_) {
     if (from_v[k] != kInf) best = std::max(best, from_to_d_[k] - from_v[k]);
-    if (d_to_[k] != kInf) best = std::max(best, to_v[k] - d_to_[k]);
+    if (use_to_bounds_ && d_to_[k] != kInf) best = std::max(best, to_v[k] - d_to_[k]);
   }
-  return best == kInf ? kInf : best * (1.0 - kBoundShrink);
+  return best;
+}
+
+// A lower bound on the time from s to v, the same way: d(L,v) - d(L,s), d(s,L) - d(v,L).
+double Router::bound_from_s(int v) const {
+  const double* from_v = landmarks_->from_row(v);
+  const double* to_v = landmarks_->to_row(v);
+  const bool join_at_v = passable(v);
+  double best = 0.0;
+  for (int k : active_) {
+    if (use_from_bounds_ && from_to_s_[k] != kInf) best = std::max(best, from_v[k] - from_to_s_[k]);
+    if (join_at_v && to_v[k] != kInf) best = std::max(best, s_to_[k] - to_v[k]);
+  }
+  return best;
+}
+
+double Router::shrunk(double bound) { return bound == kInf ? kInf : bound * (1.0 - kBoundShrink); }
+
+// The potential of the first phase: half the bound to d less half the bound from s (Ikeda's
+// average potential, consistent both ways, so each search settles nodes at their exact
+// times); +infinity when v cannot be on an s-d path. The search back uses its negation.
+double Router::potential(int v) const {
+  if (v != source_ && v != target_ && !passable(v)) return 0.0;  // never expanded: no need
+  const double to_d = bound_to_d(v), from_s = bound_from_s(v);
+  if (to_d == kInf || from_s == kInf) return kInf;
+  return 0.5 * (to_d - from_s);
+}
+
+// The forward search's key offset for v: the potential in the first phase; in the second a
+// lower bound (shrunk) from what the search back proved: exact inside it, and outside it its
+// radius less v's backward potential, or the landmarks' bound if larger.
+double Router::lower_bound(int v) const {
+  if (!second_phase_) return potential(v);
+  // A node that may not be passed is never expanded, so it needs no bound (and the
+  // landmarks' would join paths at it).
+  if (v != source_ && !passable(v)) return 0.0;
+  if (back_settled_stamp_[v] == stamp_) return shrunk(back_dist_[v]);
+  if (back_radius_ == kInf) return kInf;  // the search back found every node that reaches d
+  double best = bound_to_d(v);
+  if (best == kInf) return kInf;
+  const double p = potential(v);
+  if (p != kInf) best = std::max(best, back_radius_ + p);  // back key >= radius: -p is v's
+  return shrunk(best);
+}
+
+void Router::meet(int v) {
+  if (back_seen_stamp_[v] == stamp_ && seen_stamp_[v] == stamp_ &&
+      (passable(v) || v == source_ || v == target_)) {
+    meeting_ = std::min(meeting_, dist_[v] + back_dist_[v]);
+  }
 }
 
 void Router::relax_astar(int u, double du) {
@@ -166,12 +231,14 @@ void Router::relax_astar(int u, double du) {
       bound_[v] = h;
       dist_[v] = nd;
       pred_[v] = u;
-      if (h != kInf) push({nd + h, nd, v});
+      if (h != kInf) push(heap_, {nd + h, nd, v});
+      meet(v);
     } else if (nd < dist_[v]) {
       dist_[v] = nd;
       pred_[v] = u;
       settled_stamp_[v] = 0;  // settled too early (a rounding-level inconsistency): again
-      if (bound_[v] != kInf) push({nd + bound_[v], nd, v});
+      if (bound_[v] != kInf) push(heap_, {nd + bound_[v], nd, v});
+      meet(v);
     } else if (nd == dist_[v] && pred_[v] != u) {
       // Dijkstra's tie rule: the predecessor first in (dist, index) order, and only one
       // Dijkstra would have settled before v.
@@ -183,16 +250,116 @@ void Router::relax_astar(int u, double du) {
   }
 }
 
-bool Router::astar(int s, int d) {
-  choose_landmarks(s, d);
+// One step of the search back from d along reversed arcs, an A* towards s, with the
+// query's exclusions; a node is passed when its in-arcs are followed (d, the path's end,
+// may be a no-through node).
+void Router::settle_backward() {
+  const ReverseArcs& r = landmarks_->reverse();
+  const uint32_t stamp = stamp_;
+  const HeapItem item = pop(back_heap_);
+  const int v = item.node;
+  back_settled_stamp_[v] = stamp;
+  ++last_settled_;
+  if (v != target_ && !passable(v)) return;
+  for (int a = r.first_in[v]; a < r.first_in[v + 1]; ++a) {
+    const int u = r.tail[a];
+    if (excluded_stamp_[u] == stamp) continue;
+    const double nd = item.dist + r.travel[a];
+    if (back_seen_stamp_[u] != stamp) {
+      back_seen_stamp_[u] = stamp;
+      const double p = potential(u);
+      back_bound_[u] = p == kInf ? kInf : -p;
+    } else if (!(nd < back_dist_[u])) {
+      continue;
+    }
+    back_dist_[u] = nd;
+    back_settled_stamp_[u] = 0;
+    if (back_bound_[u] != kInf) push(back_heap_, {nd + back_bound_[u], nd, u});
+    meet(u);
+  }
+}
+
+void Router::settle_forward() {
+  const HeapItem item = pop(heap_);
+  const int u = item.node;
+  settled_stamp_[u] = stamp_;
+  ++last_settled_;
+  if (u == target_ || (u != source_ && !passable(u))) return;
+  relax_astar(u, dist_[u]);
+}
+
+// Drops the entries at the top of a heap that a shorter distance or a settle made stale.
+void Router::drop_stale() {
+  while (!heap_.empty() && (settled_stamp_[heap_.front().node] == stamp_ ||
+                            heap_.front().dist != dist_[heap_.front().node])) {
+    pop(heap_);
+  }
+  while (!back_heap_.empty() && (back_settled_stamp_[back_heap_.front().node] == stamp_ ||
+                                 back_heap_.front().dist != back_dist_[back_heap_.front().node])) {
+    pop(back_heap_);
+  }
+}
+
+// Phase 1: both searches in turn, until their next keys add up to the best s-d length met.
+// False when one runs out before they meet: d cannot be reached.
+bool Router::search_both_ways(int s, int d) {
+  second_phase_ = false;
+  meeting_ = kInf;
   const double hs = lower_bound(s);
   if (hs == kInf) return false;
   bound_[s] = hs;
-  push({hs, 0.0, s});
-  double limit = kInf;  // once d is settled: the largest key still worth settling
-  bool found = false;
+  push(heap_, {hs, 0.0, s});
+  back_seen_stamp_[d] = stamp_;
+  back_dist_[d] = 0.0;
+  const double pd = potential(d);
+  if (pd == kInf) return false;
+  back_bound_[d] = -pd;
+  push(back_heap_, {back_bound_[d], 0.0, d});
+  meet(d);
+  for (bool forward = true;; forward = !forward) {
+    drop_stale();
+    if (heap_.empty() || back_heap_.empty()) return meeting_ != kInf;
+    if (heap_.front().key + back_heap_.front().key >= meeting_) return true;
+    if (forward) {
+      settle_forward();
+    } else {
+      settle_backward();
+    }
+  }
+}
+
+// Phase 2: the forward search goes on with what the search back proved, its open nodes
+// given their new bounds.
+void Router::start_second_phase() {
+  drop_stale();
+  back_radius_ = back_heap_.empty() ? kInf : back_heap_.front().key;
+  second_phase_ = true;
+  std::vector<HeapItem> open;
+  open.swap(heap_);
+  heap_.clear();
+  for (const HeapItem& item : open) {
+    const int v = item.node;
+    if (settled_stamp_[v] == stamp_ || item.dist != dist_[v]) continue;
+    bound_[v] = lower_bound(v);
+    if (bound_[v] != kInf) push(heap_, {item.dist + bound_[v], item.dist, v});
+  }
+  open.clear();
+  open.swap(heap_spare_);  // keep the capacity of both buffers
+  heap_spare_.swap(open);
+}
+
+bool Router::astar(int s, int d) {
+  target_ = d;
+  if (s == d) return true;
+  back_heap_.clear();
+  choose_landmarks(s, d);
+  if (!search_both_ways(s, d)) return false;
+  start_second_phase();
+  bool found = settled_stamp_[d] == stamp_;
+  // Once d is settled: the largest key still worth settling (tie predecessors).
+  double limit = found ? dist_[d] + kTieMargin * std::max(1.0, dist_[d]) : kInf;
   while (!heap_.empty()) {
-    const HeapItem item = pop();
+    const HeapItem item = pop(heap_);
     if (item.key > limit) break;
     const int u = item.node;
     if (settled_stamp_[u] == stamp_ || item.dist != dist_[u]) continue;  // stale entry
@@ -203,7 +370,7 @@ bool Router::astar(int s, int d) {
       limit = dist_[d] + kTieMargin * std::max(1.0, dist_[d]);
       continue;
     }
-    if (u != s && !no_through_.empty() && no_through_[u]) continue;
+    if (u != s && !passable(u)) continue;
     relax_astar(u, dist_[u]);
   }
   return found;

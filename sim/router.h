@@ -6,8 +6,12 @@
 // Two searches give the same answers, path for path and tie for tie:
 //  - plain Dijkstra (no landmarks): the reference, and what small networks need;
 //  - A* with landmark lower bounds (sim/landmarks.h), for city networks: it settles the
-//    nodes towards the destination only. Its bounds hold with any exclusion set, and ties
-//    are broken by Dijkstra's own rule (below), so its paths are Dijkstra's.
+//    nodes towards the destination only. First a small Dijkstra search back from the
+//    destination (with the query's exclusions) gives exact remaining times inside its ball
+//    and its radius as a bound outside it, and proves most unreachable destinations (the
+//    ball runs out) at once; then A* forward with the larger of those and the landmark
+//    bounds. The bounds hold with any exclusion set, and ties are broken by Dijkstra's own
+//    rule (below), so its paths are Dijkstra's.
 // Nodes the network marks "no through traffic" (sim/network.h) are never passed: a route
 // may start or end at one, and both searches treat them alike.
 
@@ -52,13 +56,26 @@ class Router {
   static bool before(const HeapItem& a, const HeapItem& b) {
     return a.key < b.key || (a.key == b.key && a.node < b.node);
   }
-  void push(HeapItem item);
-  HeapItem pop();
+  static void push(std::vector<HeapItem>& heap, HeapItem item);
+  static HeapItem pop(std::vector<HeapItem>& heap);
+  static double shrunk(double bound);
   void begin_query(int s, int d, std::span<const int> excluded);
   bool dijkstra(int s, int d);
-  bool astar(int s, int d);
+  bool passable(int v) const;
+  // A*: landmarks and bounds.
   void choose_landmarks(int s, int d);
-  double lower_bound(int v) const;  // to the current destination; +infinity: unreachable
+  double bound_to_d(int v) const;
+  double bound_from_s(int v) const;
+  double potential(int v) const;
+  double lower_bound(int v) const;  // the forward search's; +infinity: v cannot reach d
+  // A*: the two phases (router.cpp says how they fit).
+  bool astar(int s, int d);
+  bool search_both_ways(int s, int d);
+  void start_second_phase();
+  void settle_forward();
+  void settle_backward();
+  void drop_stale();
+  void meet(int v);
   void relax_astar(int u, double du);
   void write_path(int d, std::vector<int>* path) const;
 
@@ -73,10 +90,21 @@ class Router {
   std::vector<double> dist_;
   std::vector<int> pred_;
   std::vector<double> bound_;  // A*: the lower bound of a seen node
-  std::vector<HeapItem> heap_;
+  std::vector<HeapItem> heap_, heap_spare_;
+  // A*: the search back from the destination (towards s, bounded by landmarks too).
+  std::vector<HeapItem> back_heap_;
+  std::vector<uint32_t> back_settled_stamp_, back_seen_stamp_;
+  std::vector<double> back_dist_;
+  std::vector<double> back_bound_;  // its potential of a node it has seen
+  // Every node the search back has not settled has back_dist + back_bound >= this.
+  double back_radius_ = 0.0;
+  double meeting_ = 0.0;  // the shortest s-d length found where the searches met
+  bool second_phase_ = false;
+  int target_ = 0;
   // A*: the landmarks used for this query and the destination's times to and from them.
   std::vector<int> active_;
-  std::vector<double> from_to_d_, d_to_;
+  std::vector<double> from_to_d_, d_to_, from_to_s_, s_to_;
+  bool use_to_bounds_ = true, use_from_bounds_ = true;
   uint32_t stamp_ = 0;
   int source_ = 0;
   double last_distance_ = 0.0;

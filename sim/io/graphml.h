@@ -17,14 +17,10 @@
 #include <string_view>
 
 #include "sim/base/status.h"
+#include "sim/io/network_load_options.h"
 #include "sim/network.h"
 
 namespace loopscope {
-
-struct NetworkLoadOptions {
-  // For GraphML edges that have a `length` but neither a travel time nor `speed_kph`.
-  double default_speed_kph = 50.0;
-};
 
 Status load_graphml(const std::string& path, Network* out, const NetworkLoadOptions& options = {});
 // The same from memory; `name` stands for the path in messages and names the network when

@@ -4,10 +4,12 @@
 
 #include "sim/io/network_json.h"
 #include "sim/io/network_text.h"
+#include "sim/io/tntp.h"
 
 namespace loopscope {
 
 Status load_network(const std::string& path, Network* out, const NetworkLoadOptions& options) {
+  if (is_tntp_network_path(path)) return load_tntp_network(path, options.tntp, out);
   std::string text;
   if (Status s = network_text::read_network_file(path, &text); !s.ok()) return s;
   const std::string_view body = network_text::strip_bom(text);

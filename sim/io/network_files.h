@@ -1,7 +1,8 @@
 #pragma once
-// A network file of either format, picked by its content: GraphML starts with '<'
-// (sim/io/graphml.h), the JSON form with '{' (sim/io/network_json.h). Errors name the file,
-// line and field whichever reader gives them; a failed load leaves *out untouched.
+// A network file of any format: a TNTP set by its name ("X_net.tntp", sim/io/tntp.h), the
+// others by their content: GraphML starts with '<' (sim/io/graphml.h), the JSON form with
+// '{' (sim/io/network_json.h). Errors name the file, line and field whichever reader gives
+// them; a failed load leaves *out untouched.
 
 #include <string>
 

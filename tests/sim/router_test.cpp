@@ -248,5 +248,29 @@ TEST(Router, LandmarksGiveDijkstrasAnswersWithNoThroughNodes) {
   expect_same_answers(g, 5, 400, 20);
 }
 
+TEST(Router, LandmarksGiveDijkstrasAnswersWithCentroidConnectors) {
+  // As TNTP sets are made: zone centroids (no through traffic) tied to a few road nodes by
+  // near-free connectors, which would be shortcuts if they could be passed.
+  Network base = random_network(31, 300, false);
+  std::vector<Node> nodes;
+  std::vector<Arc> arcs;
+  const int zones = 40;
+  for (int z = 0; z < zones; ++z) nodes.push_back({"z" + std::to_string(z), 0, 0});
+  for (const Node& v : base.nodes()) nodes.push_back(v);
+  for (const Arc& a : base.arcs()) arcs.push_back({a.from + zones, a.to + zones, a.travel_s});
+  Lcg rng{77};
+  for (int z = 0; z < zones; ++z) {
+    for (int k = 0; k < 4; ++k) {
+      const int v = zones + rng.below(300);
+      arcs.push_back({z, v, 0.01});
+      arcs.push_back({v, z, 0.01});
+    }
+  }
+  NetworkExtras extras;
+  extras.no_through.assign(nodes.size(), 0);
+  for (int z = 0; z < zones; ++z) extras.no_through[z] = 1;
+  expect_same_answers(Network("zones", nodes, arcs, extras), 8, 600, 25);
+}
+
 }  // namespace
 }  // namespace loopscope
