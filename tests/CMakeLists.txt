@@ -2,12 +2,18 @@
 # (tests/sim/io/ tests sim/io/). Tests find fixtures through LOOPSCOPE_TEST_DATA.
 include(GoogleTest)
 
+# The real networks tests may read (../shared/networks beside the project); a test skips,
+# saying why, when they are absent. The product never needs them.
+set(LOOPSCOPE_SHARED_NETWORKS "${CMAKE_SOURCE_DIR}/../shared/networks" CACHE PATH
+    "The shared real networks (TNTP, OSM) for tests and benchmarks")
+
 # Where tests find fixtures, assets and a place for their failure artifacts.
 add_library(loopscope_test_paths INTERFACE)
 target_compile_definitions(loopscope_test_paths INTERFACE
   LOOPSCOPE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}"
-  LOOPSCOPE_TEST_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  LOOPSCOPE_TEST_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  LOOPSCOPE_SHARED_NETWORKS="${LOOPSCOPE_SHARED_NETWORKS}")
 
 # loopscope_add_tests(NAME DIR LIBS...): NAME from every DIR/*_test.cpp, linked to LIBS.
 function(loopscope_add_tests name dir)

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <optional>
+#include <unordered_map>
 #include <utility>
 
 #include "sim/base/input_limits.h"
@@ -395,6 +396,26 @@ Status parse_tntp_trips(std::string_view text, const std::string& name, TripTabl
     }
   }
   *out = std::move(table);
+  return Status::Ok();
+}
+
+Status od_weights_from_trips(const Network& network, const TripTable& trips,
+                             std::vector<OdWeight>* out) {
+  std::unordered_map<std::string, int> index;
+  index.reserve(static_cast<size_t>(network.node_count()));
+  for (int v = 0; v < network.node_count(); ++v) index.emplace(network.node(v).id, v);
+  out->clear();
+  out->reserve(trips.flows.size());
+  for (const OdFlow& f : trips.flows) {
+    const auto o = index.find(std::to_string(f.origin));
+    const auto d = index.find(std::to_string(f.destination));
+    if (o == index.end() || d == index.end()) {
+      const int zone = o == index.end() ? f.origin : f.destination;
+      return Status::InvalidArgument("trip table: zone " + std::to_string(zone) +
+                                     " is no node of the network " + network.name());
+    }
+    out->push_back({o->second, d->second, f.flow});
+  }
   return Status::Ok();
 }
 

@@ -24,6 +24,7 @@
 #include "sim/base/status.h"
 #include "sim/io/network_load_options.h"
 #include "sim/network.h"
+#include "sim/od_demand.h"
 
 namespace loopscope {
 
@@ -56,6 +57,11 @@ struct TripTable {
 };
 
 Status load_tntp_trips(const std::string& path, TripTable* out);
+
+// A trip table's flows as node pairs for OdDemand (sim/od_demand.h): zone z is the node whose
+// id is "z". Errors name the zone that is no node of the network.
+Status od_weights_from_trips(const Network& network, const TripTable& trips,
+                             std::vector<OdWeight>* out);
 Status parse_tntp_trips(std::string_view text, const std::string& name, TripTable* out);
 
 }  // namespace loopscope
