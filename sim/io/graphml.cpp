@@ -20,6 +20,7 @@
 #include "sim/base/input_limits.h"
 #include "sim/base/number_text.h"
 #include "sim/io/network_text.h"
+#include "sim/io/projection.h"
 
 namespace loopscope {
 namespace {
@@ -54,14 +55,15 @@ NumberParse parse_number(std::string_view s, double* value) {
   return NumberParse::kOk;
 }
 
-// The data fields read, per element kind; everything else (osmid, geometry, ...) is ignored.
+// The data fields read, per element kind; everything else (osmid, highway, ...) is ignored.
+// The edge fields before kGeometry are numbers.
 enum NodeField { kX, kY, kNodeFieldCount };
-enum EdgeField { kLength, kTravelTime, kTravelS, kSpeedKph, kEdgeFieldCount };
-enum GraphField { kGraphName, kGraphFieldCount };
+enum EdgeField { kLength, kTravelTime, kTravelS, kSpeedKph, kGeometry, kEdgeFieldCount };
+enum GraphField { kGraphName, kGraphCrs, kGraphFieldCount };
 constexpr std::array<std::string_view, kNodeFieldCount> kNodeFields = {"x", "y"};
-constexpr std::array<std::string_view, kEdgeFieldCount> kEdgeFields = {"length", "travel_time",
-                                                                       "travel_s", "speed_kph"};
-constexpr std::array<std::string_view, kGraphFieldCount> kGraphFields = {"name"};
+constexpr std::array<std::string_view, kEdgeFieldCount> kEdgeFields = {
+    "length", "travel_time", "travel_s", "speed_kph", "geometry"};
+constexpr std::array<std::string_view, kGraphFieldCount> kGraphFields = {"name", "crs"};
 
 enum Domain { kNodeDomain, kEdgeDomain, kGraphDomain, kDomainCount };
 constexpr std::array<std::string_view, kDomainCount> kDomainNames = {"node", "edge", "graph"};
@@ -130,7 +132,13 @@ class GraphmlReader {
   Status ReadEdges(pugi::xml_node graph, bool default_directed);
   Status ReadEnds(pugi::xml_node edge, const std::string& what, std::array<int, 2>* ends) const;
   Status ReadDirected(pugi::xml_node edge, const std::string& what, bool* directed) const;
-  Status ReadTravelTime(pugi::xml_node edge, const std::string& what, double* travel_s) const;
+  Status ReadTravelTime(pugi::xml_node edge, const std::string& what, const EdgeValues& values,
+                        double* travel_s) const;
+  // An edge's `geometry` (WKT LINESTRING, OSMnx's) as the points between its ends.
+  Status ReadGeometry(const Value& value, const std::string& what,
+                      std::vector<ShapePoint>* via) const;
+  // The graph's `crs`: coordinates projected to metres (sim/io/projection.h).
+  Status Project(const Value& crs);
   Status TravelFromLength(pugi::xml_node edge, const std::string& what, double length,
                           double speed_kph, double* travel_s) const;
 
@@ -143,6 +151,9 @@ class GraphmlReader {
   std::vector<pugi::xml_node> node_elements_;  // for "first at line" in messages
   std::unordered_map<std::string, int> node_index_;
   std::vector<Arc> arcs_;
+  std::vector<std::vector<ShapePoint>> via_;  // one per arc
+  bool any_via_ = false;
+  NetworkExtras extras_;
 };
 
 Status GraphmlReader::Parse(pugi::xml_document* doc) const {
@@ -185,12 +196,17 @@ Status GraphmlReader::Read(Network* out) {
   if (Status s = ReadNodes(graph); !s.ok()) return s;
   if (nodes_.empty()) return Fail(graph, "empty graph: no <node> in <graph>");
   if (Status s = ReadEdges(graph, edgedefault == "directed"); !s.ok()) return s;
+  if (any_via_) extras_.arc_via = std::move(via_);
+  if (Status s = Project(graph_values[kGraphCrs]); !s.ok()) return s;
   if (Status s = check_network(nodes_, arcs_, name_); !s.ok()) return s;
+  if (Status s = check_network_extras(extras_, nodes_.size(), arcs_.size(), name_); !s.ok()) {
+    return s;
+  }
 
   const char* graph_name = graph_values[kGraphName].text;
   std::string network_name =
       graph_name != nullptr && *graph_name ? graph_name : network_text::stem(name_);
-  *out = Network(std::move(network_name), std::move(nodes_), std::move(arcs_));
+  *out = Network(std::move(network_name), std::move(nodes_), std::move(arcs_), std::move(extras_));
   return Status::Ok();
 }
 
@@ -325,9 +341,19 @@ Status GraphmlReader::ReadEdges(pugi::xml_node graph, bool default_directed) {
     double travel_s = 0;
     if (Status s = ReadEnds(element, what, &ends); !s.ok()) return s;
     if (Status s = ReadDirected(element, what, &directed); !s.ok()) return s;
-    if (Status s = ReadTravelTime(element, what, &travel_s); !s.ok()) return s;
+    EdgeValues values;
+    if (Status s = ReadData(element, kEdgeDomain, what, values); !s.ok()) return s;
+    if (Status s = ReadTravelTime(element, what, values, &travel_s); !s.ok()) return s;
+    std::vector<ShapePoint> via;
+    if (Status s = ReadGeometry(values[kGeometry], what, &via); !s.ok()) return s;
+    any_via_ = any_via_ || !via.empty();
     arcs_.push_back(Arc{ends[0], ends[1], travel_s});
-    if (!directed) arcs_.push_back(Arc{ends[1], ends[0], travel_s});
+    if (!directed) {
+      arcs_.push_back(Arc{ends[1], ends[0], travel_s});
+      via_.push_back(via);
+      std::reverse(via.begin(), via.end());  // the reverse arc's shape, right after
+    }
+    via_.push_back(std::move(via));
   }
   return Status::Ok();
 }
@@ -363,12 +389,10 @@ Status GraphmlReader::ReadDirected(pugi::xml_node edge, const std::string& what,
 }
 
 Status GraphmlReader::ReadTravelTime(pugi::xml_node edge, const std::string& what,
-                                     double* travel_s) const {
-  EdgeValues values;
-  if (Status s = ReadData(edge, kEdgeDomain, what, values); !s.ok()) return s;
+                                     const EdgeValues& values, double* travel_s) const {
   // Every present field is checked, used or not: a bad value means a bad file.
-  std::array<double, kEdgeFieldCount> numbers = {0, 0, 0, 0};
-  for (int f = 0; f < kEdgeFieldCount; ++f) {
+  std::array<double, kEdgeFieldCount> numbers = {0, 0, 0, 0, 0};
+  for (int f = 0; f < kGeometry; ++f) {
     if (values[f].text == nullptr) continue;
     // Times have the time limit; a length can be as long as the coordinates allow, and a
     // speed gets the same generous bound (what matters is the travel time it gives).
@@ -389,6 +413,59 @@ Status GraphmlReader::ReadTravelTime(pugi::xml_node edge, const std::string& wha
     return Fail(edge,
                 what + ": missing length and travel_time (one is needed for the travel time)");
   }
+  return Status::Ok();
+}
+
+// "LINESTRING (x y, x y, ...)": the points between the first and the last, which are the
+// edge's ends (OSMnx writes them so).
+Status GraphmlReader::ReadGeometry(const Value& value, const std::string& what,
+                                   std::vector<ShapePoint>* via) const {
+  via->clear();
+  if (value.text == nullptr) return Status::Ok();
+  std::string_view text = value.text;
+  const auto bad = [&](const std::string& why) {
+    return Fail(value.source, what + ": geometry: " + why + " (got " + quote_value(text) + ")");
+  };
+  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
+  if (text.empty()) return Status::Ok();
+  if (text.substr(0, 10) != "LINESTRING") return bad("expected a WKT LINESTRING");
+  const size_t open = text.find('('), close = text.rfind(')');
+  if (open == std::string_view::npos || close == std::string_view::npos || close < open) {
+    return bad("expected LINESTRING (x y, ...)");
+  }
+  std::vector<ShapePoint> points;
+  std::string_view body = text.substr(open + 1, close - open - 1);
+  while (!body.empty()) {
+    const size_t comma = body.find(',');
+    std::string_view pair = body.substr(0, comma);
+    while (!pair.empty() && is_space(pair.front())) pair.remove_prefix(1);
+    const size_t space = pair.find_first_of(" \t");
+    double x = 0, y = 0;
+    if (space == std::string_view::npos ||
+        parse_number(pair.substr(0, space), &x) != NumberParse::kOk ||
+        parse_number(pair.substr(space + 1), &y) != NumberParse::kOk || !std::isfinite(x) ||
+        !std::isfinite(y) || std::fabs(x) > limits::kMaxCoordinate ||
+        std::fabs(y) > limits::kMaxCoordinate) {
+      return bad("a point is not two finite numbers");
+    }
+    points.push_back({x, y});
+    if (comma == std::string_view::npos) break;
+    body.remove_prefix(comma + 1);
+  }
+  if (points.size() < 2) return bad("a line needs two points");
+  via->assign(points.begin() + 1, points.end() - 1);
+  return Status::Ok();
+}
+
+Status GraphmlReader::Project(const Value& crs) {
+  if (crs.text == nullptr || *crs.text == '\0') return Status::Ok();  // metres, as given
+  ProjectionResult result;
+  std::vector<std::vector<ShapePoint>>* via = extras_.arc_via.empty() ? nullptr : &extras_.arc_via;
+  if (Status s = project_network(crs.text, &nodes_, via, &result); !s.ok()) {
+    // The message starts with the field ("crs: ..."): put the file and line before it.
+    return s.prefixed(where(name_, Line(crs.source)));
+  }
+  extras_.projection = result.projection;
   return Status::Ok();
 }
 
@@ -475,8 +552,9 @@ void add_data(pugi::xml_node parent, const char* key, const std::string& value) 
   data.append_child(pugi::node_pcdata).set_value(value.c_str());
 }
 
-// The <graphml> element with its namespaces and the keys the writer uses.
-pugi::xml_node add_root(pugi::xml_document* doc) {
+// The <graphml> element with its namespaces and the keys the writer uses: crs and geometry
+// only for a network that has them, so the files of others stay as they were.
+pugi::xml_node add_root(pugi::xml_document* doc, bool crs, bool geometry) {
   pugi::xml_node decl = doc->append_child(pugi::node_declaration);
   decl.append_attribute("version") = "1.0";
   decl.append_attribute("encoding") = "utf-8";
@@ -502,17 +580,44 @@ pugi::xml_node add_root(pugi::xml_document* doc) {
     key.append_attribute("attr.name") = k.name;
     key.append_attribute("attr.type") = k.type;
   }
+  for (const KeySpec& k :
+       {KeySpec{"d6", "graph", "crs", "string"}, KeySpec{"d7", "edge", "geometry", "string"}}) {
+    if (std::string_view(k.name) == "crs" ? !crs : !geometry) continue;
+    pugi::xml_node key = root.append_child("key");
+    key.append_attribute("id") = k.id;
+    key.append_attribute("for") = k.domain;
+    key.append_attribute("attr.name") = k.name;
+    key.append_attribute("attr.type") = k.type;
+  }
   return root;
 }
 
-void add_edge(pugi::xml_node graph, const Network& g, const Arc& a, int edge_id) {
+// An arc's shape as OSMnx writes it: "LINESTRING (x y, ...)" from its tail to its head.
+std::string linestring(const Network& g, int arc) {
+  const Arc& a = g.arcs()[static_cast<size_t>(arc)];
+  std::string out =
+      "LINESTRING (" + shortest_number(g.node(a.from).x) + " " + shortest_number(g.node(a.from).y);
+  for (const ShapePoint& p : g.arc_via(arc)) {
+    out += ", " + shortest_number(p.x) + " " + shortest_number(p.y);
+  }
+  return out + ", " + shortest_number(g.node(a.to).x) + " " + shortest_number(g.node(a.to).y) + ")";
+}
+
+// Whether arc b's shape is arc a's reversed (so one undirected edge can hold both).
+bool reversed_shapes(const Network& g, int a, int b) {
+  const std::span<const ShapePoint> va = g.arc_via(a), vb = g.arc_via(b);
+  return va.size() == vb.size() && std::equal(va.begin(), va.end(), vb.rbegin());
+}
+
+void add_edge(pugi::xml_node graph, const Network& g, int arc, int edge_id) {
+  const Arc& a = g.arcs()[static_cast<size_t>(arc)];
   pugi::xml_node edge = graph.append_child("edge");
   edge.append_attribute("source") = g.node(a.from).id.c_str();
   edge.append_attribute("target") = g.node(a.to).id.c_str();
   edge.append_attribute("id") = ("e" + std::to_string(edge_id)).c_str();
   // The reader refuses a length that is not > 0 (coincident nodes): leave it out then, the
   // travel time alone is what matters.
-  const double length = g.distance_m(a.from, a.to);
+  const double length = g.has_arc_lengths() ? g.arc_length_m(arc) : g.distance_m(a.from, a.to);
   const bool has_length = std::isfinite(length) && length > 0;
   if (has_length) add_data(edge, "d3", shortest_number(length));
   add_data(edge, "d4", shortest_number(a.travel_s));
@@ -520,15 +625,22 @@ void add_edge(pugi::xml_node graph, const Network& g, const Arc& a, int edge_id)
   if (has_length && std::isfinite(speed_kph) && speed_kph > 0) {
     add_data(edge, "d5", shortest_number(speed_kph));
   }
+  if (!g.arc_via(arc).empty()) add_data(edge, "d7", linestring(g, arc));
 }
 
 std::string graphml_text(const Network& g) {
-  const std::optional<std::vector<int>> partner = pair_reverse_arcs(g.arcs());
+  std::optional<std::vector<int>> partner = pair_reverse_arcs(g.arcs());
+  for (int i = 0; partner && g.has_shapes() && i < g.arc_count(); ++i) {
+    if (!reversed_shapes(g, i, (*partner)[static_cast<size_t>(i)])) partner.reset();
+  }
   const bool undirected = partner.has_value();
   pugi::xml_document doc;
-  pugi::xml_node graph = add_root(&doc).append_child("graph");
+  // The coordinates are in metres now: the crs they are in is the projected one.
+  const std::string crs = g.projection().to;
+  pugi::xml_node graph = add_root(&doc, !crs.empty(), g.has_shapes()).append_child("graph");
   graph.append_attribute("edgedefault") = undirected ? "undirected" : "directed";
   if (!g.name().empty()) add_data(graph, "d0", g.name());
+  if (!crs.empty()) add_data(graph, "d6", crs);
   for (const Node& v : g.nodes()) {
     pugi::xml_node node = graph.append_child("node");
     node.append_attribute("id") = v.id.c_str();
@@ -538,7 +650,7 @@ std::string graphml_text(const Network& g) {
   int edge_id = 0;
   for (size_t i = 0; i < g.arcs().size(); ++i) {
     if (undirected && (*partner)[i] < static_cast<int>(i)) continue;  // written with its pair
-    add_edge(graph, g, g.arcs()[i], edge_id++);
+    add_edge(graph, g, static_cast<int>(i), edge_id++);
   }
   StringWriter writer;
   doc.save(writer, "  ", pugi::format_indent, pugi::encoding_utf8);

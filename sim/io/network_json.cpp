@@ -1,9 +1,11 @@
 #include "sim/io/network_json.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <span>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -352,6 +354,10 @@ class NetworkJsonReader {
   Status ReadArcs(const json& arcs);
   Status ReadArc(const json& a, size_t i);
   Status Endpoint(const json& arc, size_t i, const char* field, int* out) const;
+  // The optional members (docs/trace.md): an arc's "length_m" and "via", the network's
+  // "no_through" and "projection".
+  Status ReadArcExtras(const json& a, size_t i, bool two_way);
+  Status ReadNetworkExtras(const json& doc);
 
   const std::string* file_ = nullptr;
   const JsonLayout* layout_ = nullptr;
@@ -360,6 +366,10 @@ class NetworkJsonReader {
   std::vector<Node> nodes_;
   std::unordered_map<std::string, int> node_index_;
   std::vector<Arc> arcs_;
+  NetworkExtras extras_;
+  std::vector<double> lengths_;               // one per arc; NaN where none was given
+  std::vector<std::vector<ShapePoint>> via_;  // one per arc
+  bool any_length_ = false, any_via_ = false;
 };
 
 Status NetworkJsonReader::Read(const json& doc, Network* out) {
@@ -381,9 +391,13 @@ Status NetworkJsonReader::Read(const json& doc, Network* out) {
                 "missing (an array of {\"from\",\"to\",\"travel_s\"} is needed)");
   }
   if (Status s = ReadArcs(*arcs); !s.ok()) return s;
+  if (Status s = ReadNetworkExtras(doc); !s.ok()) return s;
   // What is left for check_network (nothing the checks above let through) it names itself.
   if (Status s = check_network(nodes_, arcs_, file_ ? *file_ : path_); !s.ok()) return s;
-  *out = Network(std::move(network_name), std::move(nodes_), std::move(arcs_));
+  if (Status s = check_network_extras(extras_, nodes_.size(), arcs_.size(), file_ ? *file_ : path_);
+      !s.ok())
+    return s;
+  *out = Network(std::move(network_name), std::move(nodes_), std::move(arcs_), std::move(extras_));
   return Status::Ok();
 }
 
@@ -538,6 +552,83 @@ Status NetworkJsonReader::ReadArc(const json& a, size_t i) {
   }
   arcs_.push_back(arc);
   if (two_way) arcs_.push_back(Arc{arc.to, arc.from, arc.travel_s});
+  return ReadArcExtras(a, i, two_way);
+}
+
+Status NetworkJsonReader::ReadArcExtras(const json& a, size_t i, bool two_way) {
+  const std::string what = "arcs[" + std::to_string(i) + "]";
+  auto line = [&](std::string_view field) { return Line(List::kArcs, i, field); };
+  double length = std::nan("");
+  if (const auto l = a.find("length_m"); l != a.end()) {
+    if (!l->is_number() || !std::isfinite(l->get<double>()) || l->get<double>() < 0 ||
+        l->get<double>() > limits::kMaxCoordinate) {
+      return Fail(line("length_m"), what + ".length_m", "must be a number >= 0 " + got(*l));
+    }
+    length = l->get<double>();
+    any_length_ = true;
+  }
+  std::vector<ShapePoint> via;
+  if (const auto v = a.find("via"); v != a.end()) {
+    const auto bad = [&] {
+      return Fail(line("via"), what + ".via", "must be an array of [x, y] points " + got(*v));
+    };
+    if (!v->is_array()) return bad();
+    for (const json& p : *v) {
+      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) return bad();
+      const double x = p[0].get<double>(), y = p[1].get<double>();
+      if (std::fabs(x) > limits::kMaxCoordinate || std::fabs(y) > limits::kMaxCoordinate) {
+        return OverLimit(line("via"), what + ".via",
+                         "a point is too large (limit " + limit_text(limits::kMaxCoordinate) + ")");
+      }
+      via.push_back({x, y});
+    }
+    any_via_ = any_via_ || !via.empty();
+  }
+  lengths_.push_back(length);
+  if (two_way) {
+    lengths_.push_back(length);
+    via_.push_back(via);
+    std::reverse(via.begin(), via.end());
+  }
+  via_.push_back(std::move(via));  // the reverse arc's shape, reversed, right after it
+  return Status::Ok();
+}
+
+Status NetworkJsonReader::ReadNetworkExtras(const json& doc) {
+  if (any_via_) extras_.arc_via = std::move(via_);
+  if (any_length_) {
+    for (size_t a = 0; a < lengths_.size(); ++a) {
+      if (std::isnan(lengths_[a])) {
+        return Fail(TopLine("arcs"), "arcs",
+                    "length_m: every arc needs one when any has one (arc " + std::to_string(a) +
+                        " has none)");
+      }
+    }
+    extras_.arc_length_m = std::move(lengths_);
+  }
+  if (const auto nt = doc.find("no_through"); nt != doc.end()) {
+    if (!nt->is_array())
+      return Fail(TopLine("no_through"), "no_through", "must be an array " + got(*nt));
+    extras_.no_through.assign(nodes_.size(), 0);
+    for (size_t k = 0; k < nt->size(); ++k) {
+      const json& v = (*nt)[k];
+      if (!v.is_number_unsigned() || v.get<uint64_t>() >= nodes_.size()) {
+        return Fail(TopLine("no_through"), "no_through[" + std::to_string(k) + "]",
+                    "must be a node index (" + std::to_string(nodes_.size()) + " nodes) " + got(v));
+      }
+      extras_.no_through[v.get<size_t>()] = 1;
+    }
+  }
+  if (const auto p = doc.find("projection"); p != doc.end()) {
+    const auto from = p->is_object() ? p->find("from") : p->end();
+    const auto to = p->is_object() ? p->find("to") : p->end();
+    if (!p->is_object() || from == p->end() || to == p->end() || !from->is_string() ||
+        !to->is_string()) {
+      return Fail(TopLine("projection"), "projection",
+                  "must be {\"from\": crs, \"to\": crs} " + got(*p));
+    }
+    extras_.projection = {from->get<std::string>(), to->get<std::string>()};
+  }
   return Status::Ok();
 }
 
@@ -598,7 +689,11 @@ std::string network_json_text(const Network& g) {
     out += sep + json_text(a);
     sep = ",\n";
   }
-  out += "\n]}\n";
+  out += "\n]";
+  for (const char* key : {"no_through", "projection"}) {
+    if (j.contains(key)) out += std::string(",\n\"") + key + "\":" + json_text(j.at(key));
+  }
+  out += "}\n";
   return out;
 }
 
@@ -634,10 +729,32 @@ nlohmann::ordered_json network_to_json(const Network& g) {
   ojson nodes = ojson::array();
   for (const Node& v : g.nodes()) nodes.push_back({{"id", v.id}, {"x", v.x}, {"y", v.y}});
   ojson arcs = ojson::array();
-  for (const Arc& a : g.arcs()) {
-    arcs.push_back({{"from", a.from}, {"to", a.to}, {"travel_s", a.travel_s}});
+  const bool lengths = !g.extras().arc_length_m.empty();
+  for (int i = 0; i < g.arc_count(); ++i) {
+    const Arc& a = g.arcs()[static_cast<size_t>(i)];
+    ojson arc = {{"from", a.from}, {"to", a.to}, {"travel_s", a.travel_s}};
+    if (lengths) arc["length_m"] = g.extras().arc_length_m[static_cast<size_t>(i)];
+    const std::span<const ShapePoint> via = g.arc_via(i);
+    if (!via.empty()) {
+      ojson points = ojson::array();
+      for (const ShapePoint& p : via) points.push_back(ojson::array({p.x, p.y}));
+      arc["via"] = std::move(points);
+    }
+    arcs.push_back(std::move(arc));
   }
-  return {{"name", g.name()}, {"nodes", std::move(nodes)}, {"arcs", std::move(arcs)}};
+  ojson out = {{"name", g.name()}, {"nodes", std::move(nodes)}, {"arcs", std::move(arcs)}};
+  // Written only when there is something to say, so a network without them reads as before.
+  if (g.has_no_through()) {
+    ojson list = ojson::array();
+    for (int v = 0; v < g.node_count(); ++v) {
+      if (g.no_through(v)) list.push_back(v);
+    }
+    out["no_through"] = std::move(list);
+  }
+  if (!g.projection().empty()) {
+    out["projection"] = {{"from", g.projection().from}, {"to", g.projection().to}};
+  }
+  return out;
 }
 
 }  // namespace loopscope

@@ -8,7 +8,8 @@ struct NamedScale {
   double scale;
 };
 constexpr NamedScale kTimeUnits[] = {{"min", 60.0}, {"h", 3600.0}, {"0.01h", 36.0}, {"s", 1.0}};
-constexpr NamedScale kLengthUnits[] = {{"m", 1.0}, {"km", 1000.0}, {"ft", 0.3048}, {"mi", 1609.344}};
+constexpr NamedScale kLengthUnits[] = {
+    {"m", 1.0}, {"km", 1000.0}, {"ft", 0.3048}, {"mi", 1609.344}};
 
 template <size_t N>
 bool find_scale(const NamedScale (&units)[N], const std::string& name, double* out) {

@@ -11,10 +11,10 @@ namespace loopscope {
 // The units of the TNTP columns loopscope reads (sim/io/tntp.h). The sets do not record
 // them; each one's README or header comment does.
 struct TntpUnits {
-  double seconds_per_time = 60.0;   // free_flow_time: minutes by default
-  double metres_per_length = 1.0;   // length: metres by default
+  double seconds_per_time = 60.0;      // free_flow_time: minutes by default
+  double metres_per_length = 1.0;      // length: metres by default
   double metres_per_coordinate = 1.0;  // the node file's x, y: metres by default
-  bool geographic = false;          // x, y are longitude, latitude degrees: project them
+  bool geographic = false;             // x, y are longitude, latitude degrees: project them
 };
 
 // Units by name: time "min", "h", "0.01h", "s"; length "m", "km", "ft", "mi"; coordinates

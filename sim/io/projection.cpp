@@ -12,19 +12,19 @@ namespace loopscope {
 namespace {
 
 // The PROJ functions used, loaded by name from the shared library.
-#define LOOPSCOPE_PROJ_FUNCTIONS(X)                       \
-  X(proj_context_create)                                  \
-  X(proj_context_destroy)                                 \
-  X(proj_log_level)                                       \
-  X(proj_create)                                          \
-  X(proj_destroy)                                         \
-  X(proj_get_type)                                        \
-  X(proj_crs_get_coordinate_system)                       \
-  X(proj_cs_get_axis_info)                                \
-  X(proj_create_crs_to_crs)                               \
-  X(proj_normalize_for_visualization)                     \
-  X(proj_trans)                                           \
-  X(proj_context_errno)                                   \
+#define LOOPSCOPE_PROJ_FUNCTIONS(X)   \
+  X(proj_context_create)              \
+  X(proj_context_destroy)             \
+  X(proj_log_level)                   \
+  X(proj_create)                      \
+  X(proj_destroy)                     \
+  X(proj_get_type)                    \
+  X(proj_crs_get_coordinate_system)   \
+  X(proj_cs_get_axis_info)            \
+  X(proj_create_crs_to_crs)           \
+  X(proj_normalize_for_visualization) \
+  X(proj_trans)                       \
+  X(proj_context_errno)               \
   X(proj_context_errno_string)
 
 struct ProjApi {
@@ -48,11 +48,11 @@ const ProjApi& proj_api() {
                   ") is not installed, and it is needed to project geographic coordinates";
       return;
     }
-#define LOOPSCOPE_PROJ_LOAD(name)                                        \
-  api.name = reinterpret_cast<decltype(&::name)>(dlsym(lib, #name));     \
-  if (!api.name) {                                                       \
+#define LOOPSCOPE_PROJ_LOAD(name)                                                  \
+  api.name = reinterpret_cast<decltype(&::name)>(dlsym(lib, #name));               \
+  if (!api.name) {                                                                 \
     api.error = std::string("PROJ (") + LOOPSCOPE_PROJ_SONAME + ") has no " #name; \
-    return;                                                              \
+    return;                                                                        \
   }
     LOOPSCOPE_PROJ_FUNCTIONS(LOOPSCOPE_PROJ_LOAD)
 #undef LOOPSCOPE_PROJ_LOAD
@@ -121,14 +121,14 @@ Status make_transform(const ProjApi& api, const Context& ctx, const std::string&
                       const std::string& to, PJ** out) {
   PJ* raw = api.proj_create_crs_to_crs(ctx.get(), from.c_str(), to.c_str(), nullptr);
   if (!raw) {
-    return Status::Corrupt("crs: no transformation from '" + from + "' to " + to + " (PROJ: " +
-                           ctx.last_error() + ")");
+    return Status::Corrupt("crs: no transformation from '" + from + "' to " + to +
+                           " (PROJ: " + ctx.last_error() + ")");
   }
   *out = api.proj_normalize_for_visualization(ctx.get(), raw);
   api.proj_destroy(raw);
   if (!*out) {
-    return Status::Corrupt("crs: cannot order the axes of '" + from + "' (PROJ: " +
-                           ctx.last_error() + ")");
+    return Status::Corrupt("crs: cannot order the axes of '" + from +
+                           "' (PROJ: " + ctx.last_error() + ")");
   }
   return Status::Ok();
 }
@@ -201,8 +201,8 @@ Status project_network(const std::string& crs, std::vector<Node>* nodes,
   if (!ctx.get()) return Status::IoError("PROJ: cannot create a context");
   Pj source(api, api.proj_create(ctx.get(), crs.c_str()));
   if (!source) {
-    return Status::Corrupt("crs: unknown coordinate reference system '" + crs + "' (PROJ: " +
-                           ctx.last_error() + ")");
+    return Status::Corrupt("crs: unknown coordinate reference system '" + crs +
+                           "' (PROJ does not know it)");
   }
   const PJ_TYPE type = api.proj_get_type(source.get());
   const bool geographic = is_geographic(type);

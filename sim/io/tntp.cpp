@@ -21,7 +21,8 @@ using network_text::quote_value;
 using network_text::where;
 
 bool ends_with(const std::string& s, std::string_view suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 bool file_exists(const std::string& path) {
@@ -93,11 +94,11 @@ Status read_metadata(Lines* lines, const std::string& name, Metadata* out) {
     }
     const std::string_view key = line.substr(start + 1, close - start - 1);
     if (key == "END OF METADATA") return Status::Ok();
-    std::optional<int64_t>* slot = key == "NUMBER OF NODES"    ? &out->nodes
-                                   : key == "NUMBER OF ZONES"  ? &out->zones
-                                   : key == "FIRST THRU NODE"  ? &out->first_thru
-                                   : key == "NUMBER OF LINKS"  ? &out->links
-                                                               : nullptr;
+    std::optional<int64_t>* slot = key == "NUMBER OF NODES"   ? &out->nodes
+                                   : key == "NUMBER OF ZONES" ? &out->zones
+                                   : key == "FIRST THRU NODE" ? &out->first_thru
+                                   : key == "NUMBER OF LINKS" ? &out->links
+                                                              : nullptr;
     if (!slot) continue;  // other metadata (<ORIGINAL HEADER>, <TOTAL OD FLOW>) is not needed
     const std::vector<std::string_view> w = words(line.substr(close + 1));
     const std::optional<double> v = w.empty() ? std::nullopt : number(w[0]);
@@ -158,12 +159,13 @@ Status NetReader::Read(std::vector<Node>* nodes, std::vector<Arc>* arcs, Network
   Metadata meta;
   if (Status s = read_metadata(&lines_, name_, &meta); !s.ok()) return s;
   if (!meta.nodes || *meta.nodes == 0) {
-    return Status::Corrupt(where(name_, 1) + "NUMBER OF NODES: missing (the metadata must give it)");
+    return Status::Corrupt(where(name_, 1) +
+                           "NUMBER OF NODES: missing (the metadata must give it)");
   }
   if (*meta.nodes > limits::kMaxNodes) {
-    return Status::LimitExceeded(where(name_, 1) + "NUMBER OF NODES: " +
-                                 std::to_string(*meta.nodes) + " nodes (limit " +
-                                 std::to_string(limits::kMaxNodes) + ")");
+    return Status::LimitExceeded(where(name_, 1) +
+                                 "NUMBER OF NODES: " + std::to_string(*meta.nodes) +
+                                 " nodes (limit " + std::to_string(limits::kMaxNodes) + ")");
   }
   const int n = static_cast<int>(*meta.nodes);
   nodes->resize(static_cast<size_t>(n));
@@ -213,8 +215,10 @@ Status NetReader::ReadLink(std::string_view line, const LinkLayout& layout, int 
                       std::to_string(node_count) + " nodes, numbered from 1)");
     }
   }
-  if (v[kTime] < 0) return Fail("free_flow_time", "must be >= 0 (got " + quote_value(w[layout.at[kTime]]) + ")");
-  if (v[kLength] < 0) return Fail("length", "must be >= 0 (got " + quote_value(w[layout.at[kLength]]) + ")");
+  if (v[kTime] < 0)
+    return Fail("free_flow_time", "must be >= 0 (got " + quote_value(w[layout.at[kTime]]) + ")");
+  if (v[kLength] < 0)
+    return Fail("length", "must be >= 0 (got " + quote_value(w[layout.at[kLength]]) + ")");
   if (static_cast<int64_t>(arcs->size()) >= limits::kMaxArcs) {
     return Status::LimitExceeded(where(name_, lines_.number()) + "link: more than " +
                                  std::to_string(limits::kMaxArcs) + " links (limit " +
@@ -222,9 +226,9 @@ Status NetReader::ReadLink(std::string_view line, const LinkLayout& layout, int 
   }
   const double seconds = v[kTime] * units_.seconds_per_time;
   if (seconds > limits::kMaxSeconds) {
-    return Status::LimitExceeded(where(name_, lines_.number()) + "free_flow_time: " +
-                                 quote_value(w[layout.at[kTime]]) + " is too large (limit " +
-                                 network_text::limit_text(limits::kMaxSeconds) + " s)");
+    return Status::LimitExceeded(
+        where(name_, lines_.number()) + "free_flow_time: " + quote_value(w[layout.at[kTime]]) +
+        " is too large (limit " + network_text::limit_text(limits::kMaxSeconds) + " s)");
   }
   arcs->push_back({static_cast<int>(v[kInit]) - 1, static_cast<int>(v[kTerm]) - 1,
                    seconds > 0 ? std::max(seconds, kMinLinkSeconds) : kMinLinkSeconds});
@@ -259,7 +263,8 @@ Status read_node_file(std::string_view text, const std::string& name, std::vecto
     seen[i] = 1;
     for (size_t c = 1; c <= 2; ++c) {
       const char* field = c == 1 ? "x" : "y";
-      if (c >= w.size()) return fail(field, "missing (the line has " + std::to_string(w.size()) + " columns)");
+      if (c >= w.size())
+        return fail(field, "missing (the line has " + std::to_string(w.size()) + " columns)");
       const std::optional<double> x = number(w[c]);
       if (!x) return fail(field, "not a number (got " + quote_value(w[c]) + ")");
       (c == 1 ? (*nodes)[i].x : (*nodes)[i].y) = *x;
@@ -313,13 +318,15 @@ Status parse_tntp_network(std::string_view net_text, const std::string& net_name
   std::vector<Node> nodes;
   std::vector<Arc> arcs;
   NetworkExtras extras;
-  if (Status s = NetReader(net_text, net_name, units).Read(&nodes, &arcs, &extras); !s.ok()) return s;
+  if (Status s = NetReader(net_text, net_name, units).Read(&nodes, &arcs, &extras); !s.ok())
+    return s;
   if (!node_text.empty()) {
     if (Status s = read_node_file(node_text, node_name, &nodes); !s.ok()) return s;
     if (Status s = coordinates_to_metres(units, node_name, &nodes, &extras); !s.ok()) return s;
   }
   if (Status s = check_network(nodes, arcs, net_name); !s.ok()) return s;
-  if (Status s = check_network_extras(extras, nodes.size(), arcs.size(), net_name); !s.ok()) return s;
+  if (Status s = check_network_extras(extras, nodes.size(), arcs.size(), net_name); !s.ok())
+    return s;
   std::string name = network_text::stem(net_name);
   if (ends_with(name, "_net")) name.resize(name.size() - 4);
   *out = Network(std::move(name), std::move(nodes), std::move(arcs), std::move(extras));
@@ -356,7 +363,8 @@ Status parse_tntp_trips(std::string_view text, const std::string& name, TripTabl
     const auto zone = [&](std::string_view word, const char* field, int* z) {
       const std::optional<double> v = number(word);
       if (!v || *v != std::floor(*v) || *v < 1 || *v > table.zones) {
-        return fail(field, quote_value(word) + " is not a zone (1.." + std::to_string(table.zones) + ")");
+        return fail(field,
+                    quote_value(word) + " is not a zone (1.." + std::to_string(table.zones) + ")");
       }
       *z = static_cast<int>(*v);
       return Status::Ok();
@@ -388,7 +396,8 @@ Status parse_tntp_trips(std::string_view text, const std::string& name, TripTabl
       int destination = 0;
       if (Status s = zone(parts[i], "destination", &destination); !s.ok()) return s;
       const std::optional<double> flow = number(parts[i + 2]);
-      if (!flow || *flow < 0) return fail("flow", "must be a number >= 0 (got " + quote_value(parts[i + 2]) + ")");
+      if (!flow || *flow < 0)
+        return fail("flow", "must be a number >= 0 (got " + quote_value(parts[i + 2]) + ")");
       if (*flow > 0) {
         table.flows.push_back({origin, destination, *flow});
         table.total += *flow;

@@ -1,5 +1,6 @@
 #include "sim/io/graphml.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,28 @@ TEST(Graphml, LoadsUndirectedOsmnxGraphmlAsTwoArcsPerEdge) {
   ASSERT_EQ(g.node_count(), 4);
   EXPECT_EQ(g.node(0).id, "25364271");
   EXPECT_EQ(g.node(3).id, "25364274");
-  EXPECT_EQ(g.node(0).x, -122.4170);
-  EXPECT_EQ(g.node(0).y, 37.7763);
+  // crs epsg:4326 (lon/lat degrees): projected to UTM zone 10N, metres (sim/io/projection.h).
+  EXPECT_EQ(g.projection().from, "epsg:4326");
+  EXPECT_EQ(g.projection().to, "EPSG:32610");
+  EXPECT_NEAR(g.node(0).x, 551341, 1.0);  // -122.4170, 37.7763
+  EXPECT_NEAR(g.node(0).y, 4181155.5, 1.0);
+  // An independent check of the projection: the great-circle distance between the nodes.
+  const auto haversine = [](double lon1, double lat1, double lon2, double lat2) {
+    const double r = 6371008.8, rad = 3.14159265358979323846 / 180;
+    const double a = std::pow(std::sin((lat2 - lat1) * rad / 2), 2) +
+                     std::cos(lat1 * rad) * std::cos(lat2 * rad) *
+                         std::pow(std::sin((lon2 - lon1) * rad / 2), 2);
+    return 2 * r * std::asin(std::sqrt(a));
+  };
+  const double great_circle = haversine(-122.4170, 37.7763, -122.4160, 37.7771);
+  const double straight = std::hypot(g.node(1).x - g.node(0).x, g.node(1).y - g.node(0).y);
+  EXPECT_NEAR(straight / great_circle, 1.0, 0.003);  // UTM's scale and the sphere's error
+  // The edge's geometry is kept: one point between its ends, reversed on the reverse arc.
+  ASSERT_EQ(g.arc_via(0).size(), 1u);
+  ASSERT_EQ(g.arc_via(1).size(), 1u);
+  EXPECT_EQ(g.arc_via(0)[0], g.arc_via(1)[0]);
+  EXPECT_GT(g.arc_length_m(0), straight);  // the road bends
+  EXPECT_EQ(g.distance_m(0, 1), g.arc_length_m(0));
   ASSERT_EQ(g.arc_count(), 8);
   EXPECT_EQ(g.two_way_segment_count(), 4);
   ExpectArc(g, 0, 0, 1, 12.1);  // travel_time wins over length / speed_kph
@@ -135,6 +156,9 @@ const BadInput kBadGraphml[] = {
     {"wrong_domain_key.graphml", 11, {"data key 'd2'", "declared for edge, not node"}},
     {"bad_edgedefault.graphml", 8, {"edgedefault", "'sideways'"}},
     {"bad_directed.graphml", 12, {"edge 'e0'", "directed", "'yes'"}},
+    {"unknown_crs.graphml",
+     8,
+     {"crs: unknown coordinate reference system 'epsg:999999' (PROJ does not know it)"}},
     // The limits on untrusted input (sim/base/input_limits.h).
     {"limit_coordinate.graphml",
      10,
@@ -149,6 +173,21 @@ const BadInput kBadGraphml[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(Graphml, GraphmlBadFile, ::testing::ValuesIn(kBadGraphml), CaseName);
+
+TEST(Graphml, AnUnknownCrsIsRefusedWithTheExactMessage) {
+  Network g;
+  const std::string path = data_path("bad/unknown_crs.graphml");
+  const Status s = load_graphml(path, &g);
+  EXPECT_EQ(s.kind(), StatusKind::kCorrupt);
+  EXPECT_EQ(s.message(), path +
+                             ":8: crs: unknown coordinate reference system 'epsg:999999' (PROJ "
+                             "does not know it)");
+  // A projected CRS in metres is kept as it is.
+  Network utm;
+  ASSERT_TRUE(load_graphml(data_path("osmnx_directed.graphml"), &utm).ok());
+  EXPECT_EQ(utm.projection().to, "epsg:32610");
+  EXPECT_EQ(utm.node(1).x, 100.0);
+}
 
 TEST(Graphml, MalformedTextNamesLineAndProblem) {
   const BadText cases[] = {
@@ -258,6 +297,32 @@ TEST_F(GraphmlFiles, RefusesControlCharactersXmlCannotHold) {
   EXPECT_NE(s.message().find("control characters"), std::string::npos) << s.message();
   EXPECT_EQ(s.message().rfind("cannot write " + path + ": ", 0), 0u) << s.message();
   EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+}  // namespace
+}  // namespace loopscope
+
+namespace loopscope {
+namespace {
+
+using ShapesTest = testing::NetworkFilesTest;
+
+TEST_F(ShapesTest, ShapesAndTheProjectedCrsSurviveASaveAndALoad) {
+  Network g;
+  ASSERT_TRUE(load_graphml(testing::data_path("osmnx_undirected.graphml"), &g).ok());
+  const std::string path = Path("projected.graphml");
+  ASSERT_TRUE(save_graphml(g, path).ok());
+  Network back;
+  const Status s = load_graphml(path, &back);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(back.projection().to, "EPSG:32610");  // metres now: kept as they are
+  ASSERT_EQ(back.arc_count(), g.arc_count());
+  for (int a = 0; a < g.arc_count(); ++a) {
+    ASSERT_EQ(back.arc_via(a).size(), g.arc_via(a).size()) << a;
+    for (size_t k = 0; k < g.arc_via(a).size(); ++k) EXPECT_EQ(back.arc_via(a)[k], g.arc_via(a)[k]);
+    EXPECT_EQ(back.arcs()[a].travel_s, g.arcs()[a].travel_s);
+  }
+  for (int v = 0; v < g.node_count(); ++v) EXPECT_EQ(back.node(v).x, g.node(v).x);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "sim/io/network_json.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -223,6 +224,48 @@ TEST_F(NetworkJsonFiles, RefusesIdsThatAreNotUtf8) {
   EXPECT_EQ(s.message().rfind("cannot write " + path + ": node id", 0), 0u) << s.message();
   EXPECT_NE(s.message().find("not UTF-8"), std::string::npos) << s.message();
   EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+}  // namespace
+}  // namespace loopscope
+
+namespace loopscope {
+namespace {
+
+// The optional members round-trip: shapes, lengths, no-through nodes and the projection.
+using ExtrasTest = testing::NetworkFilesTest;
+
+TEST_F(ExtrasTest, ExtrasRoundTripThroughAFile) {
+  NetworkExtras extras;
+  extras.arc_via = {{{0.5, 1.0}, {0.75, 1.5}}, {}, {}};
+  extras.arc_length_m = {3.0, 1.0, 2.5};
+  extras.no_through = {1, 0, 0};
+  extras.projection = {"epsg:4326", "EPSG:32632"};
+  const Network g("shaped", {{"a", 0, 0}, {"b", 1, 0}, {"c", 1, 1}},
+                  {{0, 1, 2.0}, {1, 0, 2.0}, {1, 2, 1.0}}, extras);
+  const std::string path = Path("shaped.json");
+  ASSERT_TRUE(save_network_json(g, path).ok());
+  Network back;
+  const Status s = load_network_json(path, &back);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(back.extras().arc_via, extras.arc_via);
+  EXPECT_EQ(back.extras().arc_length_m, extras.arc_length_m);
+  EXPECT_EQ(back.extras().no_through, extras.no_through);
+  EXPECT_EQ(back.projection(), extras.projection);
+  EXPECT_EQ(back.distance_m(0, 1), 3.0);
+  // A two-way arc's reverse gets the shape reversed.
+  Network two;
+  ASSERT_TRUE(parse_network_json(
+                  R"({"nodes":[{"id":"a","x":0,"y":0},{"id":"b","x":2,"y":0}],
+                      "arcs":[{"from":0,"to":1,"travel_s":1,"two_way":true,"via":[[1,1]]}]})",
+                  "two.json", &two)
+                  .ok());
+  ASSERT_EQ(two.arc_count(), 2);
+  EXPECT_EQ(two.arc_via(1).size(), 1u);
+  EXPECT_NEAR(two.arc_length_m(0), 2 * std::sqrt(2.0), 1e-12);
+  const Status bad = parse_network_json(
+      R"({"nodes":[{"id":"a","x":0,"y":0}],"arcs":[],"no_through":[3]})", "bad.json", &two);
+  EXPECT_EQ(bad.message(), "bad.json:1: no_through[0]: must be a node index (1 nodes) (got 3)");
 }
 
 }  // namespace

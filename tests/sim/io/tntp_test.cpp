@@ -97,7 +97,8 @@ TEST(Tntp, RefusesBadLinesNamingFileLineAndField) {
 TEST(Tntp, NodeFileWithoutHeaderAndMissingMetadata) {
   Network g;
   const std::string net = "<NUMBER OF NODES> 2\n<END OF METADATA>\n1 2 9 10 1 ;\n2 1 9 10 1 ;\n";
-  ASSERT_TRUE(parse_tntp_network(net, "a_net.tntp", "1 0 0 ;\n2 5 5 ;\n", "a_node.tntp", {}, &g).ok());
+  ASSERT_TRUE(
+      parse_tntp_network(net, "a_net.tntp", "1 0 0 ;\n2 5 5 ;\n", "a_node.tntp", {}, &g).ok());
   EXPECT_EQ(g.node(1).y, 5.0);
   EXPECT_FALSE(g.has_no_through());  // no <FIRST THRU NODE>: every node may be passed
   const Status s =
