@@ -11,9 +11,12 @@ Config config_by_id(int id) {
     bool obstacles, comm, memory, self_reroute;
   };
   static constexpr Row kRows[kConfigCount] = {
-      {"no-obstacles", false, false, false, false}, {"no-reroute", true, false, false, false},
-      {"comm-only", true, true, false, false},      {"reroute-no-memory", true, true, false, true},
-      {"memory-only", true, true, true, false},     {"reroute-memory", true, true, true, true},
+      {"no-obstacles", false, false, false, false},
+      {"no-reroute", true, false, false, false},
+      {"comm-only", true, true, false, false},
+      {"reroute-no-memory", true, true, false, true},
+      {"memory-only", true, true, true, false},
+      {"reroute-memory", true, true, true, true},
   };
   const Row& row = kRows[id - 1];
   Config c;

@@ -8,8 +8,7 @@ RouteCache::RouteCache(Router* router, size_t max_entries)
 size_t RouteCache::KeyHash::operator()(const std::vector<int>& key) const {
   uint64_t h = 0x9e3779b97f4a7c15ULL;
   for (int v : key) {
-    h ^= static_cast<uint64_t>(static_cast<uint32_t>(v)) + 0x9e3779b97f4a7c15ULL + (h << 6) +
-         (h >> 2);
+    h ^= static_cast<uint64_t>(static_cast<uint32_t>(v)) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
   }
   return static_cast<size_t>(h);
 }

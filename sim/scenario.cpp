@@ -83,9 +83,8 @@ Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint6
     sources = west_nodes(network);
     destinations = east_nodes(network);
     if (sources.empty() || destinations.empty() || network.max_x() <= network.min_x()) {
-      return Status::InvalidArgument(
-          "network '" + network.name() +
-          "' has no west/east boundary nodes for the left-right pattern");
+      return Status::InvalidArgument("network '" + network.name() +
+                           "' has no west/east boundary nodes for the left-right pattern");
     }
   } else {
     if (n < 2) return Status::InvalidArgument("the random pattern needs at least 2 nodes");
@@ -95,9 +94,9 @@ Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint6
   // Obstacles go on nodes that are no vehicle's source or destination: at least the
   // two endpoints of one trip are taken.
   if (spec.obstacles > n - 2) {
-    return Status::InvalidArgument(
-        std::to_string(spec.obstacles) + " obstacles cannot be placed on a " + std::to_string(n) +
-        "-node network (at most " + std::to_string(std::max(0, n - 2)) + " nodes are free)");
+    return Status::InvalidArgument(std::to_string(spec.obstacles) + " obstacles cannot be placed on a " +
+                         std::to_string(n) + "-node network (at most " +
+                         std::to_string(std::max(0, n - 2)) + " nodes are free)");
   }
 
   Rng rng(seed);
@@ -115,8 +114,8 @@ Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint6
       int tries = 0;
       do {
         if (++tries > kMaxTripAttempts) {
-          return Status::InvalidArgument(
-              "no source/destination pair with a route between them in '" + network.name() + "'");
+          return Status::InvalidArgument("no source/destination pair with a route between them in '" +
+                               network.name() + "'");
         }
         v.source = pick(sources);
         v.destination = pick(destinations);
@@ -139,8 +138,8 @@ Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint6
     return Status::Ok();
   }
   return Status::InvalidArgument(std::to_string(spec.obstacles) + " obstacles do not fit beside " +
-                                 std::to_string(spec.vehicles) +
-                                 " vehicles' sources and destinations: too few free nodes");
+                       std::to_string(spec.vehicles) +
+                       " vehicles' sources and destinations: too few free nodes");
 }
 
 }  // namespace loopscope

@@ -217,8 +217,7 @@ TEST(Engine, MessagesAreDeliveredAndRerouteVehiclesWhoseRouteCrossesTheObstacle)
   EXPECT_EQ(m.vehicles[1].encounters, 0);
   // Vehicle 2 had not departed: it only stored A, and its first plan avoids it.
   EXPECT_EQ(m.vehicles[2].recalculations, 0);
-  EXPECT_EQ(sink.of(EventType::kDepart, 2)[0]->route,
-            (std::vector<int>{kLoopS, kLoopP, kLoopB, kLoopD}));
+  EXPECT_EQ(sink.of(EventType::kDepart, 2)[0]->route, (std::vector<int>{kLoopS, kLoopP, kLoopB, kLoopD}));
   EXPECT_EQ(m.vehicles[2].encounters, 0);
 }
 
@@ -276,8 +275,8 @@ TEST_F(EngineOnDefaultNetwork, RulesHoldForEveryConfigurationOnManyDraws) {
         (r->event.reroute_reason == RerouteReason::kSelf ? self_reroutes : message_reroutes)++;
         // Start and destination are never excluded; excluded is ascending.
         EXPECT_FALSE(std::count(r->excluded.begin(), r->excluded.end(), r->event.node));
-        EXPECT_FALSE(
-            std::count(r->excluded.begin(), r->excluded.end(), s.vehicles[vehicle].destination));
+        EXPECT_FALSE(std::count(r->excluded.begin(), r->excluded.end(),
+                                s.vehicles[vehicle].destination));
         EXPECT_TRUE(std::is_sorted(r->excluded.begin(), r->excluded.end()));
         if (!c.memory) {
           EXPECT_LE(r->excluded.size(), 1u);
