@@ -4,8 +4,8 @@
 
 # What both halves use: the assets, the scenario and seed options (run, render loop), how a
 # failure ends (exit_code.h).
-add_library(loopscope_cli_common STATIC assets.cpp exit_code.cpp scenario_options.cpp
-                                        seed_option.cpp)
+add_library(loopscope_cli_common STATIC assets.cpp exit_code.cpp network_load_flags.cpp
+                                        scenario_options.cpp seed_option.cpp)
 target_link_libraries(loopscope_cli_common PUBLIC loopscope_sim_io CLI11::CLI11
                                            PRIVATE loopscope_options)
 target_compile_definitions(loopscope_cli_common PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")

@@ -58,5 +58,6 @@ int main(int argc, char** argv) {
   if (merge->parsed()) return loopscope::merge_command(merge_options);
   if (network.generate->parsed()) return loopscope::network_generate_command(network_options);
   if (network.info->parsed()) return loopscope::network_info_command(network_options);
+  if (network.import->parsed()) return loopscope::network_import_command(network_options);
   return 2;
 }

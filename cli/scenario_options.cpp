@@ -11,7 +11,7 @@ namespace loopscope {
 
 void add_scenario_options(CLI::App* cmd, ScenarioOptions* o) {
   cmd->add_option("--network", o->network,
-                  "Network file (GraphML or JSON); default: shipped paper86");
+                  "Network file (GraphML, JSON or TNTP X_net.tntp); default: shipped paper86");
   cmd->add_option("--vehicles", o->vehicles, "Number of vehicles (default 55)")
       ->check(CLI::Range(1, limits::kMaxVehicles));
   cmd->add_option("--obstacles", o->obstacles, "Number of obstacle nodes (default 20)")
@@ -21,6 +21,7 @@ void add_scenario_options(CLI::App* cmd, ScenarioOptions* o) {
   cmd->add_option("--seed", o->seed, "Master seed (default 1)")->check(seed_validator());
   cmd->add_option("--trial", o->trial, "Trial index of the cell (default 0)")
       ->check(CLI::Range(0, 1000000000));
+  add_network_load_flags(cmd, &o->load);
 }
 
 TraceHeaderInfo DrawnScenario::header_info(uint64_t master_seed) const {
@@ -32,7 +33,9 @@ TraceHeaderInfo DrawnScenario::header_info(uint64_t master_seed) const {
 
 Status draw_scenario(const ScenarioOptions& o, DrawnScenario* out) {
   out->network_path = o.network.empty() ? default_network_path() : o.network;
-  if (Status s = load_network(out->network_path, &out->network); !s.ok()) return s;
+  NetworkLoadOptions load;
+  if (Status s = network_load_options(o.load, &load); !s.ok()) return s;
+  if (Status s = load_network(out->network_path, &out->network, load); !s.ok()) return s;
   out->spec = ScenarioSpec{};
   out->spec.vehicles = o.vehicles;
   out->spec.obstacles = o.obstacles;

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/network_load_flags.h"
 #include "sim/io/trace_format.h"
 #include "sim/network.h"
 #include "sim/scenario.h"
@@ -21,9 +22,11 @@ struct ScenarioOptions {
   std::string pattern = "left-right";
   uint64_t seed = 1;
   int trial = 0;
+  NetworkLoadFlags load;  // how to read a TNTP network
 };
 
-// Registers --network, --vehicles, --obstacles, --pattern, --seed and --trial on `cmd`.
+// Registers --network, --vehicles, --obstacles, --pattern, --seed, --trial and the TNTP unit
+// flags on `cmd`.
 void add_scenario_options(CLI::App* cmd, ScenarioOptions* options);
 
 struct DrawnScenario {

@@ -13,6 +13,7 @@ packages=(
   ffmpeg poppler-utils
   clang libclang-rt-14-dev llvm
   slurm-wlm munge parallel
+  libproj-dev libosmium2-dev libexpat1-dev libbz2-dev zlib1g-dev python3-osmnx
 )
 # ffmpeg/ffprobe and pdftoppm are used only by tests, as independent checks. clang with
 # its sanitizer and libFuzzer runtimes (libclang-rt-14-dev) builds the ASan/UBSan suite
@@ -20,6 +21,10 @@ packages=(
 # llvm-symbolizer so their reports name files and lines. slurm-wlm (slurmctld, slurmd and the
 # client commands), munge and parallel run the cluster recipes in make test-slurm, which
 # starts its own daemons: the services the packages install are not used.
+# libproj-dev projects longitude/latitude networks to metres (sim/io/projection.h);
+# libosmium2-dev (with expat, bzip2, zlib) reads OpenStreetMap files for `network import`;
+# python3-osmnx is only the independent check its numbers were compared with
+# (tests/sim/io/osm_import_test.cpp).
 
 missing=()
 for p in "${packages[@]}"; do

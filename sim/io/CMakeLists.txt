@@ -12,11 +12,18 @@ if(NOT LOOPSCOPE_PROJ_SONAME)
   set(LOOPSCOPE_PROJ_SONAME "libproj.so")
 endif()
 find_package(ZLIB REQUIRED)
+# libosmium (header-only) reads OSM files for `network import`: XML (expat), bzip2, PBF (zlib,
+# threads).
+find_path(LOOPSCOPE_OSMIUM_INCLUDE_DIR osmium/osm.hpp REQUIRED)
+find_package(EXPAT REQUIRED)
+find_package(BZip2 REQUIRED)
+find_package(Threads REQUIRED)
 
 file(GLOB LOOPSCOPE_SIM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(loopscope_sim_io STATIC ${LOOPSCOPE_SIM_IO_SOURCES})
-target_include_directories(loopscope_sim_io PRIVATE ${PROJ_INCLUDE_DIRS})
+target_include_directories(loopscope_sim_io PRIVATE ${PROJ_INCLUDE_DIRS} ${LOOPSCOPE_OSMIUM_INCLUDE_DIR})
 target_compile_definitions(loopscope_sim_io PRIVATE LOOPSCOPE_PROJ_SONAME="${LOOPSCOPE_PROJ_SONAME}")
 target_link_libraries(loopscope_sim_io PUBLIC loopscope_sim nlohmann_json::nlohmann_json
-                                       PRIVATE pugixml::pugixml ZLIB::ZLIB ${CMAKE_DL_LIBS}
+                                       PRIVATE pugixml::pugixml ZLIB::ZLIB EXPAT::EXPAT BZip2::BZip2
+                                               Threads::Threads ${CMAKE_DL_LIBS}
                                                loopscope_options)

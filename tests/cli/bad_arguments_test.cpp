@@ -45,6 +45,11 @@ TEST_P(BadArgumentsTest, ExitsWithItsCodeAndMessageAndWritesNothing) {
   EXPECT_NE(r.err.find(expand(c.error, out.string())), std::string::npos)
       << "expected: " << c.error << "\nstderr: " << r.err;
   EXPECT_FALSE(fs::exists(out)) << out;
+  // Nor {out}.json, {out}.graphml or a temporary beside them.
+  for (const auto& entry : fs::directory_iterator(scratch.root())) {
+    EXPECT_NE(entry.path().filename().string().rfind(std::string(c.name) + ".", 0), 0u)
+        << entry.path();
+  }
   EXPECT_EQ(r.err.find("terminate called"), std::string::npos) << r.err;
 }
 
@@ -101,8 +106,7 @@ const BadArguments kBadArguments[] = {
      "cannot read /no/such/grid.json: No such file or directory"},
     {"sweep_bad_grid", "sweep --grid {data}/grids/bad/vehicles_twice.json --out {out}", 2,
      "vehicles_twice.json: vehicles: 15 is listed twice"},
-    {"sweep_grid_is_a_folder", "sweep --grid {data}/grids --out {out}", 1,
-     "grids: Is a directory"},
+    {"sweep_grid_is_a_folder", "sweep --grid {data}/grids --out {out}", 1, "grids: Is a directory"},
     // render
     {"render_no_subcommand", "render", 2, "A subcommand is required"},
     {"render_size_0x0", "render frames x.jsonl --size 0x0 -o {out}", 2,
@@ -131,6 +135,40 @@ const BadArguments kBadArguments[] = {
      "/no/such/trace.jsonl: cannot open"},
     {"network_info_missing", "network info /no/such/net.graphml", 1,
      "cannot read /no/such/net.graphml: No such file or directory"},
+    // network import: bad files, exact messages, nothing written (docs/bad-inputs.md)
+    {"network_import_truncated_pbf",
+     "network import {data}/osm/bad/truncated.osm.pbf -o {out}.graphml", 1,
+     "loopscope network import: {data}/osm/bad/truncated.osm.pbf: not a complete OSM file (PBF "
+     "error: unexpected EOF)\n"},
+    {"network_import_not_pbf", "network import {data}/osm/bad/not_pbf.osm.pbf -o {out}.json", 1,
+     "{data}/osm/bad/not_pbf.osm.pbf: not a complete OSM file (PBF error: invalid BlobHeader "
+     "size (> max_blob_header_size))"},
+    {"network_import_tntp_missing_column",
+     "network import {data}/networks/tntp/bad/missing_column_net.tntp -o {out}.json", 1,
+     "loopscope network import: {data}/networks/tntp/bad/missing_column_net.tntp:5: "
+     "free_flow_time: missing (the line has 4 columns)\n"},
+    {"network_import_tntp_unknown_node",
+     "network import {data}/networks/tntp/bad/unknown_node_net.tntp -o {out}.json", 1,
+     "loopscope network import: {data}/networks/tntp/bad/unknown_node_net.tntp:5: term_node: "
+     "node '9' is not a node (3 nodes, numbered from 1)\n"},
+    {"run_tntp_unknown_node",
+     "run --network {data}/networks/tntp/bad/unknown_node_net.tntp --trace {out}", 1,
+     "unknown_node_net.tntp:5: term_node: node '9' is not a node"},
+    {"network_import_unknown_crs",
+     "network import {data}/networks/bad/unknown_crs.graphml -o {out}.json", 1,
+     "loopscope network import: {data}/networks/bad/unknown_crs.graphml:8: crs: unknown "
+     "coordinate reference system 'epsg:999999' (PROJ does not know it)\n"},
+    {"network_import_bad_output", "network import {data}/osm/small.osm.pbf -o {out}.txt", 2,
+     "the output must end in .graphml or .json"},
+    {"network_import_bad_ways",
+     "network import {data}/osm/small.osm.pbf --ways boats -o {out}.json", 2,
+     "--ways: boats not in"},
+    {"network_generate_bad_grid", "network generate --grid 10by10 -o {out}.json", 2,
+     "--grid 10by10: expected WxH, e.g. 320x320"},
+    {"network_generate_grid_too_small", "network generate --grid 1x5 -o {out}.json", 2,
+     "the grid needs at least 2 x 2 nodes"},
+    {"run_tntp_bad_unit", "run --network x_net.tntp --tntp-time-unit fortnight", 2,
+     "--tntp-time-unit: fortnight not in"},
 };
 
 std::string CaseName(const ::testing::TestParamInfo<BadArguments>& info) { return info.param.name; }
