@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "replay/clip.h"
+#include "sim/base/file_io.h"
 #include "sim/engine.h"
 #include "sim/io/trace_format.h"
 #include "sim/io/trace_writer.h"
@@ -20,9 +22,16 @@ CLI::App* add_run_command(CLI::App& app, RunCommandOptions* o) {
   add_scenario_options(cmd, &o->scenario);
   cmd->add_option("--config", o->config, "Configuration 1..6, or all")
       ->check(CLI::IsMember({"1", "2", "3", "4", "5", "6", "all"}));
-  cmd->add_option("--trace", o->trace,
-                  "Write the event trace (JSON Lines); with --config all, one file per "
-                  "configuration named <stem>.c<N><ext>");
+  CLI::Option* trace =
+      cmd->add_option("--trace", o->trace,
+                      "Write the event trace (JSON Lines; gzip when it ends in .gz); with --config "
+                      "all, one file per configuration named <stem>.c<N><ext>");
+  cmd->add_option("--trace-vehicles", o->trace_vehicles,
+                  "Keep only these vehicles' events in the trace (3,8), as a clip does "
+                  "(docs/trace.md)")
+      ->delimiter(',')
+      ->check(CLI::NonNegativeNumber)
+      ->needs(trace);
   cmd->add_flag("--no-receive-events", o->no_receive_events, "Leave receive events out of traces");
   cmd->add_flag("--json", o->json, "Print a machine-readable summary");
   return cmd;
@@ -33,7 +42,12 @@ namespace {
 std::string trace_path_for(const std::string& path, int config_id, bool several) {
   if (!several) return path;
   const size_t slash = path.find_last_of('/');
-  const size_t dot = path.find_last_of('.');
+  size_t dot = path.find_last_of('.');
+  // t.jsonl.gz -> t.c1.jsonl.gz: the suffix goes before both extensions.
+  if (dot != std::string::npos && path.compare(dot, std::string::npos, ".gz") == 0 && dot > 0) {
+    const size_t inner = path.find_last_of('.', dot - 1);
+    if (inner != std::string::npos && (slash == std::string::npos || inner > slash)) dot = inner;
+  }
   const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
   const std::string suffix = ".c" + std::to_string(config_id);
   return has_ext ? path.substr(0, dot) + suffix + path.substr(dot) : path + suffix;
@@ -64,6 +78,35 @@ void print_table(const std::vector<Config>& configs, const std::vector<RunMetric
   }
 }
 
+// One traced run into `path`. With --trace-vehicles the whole trace goes to a temporary file
+// beside it and is clipped to those vehicles (replay/clip.h: the header says which).
+// TODO(issue 14 part two): filter in the writer, so a 100,000-vehicle run never writes the
+// whole trace.
+Status run_traced(Engine& engine, const DrawnScenario& draw, const Config& c,
+                  const RunCommandOptions& o, const std::string& path, RunMetrics* metrics) {
+  const bool clip = !o.trace_vehicles.empty();
+  const std::string whole =
+      clip ? temporary_path_for(path) + ".whole" +
+                 (compression_for_path(path) == FileCompression::kGzip ? ".gz" : "")
+           : path;
+  TraceWriterOptions wopts;
+  wopts.receive_events = !o.no_receive_events;
+  TraceWriter writer(whole, wopts);
+  Status s = writer.begin(draw.network, draw.scenario, c, draw.header_info(o.scenario.seed));
+  if (s.ok()) {
+    *metrics = engine.run(draw.scenario, c, &writer);
+    s = writer.commit(*metrics);
+  }
+  if (!s.ok() || !clip) return s;
+  ClipOptions options;
+  options.vehicles = o.trace_vehicles;
+  options.source = "run";  // no file: the run itself
+  ClipResult result;
+  s = clip_trace(whole, path, options, &result);
+  discard_temporary(whole);
+  return s;
+}
+
 }  // namespace
 
 int run_command(const RunCommandOptions& o) {
@@ -87,15 +130,12 @@ int run_command(const RunCommandOptions& o) {
       runs.push_back(engine.run(scenario, c));
       continue;
     }
-    TraceWriterOptions wopts;
-    wopts.receive_events = !o.no_receive_events;
-    TraceWriter writer(trace_path_for(o.trace, c.id, configs.size() > 1), wopts);
-    Status s = writer.begin(network, scenario, c, draw.header_info(o.scenario.seed));
-    if (s.ok()) {
-      runs.push_back(engine.run(scenario, c, &writer));
-      s = writer.commit(runs.back());
+    const std::string path = trace_path_for(o.trace, c.id, configs.size() > 1);
+    RunMetrics metrics;
+    if (Status s = run_traced(engine, draw, c, o, path, &metrics); !s.ok()) {
+      return report_failure("run", s);
     }
-    if (!s.ok()) return report_failure("run", s);
+    runs.push_back(metrics);
   }
 
   if (o.json) {

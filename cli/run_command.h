@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -11,9 +12,10 @@
 namespace loopscope {
 
 struct RunCommandOptions {
-  ScenarioOptions scenario;    // the draw: network, vehicles, obstacles, pattern, seed, trial
-  std::string config = "all";  // 1..6 or all
-  std::string trace;           // empty: no trace
+  ScenarioOptions scenario;         // the draw: network, vehicles, obstacles, pattern, seed, trial
+  std::string config = "all";       // 1..6 or all
+  std::string trace;                // empty: no trace; ".gz": gzip
+  std::vector<int> trace_vehicles;  // empty: every vehicle's events
   bool no_receive_events = false;
   bool json = false;
 };

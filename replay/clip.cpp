@@ -86,7 +86,9 @@ std::string clip_header_line(const TraceHeader& h, const std::string& in,
                              const std::vector<int>& vehicles) {
   nlohmann::ordered_json header = nlohmann::ordered_json::parse(h.text);
   header[key::kConfig][key::kHorizonS] = to;
-  header[key::kClip] = {{key::kSource, std::filesystem::path(in).filename().string()},
+  const std::string source =
+      options.source.empty() ? std::filesystem::path(in).filename().string() : options.source;
+  header[key::kClip] = {{key::kSource, source},
                         {key::kFrom, options.from_s},
                         {key::kTo, to},
                         {key::kVehicles, vehicles}};
@@ -147,7 +149,7 @@ Status clip_trace(const std::string& in, const std::string& out, const ClipOptio
   if (Status s = clip_vehicles(in, h, options, to, &vehicles); !s.ok()) return s;
   const TraceHeader clipped = clipped_header(h, to, vehicles);
 
-  AtomicFile file(out);
+  AtomicFile file(out, compression_for_path(out));  // a .gz clip is gzip too
   if (Status s = file.open(); !s.ok()) return s;
   file.write(clip_header_line(h, in, options, to, vehicles));
   file.write("\n");

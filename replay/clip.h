@@ -31,6 +31,8 @@ struct ClipOptions {
   double from_s = 0.0;
   double to_s = std::numeric_limits<double>::infinity();
   std::vector<int> vehicles;  // empty: every vehicle on the road in [from, to]
+  // What the header's clip.source names; empty: the file name of `in`.
+  std::string source;
 };
 
 struct ClipResult {

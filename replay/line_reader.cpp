@@ -4,6 +4,9 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
+#include <string>
+
+#include <zlib.h>
 
 #include "sim/base/input_limits.h"
 
@@ -14,7 +17,20 @@ LineReader::LineReader(size_t buffer_bytes)
 
 LineReader::~LineReader() {
   if (file_) std::fclose(file_);
+  if (gz_) gzclose(gz_);
 }
+
+namespace {
+
+// Whether the file starts with gzip's magic bytes; leaves it at its start.
+bool is_gzip(std::FILE* file) {
+  unsigned char magic[2] = {0, 0};
+  const size_t n = std::fread(magic, 1, 2, file);
+  std::rewind(file);
+  return n == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
+}
+
+}  // namespace
 
 Status LineReader::open(const std::string& path) {
   path_ = path;
@@ -25,7 +41,17 @@ Status LineReader::open(const std::string& path) {
   }
   // The buffer is ours; stdio's own would only add a copy. Allocated here, not before:
   // reading from memory needs none (the fuzzer makes a reader per input).
-  std::setvbuf(file_, nullptr, _IONBF, 0);
+  std::setvbuf(file_, nullptr, _IONBF, 0);  // before any read, as stdio requires
+  if (is_gzip(file_)) {
+    std::fclose(file_);
+    file_ = nullptr;
+    gz_ = gzopen(path.c_str(), "rb");
+    if (!gz_) {
+      status_ = Status::IoError(path + ": cannot open: " + std::strerror(errno));
+      return status_;
+    }
+    gzbuffer(gz_, 1 << 17);
+  }
   buffer_.resize(buffer_bytes_);
   return Status::Ok();
 }
@@ -46,13 +72,14 @@ bool LineReader::too_long() {
 }
 
 bool LineReader::refill() {
-  if (eof_ || !file_) return false;
+  if (eof_ || (!file_ && !gz_)) return false;
   if (begin_ > 0) {  // keep the partial line at the front
     std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
     end_ -= begin_;
     begin_ = 0;
   }
   if (end_ == buffer_.size()) buffer_.resize(buffer_.size() * 2);  // a line longer than the buffer
+  if (gz_) return refill_gzip();
   const size_t n = std::fread(buffer_.data() + end_, 1, buffer_.size() - end_, file_);
   end_ += n;
   if (n == 0) {
@@ -62,6 +89,25 @@ bool LineReader::refill() {
     return false;
   }
   return true;
+}
+
+bool LineReader::refill_gzip() {
+  const size_t room = std::min<size_t>(buffer_.size() - end_, size_t{1} << 30);
+  const int n = gzread(gz_, buffer_.data() + end_, static_cast<unsigned>(room));
+  if (n > 0) {
+    end_ += static_cast<size_t>(n);
+    return true;
+  }
+  eof_ = true;
+  int code = Z_OK;
+  const char* why = gzerror(gz_, &code);
+  if (n < 0 || (code != Z_OK && code != Z_STREAM_END)) {
+    std::string what = why && *why ? why : "read error";
+    // zlib names the file first ("<path>: unexpected end of file"): once is enough.
+    if (what.rfind(path_ + ": ", 0) == 0) what.erase(0, path_.size() + 2);
+    status_ = Status::Corrupt(path_ + ": not a complete gzip file (" + what + ")");
+  }
+  return false;
 }
 
 bool LineReader::next(std::string_view* line) {

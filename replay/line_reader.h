@@ -1,7 +1,9 @@
 #pragma once
 // Streams a text file line by line through one large buffer, so a trace of several GB
 // is read without holding its text; or reads text already in memory (the fuzzer, tests).
-// Used by the trace reader and by verify's re-run.
+// Used by the trace reader and by verify's re-run. A gzip file (a .jsonl.gz trace, known by
+// its magic bytes, not its name) is decompressed as it is read; a truncated or corrupt one
+// is an error ("trace.jsonl.gz: not a complete gzip file (unexpected end of file)").
 //
 // A line longer than max_line_bytes() is an error ("trace.jsonl:7: line: longer than the
 // limit (limit 64 MiB)"), found before more than the limit of it is held in memory.
@@ -13,6 +15,8 @@
 #include <vector>
 
 #include "sim/base/status.h"
+
+struct gzFile_s;
 
 namespace loopscope {
 
@@ -41,11 +45,13 @@ class LineReader {
 
  private:
   bool refill();
+  bool refill_gzip();
   bool too_long();
   const char* data() const { return memory_ ? memory_ : buffer_.data(); }
 
   std::string path_;
   std::FILE* file_ = nullptr;
+  gzFile_s* gz_ = nullptr;  // instead of file_ for a gzip file
   size_t buffer_bytes_;
   std::vector<char> buffer_;
   const char* memory_ = nullptr;  // open_buffer's text, read in place

@@ -9,6 +9,9 @@
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+#include <utility>
+
+#include <zlib.h>
 
 #include "sim/base/input_limits.h"
 
@@ -136,8 +139,46 @@ Status commit_temporary(const std::string& temporary, const std::string& path) {
 
 void discard_temporary(const std::string& temporary) { std::remove(temporary.c_str()); }
 
-AtomicFile::AtomicFile(std::string path)
-    : path_(std::move(path)), temporary_(temporary_path_for(path_)) {}
+FileCompression compression_for_path(const std::string& path) {
+  return path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0 ? FileCompression::kGzip
+                                                                         : FileCompression::kNone;
+}
+
+struct AtomicFile::Gzip {
+  z_stream stream{};
+  std::string out;
+  bool ready = false;
+  Gzip() {
+    // 15 + 16: a gzip header and trailer around the deflate data.
+    ready = deflateInit2(&stream, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8,
+                         Z_DEFAULT_STRATEGY) == Z_OK;
+  }
+  ~Gzip() {
+    if (ready) deflateEnd(&stream);
+  }
+  // Compresses `in` (all of it) into `out`; with `last`, ends the member. False on a zlib error.
+  bool deflate_all(std::string_view in, bool last) {
+    if (!ready) return false;
+    stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
+    stream.avail_in = static_cast<uInt>(in.size());
+    const int flush = last ? Z_FINISH : Z_NO_FLUSH;
+    int rc = Z_OK;
+    do {
+      char chunk[1 << 16];
+      stream.next_out = reinterpret_cast<Bytef*>(chunk);
+      stream.avail_out = sizeof chunk;
+      rc = deflate(&stream, flush);
+      if (rc == Z_STREAM_ERROR) return false;
+      out.append(chunk, sizeof chunk - stream.avail_out);
+    } while (stream.avail_out == 0 || (last && rc != Z_STREAM_END));
+    return true;
+  }
+};
+
+AtomicFile::AtomicFile(std::string path, FileCompression compression)
+    : path_(std::move(path)), temporary_(temporary_path_for(path_)) {
+  if (compression == FileCompression::kGzip) gzip_ = std::make_unique<Gzip>();
+}
 
 AtomicFile::~AtomicFile() { discard(); }
 
@@ -153,7 +194,13 @@ void AtomicFile::write(std::string_view bytes) {
   if (buffer_.size() >= kFlushBytes) drain();
 }
 
-void AtomicFile::drain() {
+void AtomicFile::drain(bool last) {
+  if (gzip_ && fd_ >= 0 && error_ == 0) {
+    // buffer_ holds at most about kFlushBytes, well under zlib's 4 GiB avail_in.
+    if (!gzip_->deflate_all(buffer_, last)) error_ = EIO;
+    buffer_.clear();
+    std::swap(buffer_, gzip_->out);
+  }
   if (fd_ >= 0 && error_ == 0 && !buffer_.empty()) error_ = write_all(fd_, buffer_);
   buffer_.clear();
 }
@@ -161,7 +208,7 @@ void AtomicFile::drain() {
 Status AtomicFile::finish() {
   if (finished_) return Status::Ok();
   if (fd_ < 0) return write_error(path_, error_ != 0 ? error_ : EBADF);
-  drain();
+  drain(/*last=*/true);
   if (error_ == 0 && ::fsync(fd_) != 0) error_ = last_error();
   if (::close(fd_) != 0 && error_ == 0) error_ = last_error();
   fd_ = -1;

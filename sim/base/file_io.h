@@ -14,6 +14,7 @@
 //   "cannot create the directory <path>: <why>"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -41,11 +42,18 @@ Status commit_temporary(const std::string& temporary, const std::string& path);
 // Removes `temporary` (after a failed write); no error when it is not there.
 void discard_temporary(const std::string& temporary);
 
-// A file written piece by piece: the bytes are buffered and go to the temporary file; the
-// first failed write is kept and reported by commit(). Not thread-safe.
+// How AtomicFile stores the bytes: as given, or as one gzip member (zlib, default level),
+// which `zcat` and `gzip -d` read back.
+enum class FileCompression { kNone, kGzip };
+// kGzip for a path ending in ".gz", else kNone.
+FileCompression compression_for_path(const std::string& path);
+
+// A file written piece by piece: the bytes are buffered and go to the temporary file
+// (compressed first in kGzip mode); the first failed write is kept and reported by
+// commit(). Not thread-safe.
 class AtomicFile {
  public:
-  explicit AtomicFile(std::string path);
+  explicit AtomicFile(std::string path, FileCompression compression = FileCompression::kNone);
   ~AtomicFile();  // unless committed, closes and removes the temporary file
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -63,11 +71,12 @@ class AtomicFile {
 
   bool is_open() const { return fd_ >= 0; }
   const std::string& path() const { return path_; }
-  // Whole bytes handed to write() so far.
+  // Whole bytes handed to write() so far (before compression).
   int64_t bytes_written() const { return bytes_; }
 
  private:
-  void drain();
+  struct Gzip;
+  void drain(bool last = false);
 
   std::string path_;
   std::string temporary_;
@@ -76,6 +85,7 @@ class AtomicFile {
   std::string buffer_;
   int error_ = 0;  // errno of the first failed write, 0 if none
   int64_t bytes_ = 0;
+  std::unique_ptr<Gzip> gzip_;  // kGzip mode's deflate stream
 };
 
 // Writes `bytes` as the whole file at `path`, atomically.

@@ -104,7 +104,7 @@ void append_event_line(std::string* out, const Event& e) {
 }
 
 TraceWriter::TraceWriter(std::string path, TraceWriterOptions options)
-    : options_(options), file_(std::move(path)) {}
+    : options_(options), file_(path, compression_for_path(path)) {}
 
 Status TraceWriter::begin(const Network& network, const Scenario& scenario, const Config& config,
                           TraceHeaderInfo info) {

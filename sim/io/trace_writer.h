@@ -3,7 +3,8 @@
 // when commit() succeeds: until then it is a temporary file beside it (sim/base/file_io.h's
 // AtomicFile), and a writer destroyed without commit() removes it, so a failed or killed run
 // leaves no half-written trace under the final name. Every write is checked: a full disk
-// reads "cannot write <path>: No space left on device".
+// reads "cannot write <path>: No space left on device". A path ending in ".gz" is written
+// gzip-compressed (`zcat trace.jsonl.gz | jq` reads it; every trace reader does too).
 
 #include <string>
 

@@ -59,9 +59,9 @@ TEST(RunCommand, WritesTraceAndOneFilePerConfigurationWithAll) {
 }
 
 TEST(RunCommand, BadArgumentsAreUsageErrorsWithExitTwo) {
-  for (const char* args : {"run --config 7", "run --config x", "run --vehicles 0",
-                           "run --vehicles abc", "run --pattern diagonal", "run --bogus",
-                           "run --obstacles -1", "", "fly"}) {
+  for (const char* args :
+       {"run --config 7", "run --config x", "run --vehicles 0", "run --vehicles abc",
+        "run --pattern diagonal", "run --bogus", "run --obstacles -1", "", "fly"}) {
     const auto r = run_loopscope(args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_FALSE(r.err.empty()) << args;
@@ -112,6 +112,71 @@ TEST(RunCommand, UnwritableTraceIsAnError) {
   const auto r = run_loopscope("run --config 2 --trace /no/such/dir/t.jsonl");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("/no/such/dir/t.jsonl"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace loopscope
+
+namespace loopscope {
+namespace {
+
+// City-scale traces (docs/trace.md): gzip that zcat reads, every reader reads, and traces
+// that keep only some vehicles' events, as a clip does.
+TEST(RunCommand, GzipTracesAreReadByZcatAndReplay) {
+  const fs::path gz = scratch("city.jsonl.gz");
+  auto r = run_loopscope("run --config 6 --vehicles 15 --obstacles 6 --trace " + gz.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path plain = scratch("city.jsonl");
+  r = run_loopscope("run --config 6 --vehicles 15 --obstacles 6 --trace " + plain.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto unzipped = testing::run_command("zcat " + gz.string());
+  ASSERT_EQ(unzipped.exit_code, 0) << unzipped.err;
+  EXPECT_EQ(unzipped.out, testing::slurp(plain.string()));
+  EXPECT_LT(fs::file_size(gz), fs::file_size(plain));
+  r = run_loopscope("replay verify " + gz.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  // --config all names the files before both extensions.
+  const fs::path all = scratch("all.jsonl.gz");
+  r = run_loopscope("run --config all --vehicles 5 --obstacles 2 --trace " + all.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(scratch("all.c3.jsonl.gz")));
+}
+
+TEST(RunCommand, TraceVehiclesKeepsOnlyThoseVehiclesAndReplayAcceptsIt) {
+  const fs::path some = scratch("some.jsonl");
+  auto r = run_loopscope(
+      "run --config 4 --vehicles 15 --obstacles 6 --trace-vehicles 2,7 --trace " + some.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = testing::slurp(some.string());
+  const auto header = nlohmann::json::parse(text.substr(0, text.find('\n')));
+  ASSERT_TRUE(header.contains("clip")) << header.dump();
+  EXPECT_EQ(header["clip"]["vehicles"], nlohmann::json::array({2, 7}));
+  EXPECT_EQ(header["clip"]["source"], "run");
+  size_t line_start = text.find('\n') + 1;
+  int events = 0;
+  while (line_start < text.size()) {
+    const size_t end = text.find('\n', line_start);
+    const auto j = nlohmann::json::parse(text.substr(line_start, end - line_start));
+    if (j.contains("vehicle") && j["type"] != "broadcast") {
+      const int v = j["vehicle"];
+      EXPECT_TRUE(v == 2 || v == 7) << j.dump();
+    }
+    ++events;
+    line_start = end + 1;
+  }
+  EXPECT_GT(events, 4);
+  r = run_loopscope("replay verify " + some.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  // No temporary left beside it.
+  for (const auto& entry : fs::directory_iterator(some.parent_path())) {
+    EXPECT_EQ(entry.path().filename().string().find("some.jsonl.tmp"), std::string::npos)
+        << entry.path();
+  }
+  r = run_loopscope("run --config 4 --vehicles 15 --trace-vehicles 99 --trace " +
+                    scratch("none.jsonl").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("vehicle 99 out of range"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(scratch("none.jsonl")));
 }
 
 }  // namespace

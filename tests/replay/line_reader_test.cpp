@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
+#include "sim/base/file_io.h"
+
 #include "tests/replay/replay_test_support.h"
 
 namespace loopscope {
@@ -95,6 +100,54 @@ TEST(LineReader, AMissingFileNamesIt) {
   const Status s = reader.open("/no/such/file.jsonl");
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message().find("/no/such/file.jsonl"), std::string::npos);
+}
+
+TEST(LineReader, ReadsAGzipFileWrittenByAtomicFileInGzipMode) {
+  // More than AtomicFile's 1 MiB flush, so the deflate stream spans several writes.
+  std::vector<std::string> lines;
+  for (int i = 0; i < 40000; ++i)
+    lines.push_back("{\"t\":" + std::to_string(i) + ",\"pad\":\"" +
+                    std::string(static_cast<size_t>(i % 61), 'y') + "\"}");
+  const std::string path = testing::scratch_path("lines.jsonl.gz");
+  ASSERT_EQ(compression_for_path(path), FileCompression::kGzip);
+  EXPECT_EQ(compression_for_path("lines.jsonl"), FileCompression::kNone);
+  AtomicFile file(path, FileCompression::kGzip);
+  ASSERT_TRUE(file.open().ok());
+  size_t bytes = 0;
+  for (const std::string& l : lines) {
+    file.write(l + "\n");
+    bytes += l.size() + 1;
+  }
+  ASSERT_TRUE(file.commit().ok());
+  EXPECT_EQ(file.bytes_written(), static_cast<int64_t>(bytes));
+  const std::string stored = testing::read_text(path);
+  ASSERT_GE(stored.size(), 2u);
+  EXPECT_EQ(static_cast<unsigned char>(stored[0]), 0x1f);  // gzip's magic bytes
+  EXPECT_EQ(static_cast<unsigned char>(stored[1]), 0x8b);
+  EXPECT_LT(stored.size(), bytes / 3);
+  for (size_t buffer : {64u, 1u << 20}) {
+    bool terminated = false;
+    EXPECT_EQ(all_lines(path, buffer, &terminated), lines) << buffer;
+    EXPECT_TRUE(terminated);
+  }
+}
+
+TEST(LineReader, ATruncatedGzipFileIsAnError) {
+  const std::string path = testing::scratch_path("whole.jsonl.gz");
+  AtomicFile file(path, FileCompression::kGzip);
+  ASSERT_TRUE(file.open().ok());
+  for (int i = 0; i < 2000; ++i) file.write("line " + std::to_string(i * 7919) + "\n");
+  ASSERT_TRUE(file.commit().ok());
+  const std::string whole = testing::read_text(path);
+  const std::string cut = testing::scratch_path("cut.jsonl.gz");
+  testing::write_text(cut, whole.substr(0, whole.size() / 2));
+  LineReader reader;
+  ASSERT_TRUE(reader.open(cut).ok());
+  std::string_view line;
+  while (reader.next(&line)) {
+  }
+  EXPECT_EQ(reader.status().kind(), StatusKind::kCorrupt);
+  EXPECT_EQ(reader.status().message(), cut + ": not a complete gzip file (unexpected end of file)");
 }
 
 }  // namespace
