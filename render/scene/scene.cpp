@@ -119,12 +119,15 @@ SceneBuilder::SceneBuilder(const Timeline& timeline) : timeline_(timeline) {
   for (const Node& n : g.nodes()) nodes_.push_back({n.x, n.y});
   // Each road once, in the order of its first arc; two-way when both directions exist.
   std::map<std::pair<int, int>, size_t> seen;
-  for (const Arc& arc : g.arcs()) {
+  for (int i = 0; i < g.arc_count(); ++i) {
+    const Arc& arc = g.arcs()[static_cast<size_t>(i)];
     if (arc.from == arc.to) continue;
     const std::pair<int, int> key{std::min(arc.from, arc.to), std::max(arc.from, arc.to)};
     auto [it, inserted] = seen.try_emplace(key, roads_.size());
     if (inserted) {
-      roads_.push_back({arc.from, arc.to, false});
+      SceneRoad road{arc.from, arc.to, false, {}};
+      for (const ShapePoint& p : g.arc_via(i)) road.via.push_back({p.x, p.y});
+      roads_.push_back(std::move(road));
     } else if (roads_[it->second].a != arc.from) {
       roads_[it->second].two_way = true;
     }

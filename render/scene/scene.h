@@ -31,6 +31,9 @@ struct SceneOptions {
 struct SceneRoad {
   int a = 0, b = 0;  // node indices; a two-way road is one road
   bool two_way = false;
+  // World points between a and b, from a: the first arc's shape (docs/model.md, "Network");
+  // empty for a straight road.
+  std::vector<Point> via;
   bool operator==(const SceneRoad&) const = default;
 };
 

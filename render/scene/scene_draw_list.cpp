@@ -102,7 +102,18 @@ void append_scene_map(const Scene& scene, const Camera& camera, const SceneStyle
   };
   out->add(PushClip{camera.viewport()});
   const Stroke road = solid_stroke(style.road, style.u(style.road_width), true);
-  for (const SceneRoad& r : scene.roads) out->add(line_shape(page(r.a), page(r.b), road));
+  for (const SceneRoad& r : scene.roads) {
+    if (r.via.empty()) {
+      out->add(line_shape(page(r.a), page(r.b), road));
+      continue;
+    }
+    PathShape curve = line_shape(page(r.a), page(r.b), road);  // a curved road: its polyline
+    curve.points.clear();
+    curve.points.push_back(page(r.a));
+    for (const Point& p : r.via) curve.points.push_back(camera.to_page(p.x, p.y));
+    curve.points.push_back(page(r.b));
+    out->add(std::move(curve));
+  }
 
   std::vector<char> covered(scene.nodes.size(), 0);  // under an active obstacle's disc
   for (const SceneObstacle& o : scene.obstacles) {

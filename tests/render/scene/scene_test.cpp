@@ -1,8 +1,18 @@
 #include "render/scene/scene.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "render/scene/camera.h"
+#include "render/scene/scene_draw_list.h"
 #include "render/scene/scene_style.h"
+#include "sim/engine.h"
+#include "sim/io/trace_writer.h"
 #include "tests/render/render_fixtures.h"
 
 namespace loopscope {
@@ -109,6 +119,56 @@ TEST(Scene, TheSameMomentGivesTheSameScene) {
   EXPECT_EQ(x.trails, y.trails);
   EXPECT_EQ(x.routes, y.routes);
   EXPECT_EQ(x.obstacles, y.obstacles);
+}
+
+}  // namespace
+}  // namespace loopscope
+
+namespace loopscope {
+namespace {
+
+// A network whose arc 0 -> 1 bends through (50, 40): the road is drawn as that polyline, from
+// a gzip trace (docs/trace.md: the header carries the shape).
+TEST(Scene, CurvedRoadsAreDrawnAsTheirPolylinesFromAGzipTrace) {
+  NetworkExtras extras;
+  extras.arc_via = {{{50.0, 40.0}}, {{50.0, 40.0}}, {}, {}};
+  const Network g("bend", {{"a", 0, 0}, {"b", 100, 0}, {"c", 100, 60}},
+                  {{0, 1, 5.0}, {1, 0, 5.0}, {1, 2, 4.0}, {2, 1, 4.0}}, extras);
+  Scenario scenario;
+  scenario.vehicles = {{0, 2, 0.0}};
+  Config config = config_by_id(1);
+  config.horizon_s = 30.0;
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("loopscope_scene_bend_" + std::to_string(::getpid()) + ".jsonl.gz"))
+                               .string();
+  TraceWriter writer(path);
+  ASSERT_TRUE(writer.begin(g, scenario, config, TraceHeaderInfo{}).ok());
+  Engine engine(g);
+  ASSERT_TRUE(writer.commit(engine.run(scenario, config, &writer)).ok());
+  Timeline timeline;
+  const Status s = Timeline::load(path, &timeline);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(s.ok()) << s.message();
+  SceneBuilder builder(timeline);
+  Scene scene;
+  builder.build(1.0, SceneOptions(), &scene);
+  ASSERT_EQ(scene.roads.size(), 2u);
+  EXPECT_EQ(scene.roads[0].via, (std::vector<Point>{{50.0, 40.0}}));
+  EXPECT_TRUE(scene.roads[1].via.empty());
+
+  const SceneStyle style = scene_style_for_page(576, 360);
+  CameraOptions c;
+  const Camera camera = Camera::fit({scene.min_x, scene.min_y, scene.max_x, scene.max_y}, c);
+  DrawList list;
+  append_scene_map(scene, camera, style, &list);
+  std::vector<size_t> road_points;
+  for (const DrawCommand& command : list.commands) {
+    const auto* p = std::get_if<PathShape>(&command);
+    if (p && !p->closed && p->stroke.color == style.road) road_points.push_back(p->points.size());
+  }
+  ASSERT_EQ(road_points.size(), 2u);
+  EXPECT_EQ(road_points[0], 3u);  // a, the bend, b
+  EXPECT_EQ(road_points[1], 2u);  // a straight road is still one segment
 }
 
 }  // namespace
