@@ -11,7 +11,7 @@ CMAKE_FLAGS ?=
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps configure build paper test test-sanitize fuzz-smoke test-slurm bench clean format
+.PHONY: all deps configure build paper city test test-sanitize fuzz-smoke test-slurm bench clean format
 
 all: build
 
@@ -26,6 +26,11 @@ build: configure
 
 paper: build
 	bash scripts/paper.sh $(BUILD)/cli/loopscope outputs/paper
+
+# The bundled OpenStreetMap extract imported and run under Configs 4 and 6 (scripts/city.sh).
+city: configure
+	cmake --build $(BUILD) -j $(JOBS) --target loopscope
+	bash scripts/city.sh $(BUILD)/cli/loopscope outputs/city
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
@@ -55,6 +60,7 @@ bench: build
 	$(BUILD)/bench/charts_bench
 	$(BUILD)/bench/frames_bench
 	$(BUILD)/bench/video_bench --frames 120
+	$(BUILD)/bench/city_bench
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.h')

@@ -140,5 +140,22 @@ TEST(OsmImport, MatchesOsmnxOnAguascalientes) {
   EXPECT_EQ(strongly_connected_components(drive).count(), 1);
 }
 
+// The extract `make city` imports (assets/networks/README.md): OSM XML, every car road.
+TEST(OsmImport, TheShippedExtractImports) {
+  const std::string osm =
+      std::string(LOOPSCOPE_TEST_DATA) + "/../../assets/networks/osmnx-planet-10.068-48.135.osm";
+  OsmImportOptions every_car_road;
+  every_car_road.filter = OsmWayFilter::kDrivePrivate;
+  Network g;
+  OsmImportReport report;
+  ASSERT_TRUE(import_osm(osm, every_car_road, &g, &report).ok());
+  EXPECT_EQ(report.osm_nodes, 281);
+  EXPECT_EQ(report.osm_ways, 56);
+  EXPECT_EQ(g.node_count(), 21);
+  EXPECT_EQ(g.arc_count(), 40);
+  EXPECT_EQ(g.projection().to, "EPSG:32632");  // 10.07 E: UTM zone 32
+  EXPECT_EQ(strongly_connected_components(g).count(), 1);
+}
+
 }  // namespace
 }  // namespace loopscope
