@@ -26,3 +26,7 @@ set(LOOPSCOPE_SHARED_NETWORKS "${CMAKE_SOURCE_DIR}/../shared/networks" CACHE PAT
 # The router on Berlin-Center: plain Dijkstra against A* with landmarks.
 loopscope_add_bench(router_bench SOURCES router_bench.cpp LIBS loopscope_sim_io)
 target_compile_definitions(router_bench PRIVATE LOOPSCOPE_SHARED_NETWORKS="${LOOPSCOPE_SHARED_NETWORKS}")
+# City scale (issue 14): load, info, router and first-plan times with peak RSS, on
+# Berlin-Center and a generated 102,400-node grid.
+loopscope_add_bench(city_bench SOURCES city_bench.cpp LIBS loopscope_sim_io Threads::Threads)
+target_compile_definitions(city_bench PRIVATE LOOPSCOPE_SHARED_NETWORKS="${LOOPSCOPE_SHARED_NETWORKS}")

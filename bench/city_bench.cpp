@@ -1,0 +1,200 @@
+// City-scale figures for issue 14 (README.md "Benchmarks"), one line each, with the peak
+// resident set size after each step:
+//  - network load time: Berlin-Center (TNTP, ../shared/networks) and a generated
+//    320 x 320 grid (102,400 nodes) written to a temporary JSON file and read back;
+//  - network info time: strongly connected components and the west-east free-flow trips
+//    (sim/boundary_trips.h), as `network info` computes them;
+//  - the router: settled nodes and time a query, plain Dijkstra against bidirectional A*
+//    with landmarks (exact: the paths are compared), 500 excluded nodes per query;
+//  - first plan: N vehicles' first routes (no exclusions), over the threads, landmarks
+//    shared, as the engine's first step will at city scale.
+// A plain program, not Google Benchmark: each step runs once or a fixed number of times.
+//
+//   build/bench/city_bench [--vehicles N] [--queries Q] [--threads T]
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "sim/boundary_trips.h"
+#include "sim/components.h"
+#include "sim/io/grid_generator.h"
+#include "sim/io/network_files.h"
+#include "sim/io/network_json.h"
+#include "sim/landmarks.h"
+#include "sim/rng.h"
+#include "sim/router.h"
+#include "sim/scenario.h"
+
+namespace loopscope {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double peak_rss_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: KiB
+}
+
+struct Args {
+  int vehicles = 100000;
+  int queries = 200;
+  int threads = 2;
+};
+
+void info_step(const std::string& name, const Network& g, int threads) {
+  const auto start = Clock::now();
+  const Components c = strongly_connected_components(g);
+  const BoundaryTrips t = boundary_trips(g, west_nodes(g), east_nodes(g), threads);
+  std::printf(
+      "%-14s network info     %8.3f s  (%d components, %d pairs, %d unreachable)  "
+      "peak RSS %.0f MiB\n",
+      name.c_str(), seconds_since(start), c.count(), t.pairs, t.unreachable, peak_rss_mib());
+}
+
+void router_step(const std::string& name, const Network& g, const Landmarks& landmarks,
+                 int queries) {
+  const std::vector<int> inside = largest_component_nodes(g);
+  Rng rng(14);
+  const auto pick = [&] {
+    return inside[static_cast<size_t>(rng.uniform_int(0, static_cast<int>(inside.size()) - 1))];
+  };
+  struct Query {
+    int s, d;
+    std::vector<int> excluded;
+  };
+  std::vector<Query> q;
+  for (int k = 0; k < queries; ++k) {
+    Query one{pick(), pick(), {}};
+    for (int e = 0; e < 500; ++e) one.excluded.push_back(pick());
+    q.push_back(std::move(one));
+  }
+  Router plain(g), alt(g, &landmarks);
+  std::vector<std::vector<int>> reference(q.size());
+  int64_t plain_settled = 0, alt_settled = 0;
+  auto start = Clock::now();
+  for (size_t k = 0; k < q.size(); ++k) {
+    plain.shortest_path(q[k].s, q[k].d, q[k].excluded, &reference[k]);
+    plain_settled += plain.last_settled();
+  }
+  const double plain_s = seconds_since(start);
+  std::vector<int> path;
+  int differ = 0;
+  start = Clock::now();
+  for (size_t k = 0; k < q.size(); ++k) {
+    alt.shortest_path(q[k].s, q[k].d, q[k].excluded, &path);
+    alt_settled += alt.last_settled();
+    differ += path != reference[k];
+  }
+  const double alt_s = seconds_since(start);
+  const double n = static_cast<double>(q.size());
+  std::printf(
+      "%-14s router, 500 excluded: Dijkstra %.0f settled %.3f ms; landmarks %.0f "
+      "settled %.3f ms; %.1fx fewer, %.1fx faster; %d paths differ\n",
+      name.c_str(), static_cast<double>(plain_settled) / n, 1e3 * plain_s / n,
+      static_cast<double>(alt_settled) / n, 1e3 * alt_s / n,
+      static_cast<double>(plain_settled) / static_cast<double>(alt_settled), plain_s / alt_s,
+      differ);
+}
+
+void first_plan_step(const std::string& name, const Network& g, const Landmarks& landmarks,
+                     int vehicles, int threads) {
+  const std::vector<int> inside = largest_component_nodes(g);
+  Rng rng(15);
+  std::vector<std::pair<int, int>> trips;
+  for (int v = 0; v < vehicles; ++v) {
+    const auto pick = [&] {
+      return inside[static_cast<size_t>(rng.uniform_int(0, static_cast<int>(inside.size()) - 1))];
+    };
+    trips.push_back({pick(), pick()});
+  }
+  std::atomic<size_t> next{0};
+  std::atomic<int64_t> nodes{0};
+  const auto work = [&] {
+    Router router(g, &landmarks);
+    std::vector<int> path;
+    int64_t mine = 0;
+    for (size_t k = next++; k < trips.size(); k = next++) {
+      router.shortest_path(trips[k].first, trips[k].second, {}, &path);
+      mine += static_cast<int64_t>(path.size());
+    }
+    nodes += mine;
+  };
+  const auto start = Clock::now();
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  std::printf(
+      "%-14s first plan       %8.3f s  (%d vehicles, %d threads, %.0f nodes a route)  "
+      "peak RSS %.0f MiB\n",
+      name.c_str(), seconds_since(start), vehicles, threads,
+      static_cast<double>(nodes.load()) / vehicles, peak_rss_mib());
+}
+
+void city(const std::string& name, const std::string& path, const Args& args) {
+  Network g;
+  auto start = Clock::now();
+  if (Status s = load_network(path, &g); !s.ok()) {
+    std::printf("%-14s skipped: %s\n", name.c_str(), s.message().c_str());
+    return;
+  }
+  std::printf("%-14s network load     %8.3f s  (%d nodes, %d arcs)  peak RSS %.0f MiB\n",
+              name.c_str(), seconds_since(start), g.node_count(), g.arc_count(), peak_rss_mib());
+  info_step(name, g, args.threads);
+  start = Clock::now();
+  const Landmarks landmarks(g);
+  std::printf("%-14s landmarks        %8.3f s  (%d)  peak RSS %.0f MiB\n", name.c_str(),
+              seconds_since(start), landmarks.count(), peak_rss_mib());
+  router_step(name, g, landmarks, args.queries);
+  first_plan_step(name, g, landmarks, args.vehicles, args.threads);
+}
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    const int value = std::atoi(argv[i + 1]);
+    if (flag == "--vehicles") a.vehicles = value;
+    if (flag == "--queries") a.queries = value;
+    if (flag == "--threads") a.threads = value;
+  }
+  return a;
+}
+
+}  // namespace
+}  // namespace loopscope
+
+int main(int argc, char** argv) {
+  using namespace loopscope;
+  const Args args = parse(argc, argv);
+  city("berlin-center", std::string(LOOPSCOPE_SHARED_NETWORKS) + "/tntp/berlin-center_net.tntp",
+       args);
+  GridGeneratorOptions grid;
+  grid.columns = 320;
+  grid.rows = 320;
+  const std::string json = (std::filesystem::temp_directory_path() /
+                            ("city_bench_" + std::to_string(::getpid()) + ".json"))
+                               .string();
+  if (Status s = save_network_json(generate_grid_network(grid), json); !s.ok()) {
+    std::printf("grid320x320: %s\n", s.message().c_str());
+    return 1;
+  }
+  city("grid320x320", json, args);
+  std::filesystem::remove(json);
+  return 0;
+}
