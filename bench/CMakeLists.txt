@@ -19,3 +19,14 @@ loopscope_add_bench(charts_bench SOURCES charts_bench.cpp LIBS loopscope_charts 
 loopscope_add_bench(frames_bench SOURCES frames_bench.cpp LIBS loopscope_frames Threads::Threads)
 # Video encoding in-process against PNG frames + the ffmpeg program, in the same run.
 loopscope_add_bench(video_bench SOURCES video_bench.cpp LIBS loopscope_frames Threads::Threads)
+# The real networks benchmarks may read (../shared/networks beside the project, never needed
+# by the product); a benchmark skips, saying why, when they are absent.
+set(LOOPSCOPE_SHARED_NETWORKS "${CMAKE_SOURCE_DIR}/../shared/networks" CACHE PATH
+    "The shared real networks (TNTP, OSM) for tests and benchmarks")
+# The router on Berlin-Center: plain Dijkstra against A* with landmarks.
+loopscope_add_bench(router_bench SOURCES router_bench.cpp LIBS loopscope_sim_io)
+target_compile_definitions(router_bench PRIVATE LOOPSCOPE_SHARED_NETWORKS="${LOOPSCOPE_SHARED_NETWORKS}")
+# City scale (issue 14): load, info, router and first-plan times with peak RSS, on
+# Berlin-Center and a generated 102,400-node grid.
+loopscope_add_bench(city_bench SOURCES city_bench.cpp LIBS loopscope_sim_io Threads::Threads)
+target_compile_definitions(city_bench PRIVATE LOOPSCOPE_SHARED_NETWORKS="${LOOPSCOPE_SHARED_NETWORKS}")
