@@ -9,6 +9,7 @@
 #include "cli/render_module.h"
 #include "render/cairo/cairo_canvas.h"
 #include "render/cairo/figure_file.h"
+#include "render/charts/study_chart_data.h"
 #include "render/charts/sweep_chart_data.h"
 #include "sim/sweep/grid.h"
 
@@ -127,8 +128,50 @@ PlotCommand add_plot_command(CLI::App& app, PlotCommandOptions* o) {
   out.lines->add_option("--vehicles", o->vehicles,
                         "Vehicle counts, one line each, e.g. 15,35,55 (default: all)");
   out.lines->add_flag("--no-bands", o->no_bands, "Leave out the 95% confidence bands");
+  out.lines->add_option("--study", o->study,
+                        "A study's output directory (study.csv, docs/studies.md) instead of a "
+                        "sweep's: the chart of --metric over the study's parameter (travel, "
+                        "wait, recalculations, repeat-encounters, success, messages, encounters, "
+                        "detour, false-avoidances)");
   return out;
 }
+
+namespace {
+
+// A study's chart (docs/studies.md): --metric over the study's parameter, one line per
+// configuration (and series value), with 95% confidence bands.
+int plot_study_chart(const PlotCommandOptions& o) {
+  static constexpr const char* kNames[] = {
+      "travel",   "wait",       "recalculations", "repeat-encounters", "success",
+      "messages", "encounters", "detour",         "false-avoidances"};
+  static_assert(std::size(kNames) == 9, "one name per study metric (sim/sweep/study.h)");
+  const auto it = std::find(std::begin(kNames), std::end(kNames), o.metric);
+  if (it == std::end(kNames)) {
+    std::cerr << "loopscope plot lines: --metric: '" << o.metric
+              << "' is not a study metric (travel, wait, recalculations, repeat-encounters, "
+                 "success, messages, encounters, detour, false-avoidances)\n";
+    return 2;
+  }
+  FigureFormat format;
+  if (Status s = figure_format_for_path(o.output, &format); !s.ok()) {
+    std::cerr << "loopscope plot lines: --output " << s.message() << "\n";
+    return 2;
+  }
+  std::vector<StudyChartRow> rows;
+  if (Status s = read_study_csv(o.study + "/study.csv", &rows); !s.ok()) {
+    return report_failure("plot lines", s);
+  }
+  LineChartSpec spec =
+      make_study_chart(rows, static_cast<size_t>(it - std::begin(kNames)), o.title);
+  spec.show_bands = !o.no_bands;
+  spec.width_in = o.width_in;
+  spec.height_in = o.height_in;
+  FontSet fonts;
+  if (int rc = load_fonts("lines", &fonts); rc != 0) return rc;
+  return write_figure("lines", build_line_chart(spec, fonts), fonts, o);
+}
+
+}  // namespace
 
 int plot_boxplot_command(const PlotCommandOptions& o) {
   ChartMetric metric;
@@ -166,6 +209,7 @@ int plot_boxplot_command(const PlotCommandOptions& o) {
 }
 
 int plot_lines_command(const PlotCommandOptions& o) {
+  if (!o.study.empty()) return plot_study_chart(o);
   ChartMetric metric;
   LineSelection sel;
   if (int rc = check_usage("lines", o, &metric, &sel.configs); rc != 0) return rc;

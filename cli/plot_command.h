@@ -1,7 +1,8 @@
 #pragma once
 // `loopscope plot boxplot|lines`: the paper's figures from a sweep's output directory
-// (docs/charts.md). The format follows the output name: .png, .svg or .pdf. Runs in the
-// drawing module (cli/render_module.h).
+// (docs/charts.md), and `plot lines --study DIR` a study's charts (docs/studies.md). The
+// format follows the output name: .png, .svg or .pdf. Runs in the drawing module
+// (cli/render_module.h).
 
 #include <string>
 
@@ -11,6 +12,7 @@ namespace loopscope {
 
 struct PlotCommandOptions {
   std::string runs = "outputs/sweep";  // the sweep's output directory
+  std::string study;                   // lines: a study's output directory instead
   std::string output;                  // -o: .png, .svg or .pdf
   std::string metric = "travel";
   std::string vehicles;  // boxplot: one count (default 55); lines: a list (default all)

@@ -87,6 +87,21 @@ std::string describe(const Event& e) {
       return "obstacle at " + std::to_string(e.node) + " appears";
     case EventType::kObstacleOff:
       return "obstacle at " + std::to_string(e.node) + " clears";
+    case EventType::kForget:
+      return v + " forgets " + std::to_string(e.node) + " (" + forget_reason_name(e.forget_reason) +
+             ")";
+    case EventType::kLost:
+      return v + " misses obstacle " + std::to_string(e.node) + " from v" +
+             std::to_string(e.sender) + " (" + lost_reason_name(e.lost_reason) + ")";
+    case EventType::kReject:
+      return v + " does not believe obstacle " + std::to_string(e.node) + " from v" +
+             std::to_string(e.sender) + " (" + reject_reason_name(e.reject_reason) + ")";
+    case EventType::kRelay:
+      return v + " relays obstacle " + std::to_string(e.node) + " of v" + std::to_string(e.sender);
+    case EventType::kFalseReport:
+      return v + " falsely reports obstacle " + std::to_string(e.node);
+    case EventType::kRefute:
+      return v + " finds " + std::to_string(e.node) + " open and refutes it";
   }
   return "?";
 }

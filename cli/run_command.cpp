@@ -18,6 +18,10 @@ CLI::App* add_run_command(CLI::App& app, RunCommandOptions* o) {
   CLI::App* cmd =
       app.add_subcommand("run", "Simulate one scenario under one or all configurations");
   add_scenario_options(cmd, &o->scenario);
+  add_scenario_file_options(cmd, &o->scenario);
+  cmd->add_flag("--print-scenario", o->print_scenario,
+                "Print the resolved scenario (file, flags and --set applied) as a scenario file "
+                "and run nothing");
   cmd->add_option("--config", o->config, "Configuration 1..6, or all")
       ->check(CLI::IsMember({"1", "2", "3", "4", "5", "6", "all"}));
   cmd->add_option("--trace", o->trace,
@@ -67,17 +71,31 @@ void print_table(const std::vector<Config>& configs, const std::vector<RunMetric
 }  // namespace
 
 int run_command(const RunCommandOptions& o) {
+  if (o.print_scenario) {
+    ScenarioSettings settings;
+    if (Status s = resolve_scenario(o.scenario, &settings); !s.ok())
+      return report_failure("run", s);
+    std::cout << scenario_json(settings) << "\n";
+    return 0;
+  }
   DrawnScenario draw;
   if (Status s = draw_scenario(o.scenario, &draw); !s.ok()) return report_failure("run", s);
+  if (o.no_receive_events && !draw.settings.model.mechanisms.reports_reach_all()) {
+    return report_failure(
+        "run", Status::InvalidArgument(
+                   "--no-receive-events: receive lines can be left out only when every report "
+                   "reaches every vehicle (comm.* and trust.defence at their defaults, or "
+                   "trust.defence plausibility): replay could not tell who heard what"));
+  }
   const Network& network = draw.network;
   const ScenarioSpec& spec = draw.spec;
   const Scenario& scenario = draw.scenario;
 
   std::vector<Config> configs;
   if (o.config == "all") {
-    for (int id = 1; id <= kConfigCount; ++id) configs.push_back(config_by_id(id));
+    for (int id = 1; id <= kConfigCount; ++id) configs.push_back(draw.config(id));
   } else {
-    configs.push_back(config_by_id(std::stoi(o.config)));
+    configs.push_back(draw.config(std::stoi(o.config)));
   }
 
   Engine engine(network);
@@ -90,7 +108,7 @@ int run_command(const RunCommandOptions& o) {
     TraceWriterOptions wopts;
     wopts.receive_events = !o.no_receive_events;
     TraceWriter writer(trace_path_for(o.trace, c.id, configs.size() > 1), wopts);
-    Status s = writer.begin(network, scenario, c, draw.header_info(o.scenario.seed));
+    Status s = writer.begin(network, scenario, c, draw.header_info(draw.settings.seed));
     if (s.ok()) {
       runs.push_back(engine.run(scenario, c, &writer));
       s = writer.commit(runs.back());
@@ -104,7 +122,7 @@ int run_command(const RunCommandOptions& o) {
                       {"name", network.name()},
                       {"nodes", network.node_count()},
                       {"arcs", network.arc_count()}};
-    out["seed"] = o.scenario.seed;
+    out["seed"] = draw.settings.seed;
     out["scenario"] = nlohmann::ordered_json::parse(trace_scenario(draw.draw()));
     out["runs"] = nlohmann::ordered_json::array();
     for (size_t k = 0; k < configs.size(); ++k)
@@ -115,7 +133,7 @@ int run_command(const RunCommandOptions& o) {
         "network %s (%d nodes, %d arcs), %d vehicles, %d obstacles, %s, seed %llu, trial %d\n\n",
         network.name().c_str(), network.node_count(), network.arc_count(), spec.vehicles,
         spec.obstacles, pattern_name(spec.pattern),
-        static_cast<unsigned long long>(o.scenario.seed), o.scenario.trial);
+        static_cast<unsigned long long>(draw.settings.seed), draw.settings.trial);
     print_table(configs, runs);
   }
   return 0;

@@ -1,5 +1,6 @@
 #pragma once
-// `loopscope run`: one scenario under one or all six configurations.
+// `loopscope run`: one scenario under one or all six configurations. The scenario is the
+// paper's default, or a scenario file (docs/scenario.md) with flags and --set over it.
 
 #include <cstdint>
 #include <string>
@@ -16,6 +17,7 @@ struct RunCommandOptions {
   std::string trace;           // empty: no trace
   bool no_receive_events = false;
   bool json = false;
+  bool print_scenario = false;  // print the resolved scenario file and run nothing
 };
 
 // Registers the subcommand; `options` must outlive the parse.

@@ -73,6 +73,7 @@ TraceHeader clipped_header(const TraceHeader& h, double to, const std::vector<in
   clipped.network = h.network;
   clipped.config = h.config;
   clipped.config.horizon_s = to;
+  clipped.receive_events = h.receive_events;
   clipped.clip.present = true;
   clipped.clip.vehicles = vehicles;
   clipped.index_clip();
@@ -86,6 +87,7 @@ std::string clip_header_line(const TraceHeader& h, const std::string& in,
                              const std::vector<int>& vehicles) {
   nlohmann::ordered_json header = nlohmann::ordered_json::parse(h.text);
   header[key::kConfig][key::kHorizonS] = to;
+  if (header.contains(key::kResolvedScenario)) header[key::kResolvedScenario][key::kHorizonS] = to;
   header[key::kClip] = {{key::kSource, std::filesystem::path(in).filename().string()},
                         {key::kFrom, options.from_s},
                         {key::kTo, to},
@@ -104,7 +106,7 @@ Status copy_events(TraceReader* reader, const TraceHeader& clipped, double to, A
       *past_window = true;
       break;
     }
-    const bool keep = e.event.vehicle < 0 || e.event.type == EventType::kBroadcast ||
+    const bool keep = e.event.vehicle < 0 || is_message_event(e.event.type) ||
                       clipped.traces_vehicle(e.event.vehicle);
     if (!keep) continue;
     recorder->on_event(e.event);
@@ -162,7 +164,7 @@ Status clip_trace(const std::string& in, const std::string& out, const ClipOptio
   if (Status s = clip_end(reader, in, to, past_window, &end); !s.ok()) return s;
   RunMetrics metrics = recorder.finish(to);
   metrics.end_s = end;
-  file.write(trace_summary(metrics, vehicles));
+  file.write(trace_summary(metrics, vehicles, has_harm_metrics(h.scenario)));
   file.write("\n");
   if (Status s = file.commit(); !s.ok()) return s;
   if (result) {

@@ -37,13 +37,15 @@ enum Key : uint8_t {
   kReason,
   kExcluded,
   kRoute,
+  kPenalized,
   kKeyCount,
   kOtherKey = kKeyCount,
 };
 
 constexpr std::string_view kKeyNames[kKeyCount] = {
-    key::kType,    key::kT,      key::kVehicle, key::kNode,   key::kFrom,     key::kTo,
-    key::kArriveS, key::kSender, key::kAt,      key::kReason, key::kExcluded, key::kRoute};
+    key::kType,     key::kT,       key::kVehicle,  key::kNode, key::kFrom,
+    key::kTo,       key::kArriveS, key::kSender,   key::kAt,   key::kReason,
+    key::kExcluded, key::kRoute,   key::kPenalized};
 
 Key key_of(std::string_view k) {
   for (int i = 0; i < kKeyCount; ++i) {
@@ -243,9 +245,10 @@ class FastScanner {
       case '[': {
         v.kind = Kind::kIntArray;
         v.bad_element = -1;
-        std::vector<int>* target = k == kRoute      ? &buffers_->route
-                                   : k == kExcluded ? &buffers_->excluded
-                                                    : &fields_->scratch;
+        std::vector<int>* target = k == kRoute       ? &buffers_->route
+                                   : k == kExcluded  ? &buffers_->excluded
+                                   : k == kPenalized ? &buffers_->penalized
+                                                     : &fields_->scratch;
         return int_array(target);
       }
       default:
@@ -305,9 +308,10 @@ Status fallback(std::string_view text, EventLineBuffers* buffers, Fields* fields
       v.kind = Kind::kBool;
     } else if (x.is_array()) {
       v.kind = Kind::kIntArray;
-      std::vector<int>* target = k == kRoute      ? &buffers->route
-                                 : k == kExcluded ? &buffers->excluded
-                                                  : &fields->scratch;
+      std::vector<int>* target = k == kRoute       ? &buffers->route
+                                 : k == kExcluded  ? &buffers->excluded
+                                 : k == kPenalized ? &buffers->penalized
+                                                   : &fields->scratch;
       target->clear();
       for (size_t e = 0; e < x.size(); ++e) {
         const json& el = x[e];
@@ -349,6 +353,7 @@ class Extractor {
       : type_(type), f_(f), limits_(limits) {}
 
   std::string name(Key k) const { return std::string(type_) + "." + std::string(kKeyNames[k]); }
+  bool present(Key k) const { return f_.v[k].kind != Kind::kAbsent; }
   Status error(Key k, const std::string& what) const {
     return Status::Corrupt(name(k) + ": " + what);
   }
@@ -485,6 +490,11 @@ Status read_reroute(const Extractor& x, EventLineBuffers* buffers, Event* e) {
   }
   e->reroute_reason = static_cast<RerouteReason>(reason);
   e->excluded = buffers->excluded;
+  buffers->penalized.clear();
+  if (x.present(kPenalized)) {  // optional: nodes that cost instead of being excluded
+    if (!(s = x.nodes(kPenalized, buffers->penalized, false, nullptr)).ok()) return s;
+  }
+  e->penalized = buffers->penalized;
   e->route_found = !no_route;
   if (no_route) {
     buffers->route.clear();
@@ -504,6 +514,37 @@ Status read_unblocked(const Extractor& x, Event* e) {
   }
   e->unblock_reason = static_cast<UnblockReason>(reason);
   return Status::Ok();
+}
+
+// forget, lost, reject, relay: the node, and the sender and reason where they have one.
+template <typename Reason, size_t N>
+Status read_reasoned(const Extractor& x, bool has_sender, const std::array<const char*, N>& names,
+                     Reason* reason, Event* e) {
+  Status s;
+  if (!(s = x.node(kNode, &e->node)).ok()) return s;
+  if (has_sender && !(s = x.vehicle(kSender, &e->sender)).ok()) return s;
+  int k = 0;
+  if (!(s = x.choice(kReason, names, &k)).ok()) return s;
+  *reason = static_cast<Reason>(k);
+  return Status::Ok();
+}
+
+Status read_message_fields(const Extractor& x, Event* e) {
+  switch (e->type) {
+    case EventType::kForget:
+      return read_reasoned(x, false, kForgetReasonNames, &e->forget_reason, e);
+    case EventType::kLost:
+      return read_reasoned(x, true, kLostReasonNames, &e->lost_reason, e);
+    case EventType::kReject:
+      return read_reasoned(x, true, kRejectReasonNames, &e->reject_reason, e);
+    case EventType::kRelay: {
+      Status s;
+      if (!(s = x.node(kNode, &e->node)).ok()) return s;
+      return x.vehicle(kSender, &e->sender);
+    }
+    default:
+      return x.node(kNode, &e->node);
+  }
 }
 
 Status read_type_fields(const Extractor& x, EventLineBuffers* buffers, Event* e) {
@@ -526,6 +567,13 @@ Status read_type_fields(const Extractor& x, EventLineBuffers* buffers, Event* e)
     case EventType::kObstacleOn:
     case EventType::kObstacleOff:
       return x.node(kNode, &e->node);
+    case EventType::kForget:
+    case EventType::kLost:
+    case EventType::kReject:
+    case EventType::kRelay:
+    case EventType::kFalseReport:
+    case EventType::kRefute:
+      return read_message_fields(x, e);
   }
   return Status::Ok();
 }

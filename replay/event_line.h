@@ -26,6 +26,7 @@ struct EventLineLimits {
 struct EventLineBuffers {
   std::vector<int> route;
   std::vector<int> excluded;
+  std::vector<int> penalized;
   std::string type;  // the "type" value, for lines that are not events
 };
 

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/base/number_text.h"
@@ -49,12 +51,16 @@ EventType expected_type(Expect e) {
 struct VehicleRules {
   // kNotDeparted, kAtNode, kMoving, kBacktracking, kBlocked or kFinished.
   VehiclePhase phase = VehiclePhase::kNotDeparted;
+  bool comm = false, self_reroute = false;  // its configuration's (mixed adoption)
   Expect expect = Expect::kAny;
   int node = -1;  // kAtNode, kBlocked: where it is; moving: the head of its movement
   int arc_from = -1;
   double arrive_s = 0.0;
   int64_t since_line = 0;  // the line that put it in its phase
   double blocked_t = 0.0;
+  double blocked_hold_s = 0.0;  // how long the obstacle holds it (clearance_s, or less: partial)
+  double received_t = -1.0;     // when it last believed a report (receive)
+  int received_node = -1;
   int prev_node = -1;        // p_prev: where its last movement came from
   double last_move_s = 0.0;  // travel time of its last move (a backtrack takes it)
   std::vector<int> route;    // planned route; route[next] is the decision node
@@ -111,26 +117,34 @@ Status fail(const Event& e, const char* field, const std::string& what) {
 // One handler per event type, as the engine has one per step: each checks the event
 // against the vehicle's rules and takes it in.
 struct EventRules::Impl {
-  explicit Impl(const TraceHeader& header) : h(header), g(header.network) {
+  explicit Impl(const TraceHeader& header)
+      : h(header), g(header.network), rules(header.config.mechanisms) {
     v.resize(h.scenario.vehicles.size());
+    for (size_t i = 0; i < v.size(); ++i) {
+      const Config c = h.vehicle_config(static_cast<int>(i));
+      v[i].comm = c.comm;
+      v[i].self_reroute = c.self_reroute;
+    }
     const size_t n = static_cast<size_t>(g.node_count());
     active.assign(n, 0);
     open_window.assign(n, -1);
     const size_t k = h.scenario.obstacles.size();
     opened.assign(k, 0);
     closed.assign(k, 0);
-    broadcast_line.assign(k, 0);
+    reporters.assign(k, {});
   }
 
   const TraceHeader& h;
   const Network& g;
+  const Mechanisms& rules;
+  std::vector<std::vector<int>> reporters;  // per window: who broadcast it
+  // Every message sent so far, by (sender, node): when (receives follow latency_s later).
+  std::map<std::pair<int, int>, std::vector<double>> sends;
   std::vector<VehicleRules> v;
   std::vector<int> active;       // per node: open obstacle windows
   std::vector<int> open_window;  // per node: the window opened last
   std::vector<char> opened, closed;
-  std::vector<int64_t> broadcast_line;  // per window: the line of its broadcast, 0: none
-  double broadcast_t = -1.0;
-  int broadcast_node = -1, broadcast_sender = -1;
+  double broadcast_t = -1.0;  // the last report sent (what a trace without receive lines heard)
   int64_t broadcast_at = 0;
 
   // What a handler sees: the event, its vehicle's rules and trip.
@@ -317,6 +331,8 @@ struct EventRules::Impl {
     }
     r.phase = VehiclePhase::kBlocked;
     r.blocked_t = e.t;
+    const double severity = h.scenario.obstacles[static_cast<size_t>(open_window[e.node])].severity;
+    r.blocked_hold_s = severity < 1.0 ? severity * h.config.clearance_s : h.config.clearance_s;
     r.expect = Expect::kAny;
     return Status::Ok();
   }
@@ -325,7 +341,7 @@ struct EventRules::Impl {
   Status broadcast(const Step& s) {
     const Event& e = s.e;
     const VehicleRules& r = s.r;
-    if (!h.config.comm) return fail(e, nullptr, "the header's config has comm off");
+    if (!r.comm) return fail(e, nullptr, "vehicle " + str(s.i) + "'s configuration has comm off");
     if (active[e.node] == 0) return fail(e, "node", "no obstacle is active at node " + str(e.node));
     if (s.traced &&
         !(r.phase == VehiclePhase::kBlocked && r.node == e.node && near(r.blocked_t, e.t))) {
@@ -333,17 +349,51 @@ struct EventRules::Impl {
                   "vehicle " + str(s.i) + " was not blocked at node " + str(e.node) +
                       " at this t: it " + where(r));
     }
-    const int window = open_window[e.node];
-    if (broadcast_line[window]) {
-      return fail(e, "node",
-                  "the obstacle at node " + str(e.node) + " was already broadcast (line " +
-                      str(broadcast_line[window]) + ")");
+    // One message per window (the paper); the first k reporters under consensus k; every
+    // encounter under confirmation.
+    std::vector<int>& who = reporters[static_cast<size_t>(open_window[e.node])];
+    if (rules.memory.policy != MemoryPolicy::kConfirmation) {
+      if (static_cast<int>(who.size()) >= rules.trust.reporters_per_window() ||
+          std::find(who.begin(), who.end(), s.i) != who.end()) {
+        return fail(e, "node",
+                    "the obstacle at node " + str(e.node) + " was already broadcast " +
+                        (who.size() == 1 ? "by vehicle " + str(who[0]) : "enough times"));
+      }
     }
-    broadcast_line[window] = s.line;
-    broadcast_t = e.t;
-    broadcast_node = e.node;
-    broadcast_sender = s.i;
+    who.push_back(s.i);
+    sent(s, s.i);
+    return Status::Ok();
+  }
+
+  // A message goes out: receives may follow. The last report's t stands for what a trace
+  // without receive lines heard.
+  void sent(const Step& s, int sender) {
+    sends[{sender, s.e.node}].push_back(s.e.t);
+    if (s.e.type == EventType::kRefute) return;
+    broadcast_t = s.e.t;
     broadcast_at = s.line;
+  }
+
+  // Whether `sender` sent a message of `node` `delay` before t.
+  bool was_sent(int sender, int node, double t, double delay) const {
+    auto it = sends.find({sender, node});
+    if (it == sends.end()) return false;
+    return std::any_of(it->second.rbegin(), it->second.rend(),
+                       [&](double at) { return near(at + delay, t); });
+  }
+
+  // A message line about one receiver (receive, reject: at delivery; lost: at sending).
+  Status heard(const Step& s, double delay) const {
+    const Event& e = s.e;
+    if (e.sender == s.i) return fail(e, "sender", "vehicle " + str(s.i) + " is the sender");
+    if (!was_sent(e.sender, e.node, e.t, delay)) {
+      return fail(e, nullptr,
+                  "no broadcast of node " + str(e.node) + " by vehicle " + str(e.sender) +
+                      (delay > 0 ? " at t " + num(e.t - delay) + " (latency_s before)"
+                                 : " at t " + num(e.t)));
+    }
+    if (s.r.phase == VehiclePhase::kFinished) return out_of_sequence(s);
+    if (!s.r.comm) return fail(e, nullptr, "vehicle " + str(s.i) + "'s configuration has comm off");
     return Status::Ok();
   }
 
@@ -351,23 +401,64 @@ struct EventRules::Impl {
   Status receive(const Step& s) {
     const Event& e = s.e;
     if (!h.receive_events) return fail(e, nullptr, "the header says \"receive_events\":false");
-    if (e.sender == s.i) return fail(e, "sender", "vehicle " + str(s.i) + " is the sender");
-    if (!(broadcast_at > 0 && near(broadcast_t, e.t) && broadcast_node == e.node &&
-          broadcast_sender == e.sender)) {
-      return fail(e, nullptr,
-                  "no broadcast of node " + str(e.node) + " by vehicle " + str(e.sender) +
-                      " at t " + num(e.t));
-    }
-    if (s.r.phase == VehiclePhase::kFinished) return out_of_sequence(s);
+    if (Status st = heard(s, rules.comm.latency_s); !st.ok()) return st;
+    s.r.received_t = e.t;
+    s.r.received_node = e.node;
     return Status::Ok();
+  }
+
+  // The messages beyond the paper. None changes a phase.
+  Status message_line(const Step& s) {
+    const Event& e = s.e;
+    switch (e.type) {
+      case EventType::kReject:
+        return heard(s, rules.comm.latency_s);
+      case EventType::kLost:
+        return heard(s, 0.0);
+      case EventType::kRelay:
+        if (!rules.comm.relay) return fail(e, nullptr, "the header's comm.relay is off");
+        if (s.traced && !(near(s.r.received_t, e.t) && s.r.received_node == e.node)) {
+          return fail(e, nullptr,
+                      "vehicle " + str(s.i) + " did not hear node " + str(e.node) + " at this t");
+        }
+        sent(s, s.i);
+        return Status::Ok();
+      case EventType::kFalseReport: {
+        const auto& reports = h.scenario.false_reports;
+        const bool listed = std::any_of(reports.begin(), reports.end(), [&](const FalseReport& r) {
+          return r.vehicle == s.i && r.node == e.node && near(r.t, e.t);
+        });
+        if (!listed) {
+          return fail(e, nullptr,
+                      "header.false_reports has no report of node " + str(e.node) + " by vehicle " +
+                          str(s.i) + " at t " + num(e.t));
+        }
+        sent(s, s.i);
+        return Status::Ok();
+      }
+      case EventType::kRefute:
+        if (!rules.trust.refutes())
+          return fail(e, nullptr, "the header's trust.defence refutes nothing");
+        if (s.traced &&
+            !(s.r.phase == VehiclePhase::kAtNode && s.r.node == e.node && active[e.node] == 0)) {
+          return fail(e, "node",
+                      "vehicle " + str(s.i) + " does not stand on an open node " + str(e.node) +
+                          ": it " + where(s.r));
+        }
+        sent(s, s.i);
+        return Status::Ok();
+      default:  // forget: any moment of the trip
+        if (s.r.phase == VehiclePhase::kFinished) return out_of_sequence(s);
+        return Status::Ok();
+    }
   }
 
   // A self reroute: from p_prev, reroute_after_s after the blocking arrival.
   Status self_reroute(const Step& s) const {
     const Event& e = s.e;
     const VehicleRules& r = s.r;
-    if (!h.config.self_reroute) {
-      return fail(e, "reason", "the header's config has self_reroute off");
+    if (!r.self_reroute) {
+      return fail(e, "reason", "vehicle " + str(s.i) + "'s configuration has self_reroute off");
     }
     if (r.phase != VehiclePhase::kBlocked) return out_of_sequence(s);
     if (!near(e.t, r.blocked_t + h.config.reroute_after_s)) {
@@ -386,10 +477,12 @@ struct EventRules::Impl {
   Status message_reroute(const Step& s) const {
     const Event& e = s.e;
     const VehicleRules& r = s.r;
-    if (!h.config.comm) return fail(e, "reason", "the header's config has comm off");
+    if (!r.comm) return fail(e, "reason", "vehicle " + str(s.i) + "'s configuration has comm off");
     if (!is_moving(r.phase) && r.phase != VehiclePhase::kBlocked) return out_of_sequence(s);
-    if (!(broadcast_at > 0 && near(broadcast_t, e.t))) {
-      return fail(e, "reason", "a message reroute needs a broadcast at its t " + num(e.t));
+    const bool heard_now =
+        h.receive_events ? near(r.received_t, e.t) : broadcast_at > 0 && near(broadcast_t, e.t);
+    if (!heard_now) {
+      return fail(e, "reason", "a message reroute needs a report heard at its t " + num(e.t));
     }
     if (e.node != r.node) {
       return fail(
@@ -439,11 +532,19 @@ struct EventRules::Impl {
     if (rerouted) {
       return fail(e, "reason", "the self reroute before it found a route: must be \"rerouted\"");
     }
-    if (e.unblock_reason == UnblockReason::kWaited &&
-        !near(e.t, s.r.blocked_t + h.config.clearance_s)) {
-      return fail(
-          e, "t",
-          num(e.t) + " is not clearance_s after the blocking arrival at " + num(s.r.blocked_t));
+    const bool partial = s.r.blocked_hold_s != h.config.clearance_s;
+    if (e.unblock_reason == UnblockReason::kWaited && partial) {
+      return fail(e, "reason", "\"waited\" at a partial obstacle: must be \"passed\"");
+    }
+    if (e.unblock_reason == UnblockReason::kPassed && !partial) {
+      return fail(e, "reason", "\"passed\" at an obstacle that blocks: must be \"waited\"");
+    }
+    if ((e.unblock_reason == UnblockReason::kWaited ||
+         e.unblock_reason == UnblockReason::kPassed) &&
+        !near(e.t, s.r.blocked_t + s.r.blocked_hold_s)) {
+      return fail(e, "t",
+                  num(e.t) + " is not " + (partial ? "severity * clearance_s" : "clearance_s") +
+                      " after the blocking arrival at " + num(s.r.blocked_t));
     }
     if (e.unblock_reason == UnblockReason::kCleared && active[e.node] > 0) {
       return fail(e, "reason",
@@ -485,7 +586,7 @@ struct EventRules::Impl {
   // What every vehicle event is checked against before its own handler runs.
   Status check_common(const Step& s) const {
     const Event& e = s.e;
-    if (!s.traced && e.type != EventType::kBroadcast) {
+    if (!s.traced && !is_message_event(e.type)) {
       return fail(e, "vehicle",
                   "vehicle " + str(s.i) + " is not in this clip (header.clip.vehicles)");
     }
@@ -494,8 +595,12 @@ struct EventRules::Impl {
         e.node == s.r.node && active[e.node] == 0) {
       return fail(e, "node", "no obstacle is active at node " + str(e.node) + " at t " + num(e.t));
     }
-    // Sequences that must not be interrupted (docs/model.md, one engine step each).
-    if (s.traced && s.r.expect != Expect::kAny && e.type != expected_type(s.r.expect)) {
+    // Sequences that must not be interrupted (docs/model.md, one engine step each), but for
+    // a refutation on the way through a node (forget, refute, then the move).
+    const bool refuting = s.r.expect == Expect::kMove &&
+                          (e.type == EventType::kForget || e.type == EventType::kRefute);
+    if (s.traced && s.r.expect != Expect::kAny && e.type != expected_type(s.r.expect) &&
+        !refuting) {
       return out_of_sequence(s);
     }
     return Status::Ok();
@@ -523,6 +628,13 @@ struct EventRules::Impl {
         return unblocked(s);
       case EventType::kFinish:
         return finish(s);
+      case EventType::kForget:
+      case EventType::kLost:
+      case EventType::kReject:
+      case EventType::kRelay:
+      case EventType::kFalseReport:
+      case EventType::kRefute:
+        return message_line(s);
       case EventType::kObstacleOn:
       case EventType::kObstacleOff:
         break;
@@ -530,10 +642,20 @@ struct EventRules::Impl {
     return Status::Ok();
   }
 
-  // Broadcast, receive and reroute leave the vehicle where it was: its phase line stays.
+  // Only the trip's own steps move the vehicle on: its phase line stays for the others.
   static bool changes_phase(EventType type) {
-    return type != EventType::kBroadcast && type != EventType::kReceive &&
-           type != EventType::kReroute;
+    switch (type) {
+      case EventType::kDepart:
+      case EventType::kMove:
+      case EventType::kArrive:
+      case EventType::kBlocked:
+      case EventType::kBacktrack:
+      case EventType::kUnblocked:
+      case EventType::kFinish:
+        return true;
+      default:
+        return false;
+    }
   }
 
   Status apply(const Event& e, int64_t line) {

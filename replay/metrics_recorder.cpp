@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "sim/io/trace_format.h"
+#include "sim/router.h"
+
 namespace loopscope {
 
 MetricsRecorder::MetricsRecorder(const TraceHeader& header)
@@ -11,7 +14,12 @@ MetricsRecorder::MetricsRecorder(const TraceHeader& header)
 
 void MetricsRecorder::on_event(const Event& e) {
   last_t_ = e.t;
-  if (e.type == EventType::kBroadcast) ++messages_;
+  if (is_message_event(e.type)) ++messages_;
+  // Which messages carry a false report: the attackers', and what relays pass on of them.
+  if (e.type == EventType::kFalseReport ||
+      (e.type == EventType::kRelay && false_sends_.count({e.sender, e.node}))) {
+    false_sends_.insert({e.vehicle, e.node});
+  }
   if (e.vehicle < 0 || !header_.traces_vehicle(e.vehicle)) return;
   Vehicle& v = v_[e.vehicle];
   switch (e.type) {
@@ -55,16 +63,18 @@ void MetricsRecorder::on_event(const Event& e) {
       v.m.travel_s = e.t - header_.scenario.vehicles[e.vehicle].depart_s;
       ++finished_;
       break;
-    case EventType::kBroadcast:
     case EventType::kReceive:
-    case EventType::kObstacleOn:
-    case EventType::kObstacleOff:
+      if (false_sends_.count({e.sender, e.node})) ++v.m.false_avoidances;
+      break;
+    default:
       break;
   }
 }
 
 RunMetrics MetricsRecorder::finish(double horizon_s) const {
   RunMetrics run;
+  Router router(header_.network);
+  std::vector<int> path;
   for (size_t i = 0; i < v_.size(); ++i) {
     if (!header_.traces_vehicle(static_cast<int>(i))) continue;
     const Vehicle& v = v_[i];
@@ -79,6 +89,15 @@ RunMetrics MetricsRecorder::finish(double horizon_s) const {
             header_.network.distance_m(v.arc_from, v.arc_to) * std::clamp(part, 0.0, 1.0);
       }
     }
+    // The engine's detour: travel time against the free-flow time of the trip.
+    const VehicleSpec& trip = header_.scenario.vehicles[i];
+    double free_flow = 0.0;
+    if (router.shortest_path(trip.source, trip.destination, {}, &path)) {
+      for (size_t k = 0; k + 1 < path.size(); ++k) {
+        free_flow += header_.network.arc_travel_s(path[k], path[k + 1]);
+      }
+    }
+    m.detour_s = m.travel_s - free_flow;
     run.vehicles.push_back(m);
   }
   run.end_s = all_finished() ? last_t_ : horizon_s;

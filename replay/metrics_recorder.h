@@ -3,6 +3,8 @@
 // counts (same sums in the same order), so verify can hold the summary line to them and
 // a clip can write its own summary.
 
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "replay/trace_header.h"
@@ -37,6 +39,7 @@ class MetricsRecorder {
   };
   const TraceHeader& header_;
   std::vector<Vehicle> v_;
+  std::set<std::pair<int, int>> false_sends_;  // (sender, node) of false reports and their relays
   int messages_ = 0;
   int finished_ = 0;
   int traced_ = 0;

@@ -19,7 +19,8 @@ Status run_timeline(const Network& network, const Scenario& scenario, const Conf
   RunMetrics run;
   const auto play = [&](EventSink* sink, TraceSummary* summary) -> Status {
     run = engine.run(scenario, config, sink);
-    return parse_trace_summary(trace_summary(run), name + ": summary", summary_header, summary);
+    return parse_trace_summary(trace_summary(run, {}, has_harm_metrics(scenario)),
+                               name + ": summary", summary_header, summary);
   };
   if (Status s = Timeline::from_events(name, std::move(header), play, out); !s.ok()) return s;
   if (metrics) *metrics = run;

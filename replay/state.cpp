@@ -25,6 +25,7 @@ void state_at(const Timeline& timeline, double t, TraceState* out) {
     VehicleState& v = out->vehicles[static_cast<size_t>(i)];
     v.route.clear();
     v.memory.clear();
+    v.memory_learned_s.clear();
     v.from = v.to = -1;
     v.t0 = v.t1 = 0.0;
     if (!h.traces_vehicle(i)) {
@@ -72,7 +73,12 @@ void state_at(const Timeline& timeline, double t, TraceState* out) {
     }
     const std::span<const int> route = timeline.route_at(i, t);
     v.route.assign(route.begin(), route.end());
-    timeline.memory_at(i, t, &v.memory);
+    thread_local std::vector<Timeline::MemoryEntry> entries;
+    timeline.memory_entries_at(i, t, &entries);
+    for (const Timeline::MemoryEntry& m : entries) {
+      v.memory.push_back(m.node);
+      v.memory_learned_s.push_back(m.learned_s);
+    }
     v.recalculations = timeline.recalculations_at(i, t);
     v.encounters = static_cast<int>(s.encounters);
   }

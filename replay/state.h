@@ -19,6 +19,9 @@ struct VehicleState : VehicleSnapshot {
   double heading = 0.0;
   int recalculations = 0;  // so far
   int encounters = 0;      // so far
+  // When each entry of `memory` was last learned (observed or received), in its order: what
+  // memory that fades is drawn from (docs/rendering.md).
+  std::vector<double> memory_learned_s;
 };
 
 struct TraceState {

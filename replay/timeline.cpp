@@ -4,6 +4,8 @@
 #include <memory>
 
 #include "replay/trace_reader.h"
+#include "sim/io/trace_format.h"
+#include "sim/vehicle_memory.h"
 
 namespace loopscope {
 
@@ -72,6 +74,14 @@ class TimelineBuilder {
     const size_t n = h.scenario.vehicles.size();
     blocked_at_.assign(n, {});
     known_.assign(n, {});
+    for (VehicleMemory& m : known_) m.reset(h.config.mechanisms.memory.capacity);
+    remembers_.assign(n, 0);
+    hears_.assign(n, 0);
+    for (size_t i = 0; i < n; ++i) {
+      const Config c = h.vehicle_config(static_cast<int>(i));
+      remembers_[i] = c.memory ? 1 : 0;
+      hears_[i] = c.comm ? 1 : 0;
+    }
     finished_.assign(n, 0);
     open_.resize(n);
     for (size_t i = 0; i < n; ++i) open_[i].to = h.scenario.vehicles[i].source;
@@ -79,13 +89,15 @@ class TimelineBuilder {
 
   void on_event(const Event& e) {
     const TraceHeader& h = t_.header_;
-    if (e.type == EventType::kBroadcast) {
+    if (is_message_event(e.type)) {
       t_.messages_.push_back(e.t);
-      // Every unfinished vehicle but the sender receives it (docs/model.md, "Rules": Delivery),
-      // with or without receive lines in the trace: both kinds give the same O_i.
-      if (h.config.memory) {
+      // Without receive lines (only the paper's channel allows that), every unfinished vehicle
+      // with comm but the sender receives a report (docs/model.md, "Rules": Delivery); with
+      // them, their receive lines say who.
+      if (!h.receive_events && e.type != EventType::kRefute) {
         for (int j = 0; j < static_cast<int>(known_.size()); ++j) {
-          if (j != e.vehicle && !finished_[static_cast<size_t>(j)] && h.traces_vehicle(j)) {
+          if (j != e.vehicle && !finished_[static_cast<size_t>(j)] && h.traces_vehicle(j) &&
+              hears_[static_cast<size_t>(j)]) {
             remember(j, e.node, e.t);
           }
         }
@@ -122,7 +134,7 @@ class TimelineBuilder {
         }
         blocked_change(e.t, +1);
         push(i, e.t, kInf, last.from, e.node, VehiclePhase::kBlocked, 0, 1);
-        if (h.config.memory) remember(i, e.node, e.t);
+        remember(i, e.node, e.t);
         break;
       }
       case EventType::kUnblocked:
@@ -140,11 +152,12 @@ class TimelineBuilder {
         if (e.route_found) plan(i, e.t, last.moves, e.route);
         break;
       case EventType::kReceive:
-        if (h.config.memory) remember(i, e.node, e.t);  // already known from the broadcast
+        remember(i, e.node, e.t);
         break;
-      case EventType::kBroadcast:
-      case EventType::kObstacleOn:
-      case EventType::kObstacleOff:
+      case EventType::kForget:
+        if (known_[static_cast<size_t>(i)].forget(e.node)) memory_.push({e.t, e.node, false}, i);
+        break;
+      default:  // the messages (above), obstacle windows, lost and rejected reports
         break;
     }
   }
@@ -180,12 +193,13 @@ class TimelineBuilder {
                 i);
     t_.route_nodes_.insert(t_.route_nodes_.end(), route.begin(), route.end());
   }
+  // O_i by the engine's own rules (sim/vehicle_memory.h): a capacity's evictions are no
+  // lines of the trace.
   void remember(int i, int node, double t) {
-    std::vector<int>& k = known_[static_cast<size_t>(i)];
-    auto it = std::lower_bound(k.begin(), k.end(), node);
-    if (it != k.end() && *it == node) return;
-    k.insert(it, node);
-    memory_.push({t, node}, i);
+    if (!remembers_[static_cast<size_t>(i)]) return;
+    const int evicted = known_[static_cast<size_t>(i)].learn(node, t, 1.0, -1);
+    memory_.push({t, node, true}, i);
+    if (evicted >= 0) memory_.push({t, evicted, false}, i);
   }
   void blocked_change(double t, int delta) {
     const int now = (t_.blocked_n_.empty() ? 0 : t_.blocked_n_.back()) + delta;
@@ -197,10 +211,11 @@ class TimelineBuilder {
   std::vector<Segment> open_;  // per vehicle: its current segment
   Staging<Segment> segments_;  // closed segments
   Staging<Timeline::RoutePlan> plans_;
-  Staging<Timeline::MemoryInsert> memory_;
+  Staging<Timeline::MemoryChange> memory_;
   Staging<double> reroutes_;
   std::vector<std::vector<int>> blocked_at_;
-  std::vector<std::vector<int>> known_;  // O_i so far
+  std::vector<VehicleMemory> known_;     // O_i so far
+  std::vector<char> remembers_, hears_;  // per vehicle: its configuration's memory and comm
   std::vector<char> finished_;
 };
 
@@ -282,14 +297,31 @@ std::span<const int> Timeline::route_at(int vehicle, double t) const {
   return std::span<const int>(route_nodes_).subspan(p.begin + offset, p.size - offset);
 }
 
-void Timeline::memory_at(int vehicle, double t, std::vector<int>* out) const {
+void Timeline::memory_entries_at(int vehicle, double t, std::vector<MemoryEntry>* out) const {
   const auto first = memory_.begin() + static_cast<std::ptrdiff_t>(memory_begin_[vehicle]);
   const auto last = memory_.begin() + static_cast<std::ptrdiff_t>(memory_begin_[vehicle + 1]);
   auto end =
-      std::upper_bound(first, last, t, [](double x, const MemoryInsert& a) { return x < a.t; });
+      std::upper_bound(first, last, t, [](double x, const MemoryChange& a) { return x < a.t; });
   out->clear();
-  for (auto it = first; it != end; ++it) out->push_back(it->node);
-  std::sort(out->begin(), out->end());
+  for (auto it = first; it != end; ++it) {
+    auto at = std::lower_bound(out->begin(), out->end(), it->node,
+                               [](const MemoryEntry& e, int node) { return e.node < node; });
+    const bool there = at != out->end() && at->node == it->node;
+    if (it->learned && there) {
+      at->learned_s = it->t;
+    } else if (it->learned) {
+      out->insert(at, {it->node, it->t});
+    } else if (there) {
+      out->erase(at);
+    }
+  }
+}
+
+void Timeline::memory_at(int vehicle, double t, std::vector<int>* out) const {
+  thread_local std::vector<MemoryEntry> entries;
+  memory_entries_at(vehicle, t, &entries);
+  out->clear();
+  for (const MemoryEntry& e : entries) out->push_back(e.node);
 }
 
 int Timeline::recalculations_at(int vehicle, double t) const {

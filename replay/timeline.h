@@ -83,6 +83,13 @@ class Timeline {
   std::span<const int> route_at(int vehicle, double t) const;
   // O_i at t, ascending (empty without memory).
   void memory_at(int vehicle, double t, std::vector<int>* out) const;
+  // The same with when each entry was last learned (observed or received), for memory that
+  // fades (docs/rendering.md).
+  struct MemoryEntry {
+    int node;
+    double learned_s;
+  };
+  void memory_entries_at(int vehicle, double t, std::vector<MemoryEntry>* out) const;
   int recalculations_at(int vehicle, double t) const;
   // Nodes with an open obstacle window at t ([appear_s, clear_s) from the header, which
   // the trace's obstacle_on/off lines were checked against), ascending and distinct.
@@ -96,9 +103,11 @@ class Timeline {
     uint32_t moves_at;     // the vehicle's moves when it was planned: route_at's offset
     uint32_t begin, size;  // into route_nodes_
   };
-  struct MemoryInsert {
+  // A change of O_i: learned (new or again) or dropped (forget, or a capacity's eviction).
+  struct MemoryChange {
     double t;
     int node;
+    bool learned;
   };
   std::string path_;
   TraceHeader header_;
@@ -112,7 +121,7 @@ class Timeline {
   std::vector<size_t> segment_begin_;
   std::vector<RoutePlan> plans_;
   std::vector<size_t> plan_begin_;
-  std::vector<MemoryInsert> memory_;  // only new nodes
+  std::vector<MemoryChange> memory_;
   std::vector<size_t> memory_begin_;
   std::vector<double> vehicle_reroutes_;  // t of each recalculation
   std::vector<size_t> vehicle_reroute_begin_;

@@ -8,6 +8,7 @@
 
 #include "replay/json_fields.h"
 #include "sim/base/input_limits.h"
+#include "sim/base/json_text.h"
 #include "sim/io/network_json.h"
 #include "sim/io/trace_format.h"
 
@@ -102,6 +103,15 @@ Status read_vehicle(const json& v, const std::string& p, size_t k, int node_coun
   if (s.ok()) s = read_number(v, p, key::kDepartS, &spec->depart_s);
   if (s.ok() && spec->depart_s < 0) s = field_error(p, key::kDepartS, "is negative");
   if (s.ok()) s = check_seconds(spec->depart_s, p, key::kDepartS);
+  // Beyond the paper: the configuration it plays (mixed adoption), and whether it attacks.
+  if (s.ok() && v.contains(key::kConfig)) {
+    s = read_int(v, p, key::kConfig, &spec->config);
+    if (s.ok() && (spec->config < 2 || spec->config > kConfigCount)) {
+      s = field_error(p, key::kConfig,
+                      "must be a configuration 2..6 (got " + std::to_string(spec->config) + ")");
+    }
+  }
+  if (s.ok() && v.contains(key::kAttacker)) s = read_bool(v, p, key::kAttacker, &spec->attacker);
   return s;
 }
 
@@ -135,6 +145,59 @@ Status read_obstacle(const json& o, const std::string& p, int node_count, Obstac
     return field_error(p, key::kClearS, "is before appear_s");
   } else if (s = check_seconds(spec->clear_s, p, key::kClearS); !s.ok()) {
     return s;
+  }
+  if (o.contains(key::kSeverity)) {  // a partial obstacle
+    if (s = read_number(o, p, key::kSeverity, &spec->severity); !s.ok()) return s;
+    if (!(spec->severity > 0 && spec->severity <= 1)) {
+      return field_error(p, key::kSeverity, "must be in (0, 1]");
+    }
+  }
+  return Status::Ok();
+}
+
+// The attackers' reports (docs/trace.md: "false_reports"), optional.
+Status read_false_reports(const json& h, const TraceHeader& header, std::vector<FalseReport>* out) {
+  out->clear();
+  if (!h.contains(key::kFalseReports)) return Status::Ok();
+  const std::string path = member(key::kFalseReports);
+  const json* list = nullptr;
+  if (Status s = read_array(h, kHeader, key::kFalseReports, &list); !s.ok()) return s;
+  for (size_t k = 0; k < list->size(); ++k) {
+    const json& r = (*list)[k];
+    const std::string p = at(path, k);
+    FalseReport report;
+    Status s = require_object(r, p);
+    if (s.ok()) s = read_int(r, p, key::kVehicle, &report.vehicle);
+    if (s.ok() && (report.vehicle < 0 || report.vehicle >= header.vehicle_count() ||
+                   !header.scenario.vehicles[static_cast<size_t>(report.vehicle)].attacker)) {
+      s = field_error(p, key::kVehicle, "is no attacker of header.vehicles");
+    }
+    if (s.ok()) s = node_index(r, p, key::kNode, header.network.node_count(), &report.node);
+    if (s.ok()) s = read_number(r, p, key::kT, &report.t);
+    if (s.ok() && report.t < 0) s = field_error(p, key::kT, "is negative");
+    if (s.ok()) s = check_seconds(report.t, p, key::kT);
+    if (!s.ok()) return s;
+    out->push_back(report);
+  }
+  return Status::Ok();
+}
+
+// The scenario file the run stands for: its mechanisms are the configuration's (docs/trace.md).
+Status read_resolved_scenario(const json& h, TraceHeader* out) {
+  out->settings.reset();
+  auto it = h.find(key::kResolvedScenario);
+  if (it == h.end()) return Status::Ok();  // an older trace: the paper's rules
+  ScenarioSource source;
+  source.name = member(key::kResolvedScenario);
+  source.lines = false;
+  ScenarioSettings settings;
+  if (Status s = parse_scenario(json_text(*it), source, &settings); !s.ok()) {
+    return Status::Corrupt(s.message());
+  }
+  out->config.mechanisms = settings.model.mechanisms;
+  out->settings = std::move(settings);
+  if (h.contains(key::kChannelSeed)) {
+    return read_uint64(h, kHeader, key::kChannelSeed, &out->scenario.channel_seed);
   }
   return Status::Ok();
 }
@@ -222,11 +285,18 @@ Status parse_header_json(const json& h, TraceHeader* out) {
   if (h.contains(key::kReceiveEvents)) {
     if (s = read_bool(h, kHeader, key::kReceiveEvents, &out->receive_events); !s.ok()) return s;
   }
+  if (s = read_false_reports(h, *out, &out->scenario.false_reports); !s.ok()) return s;
+  if (s = read_resolved_scenario(h, out); !s.ok()) return s;
   out->clip = {};
   return read_clip(h, out->vehicle_count(), &out->clip);
 }
 
 }  // namespace
+
+Config TraceHeader::vehicle_config(int i) const {
+  const int own = scenario.vehicles[static_cast<size_t>(i)].config;
+  return own == 0 ? config : config_like(own, config);
+}
 
 void TraceHeader::index_clip() {
   traced_.assign(scenario.vehicles.size(), clip.present ? 0 : 1);

@@ -7,10 +7,13 @@
 #include <string_view>
 #include <vector>
 
+#include <optional>
 #include "sim/base/status.h"
 #include "sim/config.h"
+
 #include "sim/network.h"
 #include "sim/scenario.h"
+#include "sim/scenario_file.h"
 
 namespace loopscope {
 
@@ -26,14 +29,18 @@ struct TraceClipInfo {
 struct TraceHeader {
   std::string generator;
   uint64_t seed = 0;
-  Config config;  // `obstacles` is true: the header's obstacle list already says which
+  Config config;  // `obstacles` is true: the header's obstacle list already says which;
+                  // its mechanisms are resolved_scenario's (the paper's without one)
   Network network;
-  Scenario scenario;  // vehicles and obstacle windows, in header order
+  Scenario scenario;  // vehicles, obstacle windows and false reports, in header order
+  std::optional<ScenarioSettings> settings;  // "resolved_scenario", when the trace has one
   bool receive_events = true;
   TraceClipInfo clip;
   std::string text;  // the line as read (a clip rewrites it; `replay info` shows parts of it)
 
   int vehicle_count() const { return static_cast<int>(scenario.vehicles.size()); }
+  // The configuration vehicle i plays: the header's, or its own under mixed adoption.
+  Config vehicle_config(int i) const;
   // Whether the trace holds vehicle i's events: every vehicle, unless it is a clip of some.
   bool traces_vehicle(int i) const { return traced_[i] != 0; }
   // Fills the per-vehicle lookup behind traces_vehicle (parse_trace_header calls it).

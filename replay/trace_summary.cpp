@@ -31,6 +31,11 @@ Status read_vehicle(const json& v, const std::string& p, int expected_id, Vehicl
   if (s.ok()) s = read_int(v, p, key::kBacktracks, &m->backtracks);
   if (s.ok()) s = read_number(v, p, key::kDistanceM, &m->distance_m);
   if (s.ok()) s = read_bool(v, p, key::kFinished, &m->finished);
+  // With false reports in the header (docs/trace.md): the harm they did.
+  if (s.ok() && v.contains(key::kDetourS)) s = read_number(v, p, key::kDetourS, &m->detour_s);
+  if (s.ok() && v.contains(key::kFalseAvoidances)) {
+    s = read_int(v, p, key::kFalseAvoidances, &m->false_avoidances);
+  }
   return s;
 }
 

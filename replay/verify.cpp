@@ -80,9 +80,18 @@ bool same_event(const Event& a, const Event& b) {
     case EventType::kReroute:
       return a.node == b.node && a.reroute_reason == b.reroute_reason &&
              a.route_found == b.route_found && std::ranges::equal(a.excluded, b.excluded) &&
+             std::ranges::equal(a.penalized, b.penalized) &&
              (!a.route_found || std::ranges::equal(a.route, b.route));
     case EventType::kUnblocked:
       return a.node == b.node && a.unblock_reason == b.unblock_reason;
+    case EventType::kForget:
+      return a.node == b.node && a.forget_reason == b.forget_reason;
+    case EventType::kLost:
+      return a.node == b.node && a.sender == b.sender && a.lost_reason == b.lost_reason;
+    case EventType::kReject:
+      return a.node == b.node && a.sender == b.sender && a.reject_reason == b.reject_reason;
+    case EventType::kRelay:
+      return a.node == b.node && a.sender == b.sender;
     default:
       return a.node == b.node;
   }
@@ -130,7 +139,7 @@ class ComparingSink : public EventSink {
 
   void on_event(const Event& e) override {
     if (!h_.receive_events && e.type == EventType::kReceive) return;
-    if (e.vehicle >= 0 && !h_.traces_vehicle(e.vehicle) && e.type != EventType::kBroadcast) return;
+    if (e.vehicle >= 0 && !h_.traces_vehicle(e.vehicle) && !is_message_event(e.type)) return;
     if (stopped_) return;
     TraceEventLine line;
     if (!pull(&line)) {
@@ -221,7 +230,8 @@ Status verify_trace(const std::string& path, const VerifyOptions& options, Verif
   const TraceSummary& summary = reader.summary();
   const ojson actual = ojson::parse(summary.text);  // the reader has checked it
   const std::vector<int> ids = traced_vehicles(h);
-  ojson expected = ojson::parse(trace_summary(recorder.finish(h.config.horizon_s), ids));
+  const bool harm = has_harm_metrics(h.scenario);
+  ojson expected = ojson::parse(trace_summary(recorder.finish(h.config.horizon_s), ids, harm));
   // A clip of some vehicles cannot see whether the others had finished: its run ended
   // somewhere between its last event and its horizon (the re-run checks exactly where).
   if (static_cast<int>(ids.size()) < h.vehicle_count() && recorder.last_event_t() <= summary.t &&
@@ -236,7 +246,7 @@ Status verify_trace(const std::string& path, const VerifyOptions& options, Verif
   if (report->rerun_done) {
     Mismatches again{options.max_mismatches, &report->rerun_summary_mismatch_count,
                      &report->rerun_summary_mismatches};
-    compare_json(ojson::parse(trace_summary(restrict_to(rerun, ids), ids)), actual,
+    compare_json(ojson::parse(trace_summary(restrict_to(rerun, ids), ids, harm)), actual,
                  kSummaryLineType, "the re-run gives", &again);
   }
   return Status::Ok();

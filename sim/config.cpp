@@ -11,12 +11,9 @@ Config config_by_id(int id) {
     bool obstacles, comm, memory, self_reroute;
   };
   static constexpr Row kRows[kConfigCount] = {
-      {"no-obstacles", false, false, false, false},
-      {"no-reroute", true, false, false, false},
-      {"comm-only", true, true, false, false},
-      {"reroute-no-memory", true, true, false, true},
-      {"memory-only", true, true, true, false},
-      {"reroute-memory", true, true, true, true},
+      {"no-obstacles", false, false, false, false}, {"no-reroute", true, false, false, false},
+      {"comm-only", true, true, false, false},      {"reroute-no-memory", true, true, false, true},
+      {"memory-only", true, true, true, false},     {"reroute-memory", true, true, true, true},
   };
   const Row& row = kRows[id - 1];
   Config c;
@@ -26,6 +23,18 @@ Config config_by_id(int id) {
   c.comm = row.comm;
   c.memory = row.memory;
   c.self_reroute = row.self_reroute;
+  return c;
+}
+
+Config config_like(int id, const Config& model) {
+  Config c = model;
+  const Config switches = config_by_id(id);
+  c.id = switches.id;
+  c.name = switches.name;
+  c.obstacles = switches.obstacles;
+  c.comm = switches.comm;
+  c.memory = switches.memory;
+  c.self_reroute = switches.self_reroute;
   return c;
 }
 

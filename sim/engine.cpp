@@ -1,33 +1,58 @@
 // The engine follows docs/model.md section by section; the paper's Algorithm 2 maps onto
-// it as: encounter() = step 1 (detect, remember, broadcast), deliver() = steps 2-3
+// it as: encounter() = step 1 (detect, remember, broadcast), deliver()/receive() = steps 2-3
 // (receive, remember, proactive recalculation), self_trigger() = step 4 (8 s reactive
-// reroute with backtrack), clearance() = step 5 (natural clearance after 10 s).
+// reroute with backtrack), clearance() = step 5 (natural clearance after 10 s); plan() is
+// Algorithm 1 (Dijkstra avoiding O').
+//
+// Beyond the paper (docs/model.md, "Beyond the paper"), each mechanism is one named piece:
+// a VehicleMemory per vehicle (capacity, decay: forget()), a HoldDown per vehicle, the
+// DeliveryModel for the channel (range, latency, loss; relay()), a ReportFilter per vehicle
+// (consensus, reputation; refute()), the false reports of the scenario, and per-vehicle
+// switches for mixed adoption. With the defaults every one of them is the paper's rule.
 
 #include "sim/engine.h"
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <queue>
 #include <vector>
 
+#include "sim/cost_router.h"
+#include "sim/delivery.h"
+#include "sim/hold_down.h"
+#include "sim/report_filter.h"
 #include "sim/route_cache.h"
+#include "sim/route_query.h"
 #include "sim/router.h"
+#include "sim/vehicle_memory.h"
 #include "sim/vehicle_phase.h"
 
 namespace loopscope {
 
 namespace {
 
-enum class Kind : uint8_t { kObstacleOn, kObstacleOff, kDepart, kArrive, kSelfTrigger, kClearance };
+enum class Kind : uint8_t {
+  kObstacleOn,
+  kObstacleOff,
+  kDepart,
+  kArrive,
+  kSelfTrigger,
+  kClearance,
+  kForget,       // an entry of O_i lapses (decaying memory)
+  kDeliver,      // a message with latency reaches its receivers
+  kFalseReport,  // an attacker's report is due
+};
 
 struct Scheduled {
   double t;
   uint64_t seq;  // order of scheduling breaks ties in t (a stable queue)
   Kind kind;
-  int index;       // vehicle, or obstacle for kObstacleOn/Off
+  int index;       // vehicle, obstacle, message or false report
   uint32_t spell;  // blocked spell for kSelfTrigger/kClearance: stale ones are dropped
+  int node;        // kForget: the entry
 };
 
 struct Later {
@@ -36,8 +61,8 @@ struct Later {
   }
 };
 
-// Sorted small set of node indices (O_i, nodes blocked at): sets stay as small as the
-// obstacle count, so a vector beats a bitmap the size of the network.
+// Sorted small set of node indices (nodes blocked at): sets stay as small as the obstacle
+// count, so a vector beats a bitmap the size of the network.
 bool insert(std::vector<int>& set, int v) {
   auto it = std::lower_bound(set.begin(), set.end(), v);
   if (it != set.end() && *it == v) return false;
@@ -45,10 +70,27 @@ bool insert(std::vector<int>& set, int v) {
   return true;
 }
 
+enum class MessageKind : uint8_t { kReport, kFalseReport, kRefutation };
+
+// One message on the channel: a report (first hop or relayed), a false report or a
+// refutation.
+struct Message {
+  MessageKind kind = MessageKind::kReport;
+  int origin = -1;  // who first sent what it says
+  int sender = -1;  // who sent this copy
+  int node = -1;
+  double severity = 1.0;
+  int first = -1;  // a relay: the message it passes on; else its own index
+  uint64_t key = 0;
+  std::vector<int> receivers;  // with latency: who will hear it
+};
+
 struct Vehicle {
   // kNotDeparted, kMoving, kBacktracking, kBlocked or kFinished between steps; kAtNode only
   // inside one (after departing or unblocking, until the movement that follows).
   VehiclePhase status = VehiclePhase::kNotDeparted;
+  // Its configuration's switches (the run's, or the fallback's under mixed adoption).
+  bool comm = false, remembers = false, self_reroute = false;
   int source = 0, destination = 0;
   double depart_s = 0.0;
   std::vector<int> route;  // planned node sequence; route[next] is the decision node
@@ -59,38 +101,51 @@ struct Vehicle {
   double arc_start_s = 0.0, arc_end_s = 0.0;
   int blocked_node = -1;
   double blocked_since = 0.0;
+  double blocked_severity = 1.0;
   uint32_t spell = 0;
-  std::vector<int> memory;      // O_i (only filled with memory on)
+  VehicleMemory memory;         // O_i (only filled with memory on)
   std::vector<int> blocked_at;  // nodes blocked at on this trip (repeat encounters)
+  HoldDown held;
+  ReportFilter trust;
+  std::vector<int> heard;  // with relays: the first messages of the reports it has heard
+  int sent = 0;            // messages it has sent
   VehicleMetrics metrics;
 };
 
 }  // namespace
 
 struct Engine::Impl {
-  explicit Impl(const Network& g) : network(g), router(g), routes(&router) {}
+  explicit Impl(const Network& g) : network(g), router(g), routes(&router), cost_router(g) {}
 
   const Network& network;
   Router router;
   RouteCache routes;  // exact: same answers as `router`, sooner
+  CostRouter cost_router;
   // Per run:
   const Config* config = nullptr;
+  const Mechanisms* rules = nullptr;
   const Scenario* scenario = nullptr;
   EventSink* sink = nullptr;
   std::priority_queue<Scheduled, std::vector<Scheduled>, Later> queue;
   uint64_t seq = 0;
   std::vector<Vehicle> vehicles;
-  std::vector<int> active_count;     // per node: open obstacle windows
-  std::vector<int> open_window;      // per node: the obstacle index whose window is open
-  std::vector<char> broadcast_done;  // per obstacle: O_broadcast
+  std::vector<int> active_count;            // per node: open obstacle windows
+  std::vector<int> open_window;             // per node: the obstacle index whose window is open
+  std::vector<std::vector<int>> reporters;  // per obstacle window: who broadcast it
+  DeliveryModel channel;
+  std::vector<Message> sent;                  // this run's messages, in sending order
+  std::vector<std::pair<int, int>> relaying;  // (vehicle, message) to relay once delivered
   int finished = 0;
   int messages = 0;
   double last_event_t = 0.0;
-  std::vector<int> path;      // router output
-  std::vector<int> excluded;  // exclusion set of the current recalculation
+  std::vector<int> path;  // router output
+  RouteQuery query;       // what the current plan avoids
+  std::vector<const VehicleMemory::Entry*> plan_entries;
+  std::vector<int> held_nodes;
+  std::vector<int> costed_nodes;  // the costed nodes of a recalculation, for its trace line
 
-  void schedule(double t, Kind kind, int index, uint32_t spell = 0) {
-    queue.push({t, seq++, kind, index, spell});
+  void schedule(double t, Kind kind, int index, uint32_t spell = 0, int node = -1) {
+    queue.push({t, seq++, kind, index, spell, node});
   }
 
   void emit(Event& e) {
@@ -109,26 +164,41 @@ struct Engine::Impl {
   RunMetrics run(const Scenario& s, const Config& c, EventSink* out,
                  std::span<const double> sample_times, const StateSampler* sampler);
   void reset(const Scenario& s, const Config& c, EventSink* out);
+  void reset_vehicle(Vehicle& v, const VehicleSpec& spec);
   void schedule_start();
   void step(const Scheduled& item);
   void obstacle_on(int k, double t);
   void obstacle_off(int k, double t);
   RunMetrics results();
+  void position(const Vehicle& v, double t, double* x, double* y) const;
   void sample(double t, const StateSampler& sampler);
   std::vector<VehicleSnapshot> snapshots;
   void depart(int i, double t);
   void arrive(int i, double t);
   void encounter(int i, int node, double t);
-  void deliver(int sender, int node, double t);
+  void report(int i, int node, double t);
+  void send(Message m, double t);
+  void deliver(int message, std::span<const int> receivers, double t);
+  void receive(int j, int message, double t);
+  void believe(int j, int message, double t);
+  void relay(int j, int message, double t);
+  void refute(int i, int node, double t);
+  void false_report(int k, double t);
+  void learn(int i, int node, double t, double severity, int source);
+  void forget(int i, int node, double t);
   void self_trigger(int i, double t);
   void end_spell(int i, double t, UnblockReason reason);
   void continue_route(int i, double t);
+  void gather(int i, int start, int cause, double t);
+  bool plan(int start, int destination);
   bool recalculate(int i, int start, int cause, RerouteReason reason, double t);
   void finish_at_horizon(double horizon);
+  double free_flow_s(int source, int destination);
 };
 
 void Engine::Impl::reset(const Scenario& s, const Config& c, EventSink* out) {
   config = &c;
+  rules = &c.mechanisms;
   scenario = &s;
   sink = out;
   queue = {};
@@ -139,20 +209,37 @@ void Engine::Impl::reset(const Scenario& s, const Config& c, EventSink* out) {
   const int n = network.node_count();
   active_count.assign(n, 0);
   open_window.assign(n, -1);
-  broadcast_done.assign(c.obstacles ? s.obstacles.size() : 0, 0);
+  reporters.assign(c.obstacles ? s.obstacles.size() : 0, {});
+  channel.reset(rules->comm, s.channel_seed);
+  sent.clear();
+  relaying.clear();
   vehicles.resize(s.vehicles.size());
-  for (size_t i = 0; i < s.vehicles.size(); ++i) {
-    Vehicle& v = vehicles[i];
-    v = Vehicle{};
-    v.source = s.vehicles[i].source;
-    v.destination = s.vehicles[i].destination;
-    v.depart_s = s.vehicles[i].depart_s;
+  for (size_t i = 0; i < s.vehicles.size(); ++i) reset_vehicle(vehicles[i], s.vehicles[i]);
+}
+
+void Engine::Impl::reset_vehicle(Vehicle& v, const VehicleSpec& spec) {
+  v = Vehicle{};
+  v.source = spec.source;
+  v.destination = spec.destination;
+  v.depart_s = spec.depart_s;
+  // Mixed adoption: a vehicle of another configuration plays its switches (Config 1 has no
+  // obstacles to adopt anything for).
+  v.comm = config->comm;
+  v.remembers = config->memory;
+  v.self_reroute = config->self_reroute;
+  if (spec.config != 0 && config->obstacles) {
+    const Config own = config_by_id(spec.config);
+    v.comm = own.comm;
+    v.remembers = own.memory;
+    v.self_reroute = own.self_reroute;
   }
+  v.memory.reset(rules->memory.capacity);
 }
 
 void Engine::Impl::schedule_start() {
-  // Start order (docs/model.md): each obstacle's opening then closing, then the departures.
-  for (size_t k = 0; k < broadcast_done.size(); ++k) {
+  // Start order (docs/model.md): each obstacle's opening then closing, then the departures,
+  // then the false reports.
+  for (size_t k = 0; k < reporters.size(); ++k) {
     const ObstacleSpec& o = scenario->obstacles[k];
     schedule(o.appear_s, Kind::kObstacleOn, static_cast<int>(k));
     if (o.clear_s < std::numeric_limits<double>::infinity()) {
@@ -161,6 +248,9 @@ void Engine::Impl::schedule_start() {
   }
   for (size_t i = 0; i < vehicles.size(); ++i) {
     schedule(vehicles[i].depart_s, Kind::kDepart, static_cast<int>(i));
+  }
+  for (size_t k = 0; k < scenario->false_reports.size(); ++k) {
+    schedule(scenario->false_reports[k].t, Kind::kFalseReport, static_cast<int>(k));
   }
 }
 
@@ -210,11 +300,28 @@ void Engine::Impl::step(const Scheduled& item) {
       break;
     case Kind::kClearance:
       if (in_spell()) {
-        end_spell(item.index, item.t, UnblockReason::kWaited);
+        const bool partial = vehicles[item.index].blocked_severity < 1.0;
+        end_spell(item.index, item.t, partial ? UnblockReason::kPassed : UnblockReason::kWaited);
         continue_route(item.index, item.t);
       }
       break;
+    case Kind::kForget:
+      forget(item.index, item.node, item.t);
+      break;
+    case Kind::kDeliver:
+      deliver(item.index, sent[static_cast<size_t>(item.index)].receivers, item.t);
+      break;
+    case Kind::kFalseReport:
+      false_report(item.index, item.t);
+      break;
   }
+}
+
+double Engine::Impl::free_flow_s(int source, int destination) {
+  if (!routes.shortest_path(source, destination, {}, &path)) return 0.0;
+  double s = 0.0;
+  for (size_t k = 0; k + 1 < path.size(); ++k) s += network.arc_travel_s(path[k], path[k + 1]);
+  return s;
 }
 
 RunMetrics Engine::Impl::results() {
@@ -223,7 +330,10 @@ RunMetrics Engine::Impl::results() {
   if (!all_finished) finish_at_horizon(config->horizon_s);
   result.end_s = all_finished ? last_event_t : config->horizon_s;
   result.vehicles.reserve(vehicles.size());
-  for (const Vehicle& v : vehicles) result.vehicles.push_back(v.metrics);
+  for (Vehicle& v : vehicles) {
+    v.metrics.detour_s = v.metrics.travel_s - free_flow_s(v.source, v.destination);
+    result.vehicles.push_back(v.metrics);
+  }
   result.messages = messages;
   compute_run_means(&result);
   return result;
@@ -250,6 +360,24 @@ RunMetrics Engine::Impl::run(const Scenario& s, const Config& c, EventSink* out,
   return results();
 }
 
+// Where vehicle v is at t: linear along its movement, else at the node it stands on.
+void Engine::Impl::position(const Vehicle& v, double t, double* x, double* y) const {
+  if (is_moving(v.status)) {
+    const double span = v.arc_end_s - v.arc_start_s;
+    const double f = span > 0 ? std::clamp((t - v.arc_start_s) / span, 0.0, 1.0) : 1.0;
+    const Node& a = network.node(v.arc_from);
+    const Node& b = network.node(v.arc_to);
+    *x = a.x + (b.x - a.x) * f;
+    *y = a.y + (b.y - a.y) * f;
+    return;
+  }
+  const int node = v.status == VehiclePhase::kNotDeparted ? v.source
+                   : v.status == VehiclePhase::kBlocked   ? v.blocked_node
+                                                          : v.destination;
+  *x = network.node(node).x;
+  *y = network.node(node).y;
+}
+
 void Engine::Impl::sample(double t, const StateSampler& sampler) {
   snapshots.resize(vehicles.size());
   for (size_t i = 0; i < vehicles.size(); ++i) {
@@ -257,24 +385,17 @@ void Engine::Impl::sample(double t, const StateSampler& sampler) {
     VehicleSnapshot& out = snapshots[i];
     out = VehicleSnapshot{};
     out.status = v.status;
-    out.memory = v.memory;
+    v.memory.nodes(&out.memory);
+    position(v, t, &out.x, &out.y);
     if (is_moving(v.status)) {
       out.from = v.arc_from;
       out.to = v.arc_to;
       out.t0 = v.arc_start_s;
       out.t1 = v.arc_end_s;
-      const double span = out.t1 - out.t0;
-      const double f = span > 0 ? std::clamp((t - out.t0) / span, 0.0, 1.0) : 1.0;
-      const Node& a = network.node(out.from);
-      const Node& b = network.node(out.to);
-      out.x = a.x + (b.x - a.x) * f;
-      out.y = a.y + (b.y - a.y) * f;
     } else {
       out.node = v.status == VehiclePhase::kNotDeparted ? v.source
                  : v.status == VehiclePhase::kBlocked   ? v.blocked_node
                                                         : v.destination;
-      out.x = network.node(out.node).x;
-      out.y = network.node(out.node).y;
     }
     if (v.status != VehiclePhase::kFinished && !v.route.empty()) {
       out.route.assign(v.route.begin() + static_cast<std::ptrdiff_t>(v.next), v.route.end());
@@ -288,14 +409,12 @@ void Engine::Impl::depart(int i, double t) {
   v.status = VehiclePhase::kAtNode;
   // The first plan avoids what the vehicle already knows; if nothing avoids it, it
   // plans with no exclusions. Neither is counted as a recalculation.
-  excluded.clear();
-  if (config->memory) {
-    for (int o : v.memory) {
-      if (o != v.source && o != v.destination) excluded.push_back(o);
-    }
+  gather(i, v.source, -1, t);
+  bool found = plan(v.source, v.destination);
+  if (!found && (!query.excluded().empty() || query.has_costs())) {
+    query.begin(v.source, v.destination);
+    found = plan(v.source, v.destination);
   }
-  bool found = routes.shortest_path(v.source, v.destination, excluded, &path);
-  if (!found && !excluded.empty()) found = routes.shortest_path(v.source, v.destination, {}, &path);
   assert(found && "a vehicle's destination must be reachable from its source");
   v.route = path;
   v.next = 0;
@@ -347,6 +466,7 @@ void Engine::Impl::arrive(int i, double t) {
     encounter(i, node, t);
     return;
   }
+  if (rules->trust.refutes() && v.memory.contains(node)) refute(i, node, t);
   continue_route(i, t);
 }
 
@@ -354,42 +474,215 @@ void Engine::Impl::encounter(int i, int node, double t) {
   Vehicle& v = vehicles[i];
   ++v.metrics.encounters;
   if (!insert(v.blocked_at, node)) ++v.metrics.repeat_encounters;
+  const double severity = scenario->obstacles[open_window[node]].severity;
   v.status = VehiclePhase::kBlocked;
   v.blocked_node = node;
   v.blocked_since = t;
+  v.blocked_severity = severity;
   const uint32_t spell = ++v.spell;
   Event e = event(EventType::kBlocked, t, i, node);
   emit(e);
-  if (config->memory) insert(v.memory, node);
-  const int window = open_window[node];
-  if (config->comm && !broadcast_done[window]) {
-    broadcast_done[window] = 1;
-    ++messages;
-    Event b = event(EventType::kBroadcast, t, i, node);
-    emit(b);
-    deliver(i, node, t);
-  }
-  if (config->self_reroute) schedule(t + config->reroute_after_s, Kind::kSelfTrigger, i, spell);
-  schedule(t + config->clearance_s, Kind::kClearance, i, spell);
+  if (v.remembers) learn(i, node, t, severity, -1);
+  report(i, node, t);
+  if (v.self_reroute) schedule(t + config->reroute_after_s, Kind::kSelfTrigger, i, spell);
+  // A partial obstacle (severity < 1) holds the vehicle that fraction of the clearance time.
+  const double hold = severity < 1.0 ? severity * config->clearance_s : config->clearance_s;
+  schedule(t + hold, Kind::kClearance, i, spell);
 }
 
-void Engine::Impl::deliver(int sender, int node, double t) {
-  for (int j = 0; j < static_cast<int>(vehicles.size()); ++j) {
-    Vehicle& v = vehicles[j];
-    if (j == sender || v.status == VehiclePhase::kFinished) continue;
-    Event r = event(EventType::kReceive, t, j, node);
-    r.sender = sender;
-    emit(r);
-    if (config->memory) insert(v.memory, node);
-    if (v.status == VehiclePhase::kNotDeparted) continue;  // only stores it
-    const auto beyond = v.route.begin() + static_cast<std::ptrdiff_t>(v.next) + 1;
-    if (std::find(beyond, v.route.end(), node) == v.route.end()) continue;
-    const int decision = v.route[v.next];
-    if (recalculate(j, decision, node, RerouteReason::kMessage, t)) {
-      v.route = path;
-      v.next = 0;
-    }
+// Step 1's broadcast <i, v, t>: once per obstacle window (the paper); with consensus k by
+// each of the first k vehicles blocked there; with confirmation at every encounter.
+void Engine::Impl::report(int i, int node, double t) {
+  if (!vehicles[i].comm) return;
+  const int window = open_window[node];
+  std::vector<int>& who = reporters[window];
+  if (rules->memory.policy != MemoryPolicy::kConfirmation) {
+    if (static_cast<int>(who.size()) >= rules->trust.reporters_per_window()) return;
+    if (std::find(who.begin(), who.end(), i) != who.end()) return;
   }
+  who.push_back(i);
+  Message m;
+  m.origin = m.sender = i;
+  m.node = node;
+  m.severity = scenario->obstacles[window].severity;
+  send(std::move(m), t);
+}
+
+// Puts a message on the channel: the sender's line, then its delivery (docs/model.md,
+// "Communication"). The paper's channel delivers at once to every other vehicle that has not
+// finished, in vehicle index order.
+void Engine::Impl::send(Message m, double t) {
+  Vehicle& from = vehicles[m.sender];
+  m.key =
+      DeliveryModel::message_key(static_cast<int>(m.kind), m.origin, m.node, m.sender, from.sent++);
+  const int id = static_cast<int>(sent.size());
+  if (m.first < 0) m.first = id;
+  ++messages;
+  static constexpr EventType kLine[] = {EventType::kBroadcast, EventType::kFalseReport,
+                                        EventType::kRefute};
+  const bool relayed = m.first != id;
+  Event e =
+      event(relayed ? EventType::kRelay : kLine[static_cast<int>(m.kind)], t, m.sender, m.node);
+  if (relayed) e.sender = m.origin;
+  emit(e);
+  sent.push_back(std::move(m));
+  const Message& msg = sent.back();
+  std::vector<int> receivers;
+  double sx = 0, sy = 0;
+  position(from, t, &sx, &sy);
+  for (int j = 0; j < static_cast<int>(vehicles.size()); ++j) {
+    const Vehicle& v = vehicles[j];
+    if (j == msg.sender || v.status == VehiclePhase::kFinished || !v.comm) continue;
+    double x = 0, y = 0;
+    if (!channel.rules().instant_global()) position(v, t, &x, &y);
+    const Reach reach = channel.rules().instant_global()
+                            ? Reach::kHeard
+                            : channel.reach(std::hypot(x - sx, y - sy), msg.key, j);
+    if (reach == Reach::kHeard) {
+      receivers.push_back(j);
+      continue;
+    }
+    Event lost = event(EventType::kLost, t, j, msg.node);
+    lost.sender = msg.sender;
+    lost.lost_reason = reach == Reach::kOutOfRange ? LostReason::kRange : LostReason::kLoss;
+    emit(lost);
+  }
+  if (channel.rules().latency_s > 0) {
+    sent[static_cast<size_t>(id)].receivers = std::move(receivers);
+    schedule(t + channel.rules().latency_s, Kind::kDeliver, id);
+    return;
+  }
+  deliver(id, receivers, t);
+}
+
+void Engine::Impl::deliver(int message, std::span<const int> receivers, double t) {
+  const bool outer = relaying.empty();
+  for (int j : receivers) {
+    if (vehicles[j].status == VehiclePhase::kFinished) continue;  // finished while under way
+    receive(j, message, t);
+  }
+  // Receivers pass reports on once the delivery is done, in vehicle index order.
+  if (!outer) return;
+  for (size_t k = 0; k < relaying.size(); ++k) relay(relaying[k].first, relaying[k].second, t);
+  relaying.clear();
+}
+
+void Engine::Impl::receive(int j, int message, double t) {
+  Vehicle& v = vehicles[j];
+  const Message& m = sent[static_cast<size_t>(message)];
+  if (m.kind == MessageKind::kRefutation) {
+    const VehicleMemory::Entry* entry = v.memory.find(m.node);
+    if (!entry) return;
+    if (rules->trust.defence == TrustDefence::kReputation && entry->source >= 0) {
+      v.trust.distrust(entry->source);
+    }
+    Event f = event(EventType::kForget, t, j, m.node);
+    f.forget_reason = ForgetReason::kRefuted;
+    v.memory.forget(m.node);
+    emit(f);
+    return;
+  }
+  if (rules->comm.relay) {  // a report heard twice (directly and relayed) counts once
+    if (j == m.origin || std::find(v.heard.begin(), v.heard.end(), m.first) != v.heard.end()) {
+      return;
+    }
+    v.heard.push_back(m.first);
+  }
+  const auto verdict = v.trust.judge(rules->trust, m.node, m.origin, v.memory.contains(m.node));
+  if (verdict != ReportFilter::Verdict::kAccept) {
+    Event r = event(EventType::kReject, t, j, m.node);
+    r.sender = m.sender;
+    r.reject_reason = verdict == ReportFilter::Verdict::kPending ? RejectReason::kConsensus
+                                                                 : RejectReason::kReputation;
+    emit(r);
+    return;
+  }
+  believe(j, message, t);
+}
+
+// Steps 2-3: the report is believed. With memory, v joins O_i; a departed vehicle whose
+// route crosses v beyond its decision node recalculates from there.
+void Engine::Impl::believe(int j, int message, double t) {
+  Vehicle& v = vehicles[j];
+  const Message& m = sent[static_cast<size_t>(message)];
+  Event r = event(EventType::kReceive, t, j, m.node);
+  r.sender = m.sender;
+  emit(r);
+  if (m.kind == MessageKind::kFalseReport) ++v.metrics.false_avoidances;
+  if (v.remembers) learn(j, m.node, t, m.severity, m.origin);
+  if (rules->comm.relay && m.first == message) relaying.emplace_back(j, message);
+  if (v.status == VehiclePhase::kNotDeparted) return;  // only stores it
+  const auto beyond = v.route.begin() + static_cast<std::ptrdiff_t>(v.next) + 1;
+  if (std::find(beyond, v.route.end(), m.node) == v.route.end()) return;
+  const int decision = v.route[v.next];
+  if (recalculate(j, decision, m.node, RerouteReason::kMessage, t)) {
+    v.route = path;
+    v.next = 0;
+  }
+}
+
+void Engine::Impl::relay(int j, int message, double t) {
+  if (vehicles[j].status == VehiclePhase::kFinished) return;
+  Message copy;
+  const Message& m = sent[static_cast<size_t>(message)];
+  copy.kind = m.kind;
+  copy.origin = m.origin;
+  copy.sender = j;
+  copy.node = m.node;
+  copy.severity = m.severity;
+  copy.first = message;
+  send(std::move(copy), t);
+}
+
+// Plausibility: vehicle i stands on a node it remembers, and nothing is there. It drops the
+// entry and (with comm) says so.
+void Engine::Impl::refute(int i, int node, double t) {
+  Vehicle& v = vehicles[i];
+  const VehicleMemory::Entry* entry = v.memory.find(node);
+  if (rules->trust.defence == TrustDefence::kReputation && entry->source >= 0) {
+    v.trust.distrust(entry->source);
+  }
+  Event f = event(EventType::kForget, t, i, node);
+  f.forget_reason = ForgetReason::kRefuted;
+  v.memory.forget(node);
+  emit(f);
+  if (!v.comm) return;
+  Message m;
+  m.kind = MessageKind::kRefutation;
+  m.origin = m.sender = i;
+  m.node = node;
+  send(std::move(m), t);
+}
+
+void Engine::Impl::false_report(int k, double t) {
+  const FalseReport& r = scenario->false_reports[static_cast<size_t>(k)];
+  const Vehicle& v = vehicles[r.vehicle];
+  if (v.status == VehiclePhase::kFinished || !v.comm) return;  // gone, or no radio
+  Message m;
+  m.kind = MessageKind::kFalseReport;
+  m.origin = m.sender = r.vehicle;
+  m.node = r.node;
+  send(std::move(m), t);
+}
+
+void Engine::Impl::learn(int i, int node, double t, double severity, int source) {
+  Vehicle& v = vehicles[i];
+  v.memory.learn(node, t, severity, source);
+  if (rules->memory.decays()) {
+    schedule(t + rules->memory.delta_s, Kind::kForget, i, 0, node);
+  }
+}
+
+// A decaying entry's end: it lapses unless it was learned again since.
+void Engine::Impl::forget(int i, int node, double t) {
+  Vehicle& v = vehicles[i];
+  if (v.status == VehiclePhase::kFinished) return;
+  const VehicleMemory::Entry* entry = v.memory.find(node);
+  if (!entry || entry->learned_s + rules->memory.delta_s != t) return;  // refreshed or gone
+  v.memory.forget(node);
+  Event f = event(EventType::kForget, t, i, node);
+  f.forget_reason = ForgetReason::kExpired;
+  emit(f);
 }
 
 void Engine::Impl::self_trigger(int i, double t) {
@@ -421,28 +714,69 @@ void Engine::Impl::end_spell(int i, double t, UnblockReason reason) {
   Vehicle& v = vehicles[i];
   v.metrics.wait_s += t - v.blocked_since;
   v.status = VehiclePhase::kAtNode;
+  if (rules->hold_down_s > 0) v.held.hold(v.blocked_node, t + rules->hold_down_s);
   Event e = event(EventType::kUnblocked, t, i, v.blocked_node);
   e.unblock_reason = reason;
   emit(e);
 }
 
+// Algorithm 1's O' = O \ {start, d_i}: with memory O_i (the k - 1 most recent besides the
+// cause, with a capacity); without memory only the node that caused this recalculation, so a
+// memory-less vehicle forgets every earlier obstacle. Beyond the paper: held-down nodes are
+// excluded too, and nodes known as costs (soft memory, partial obstacles) cost instead.
+void Engine::Impl::gather(int i, int start, int cause, double t) {
+  const Vehicle& v = vehicles[i];
+  const MemoryRules& memory = rules->memory;
+  query.begin(start, v.destination);
+  if (v.remembers) {
+    v.memory.plan_entries(cause, &plan_entries);
+    for (const VehicleMemory::Entry* e : plan_entries) {
+      if (memory.policy == MemoryPolicy::kSoft) {
+        const double fresh = std::max(0.0, 1.0 - (t - e->learned_s) / memory.delta_s);
+        query.cost(e->node, memory.soft_penalty_s * fresh * e->severity);
+      } else if (e->severity < 1.0) {
+        query.cost(e->node, e->severity * config->clearance_s);
+      } else {
+        query.avoid(e->node);
+      }
+    }
+  }
+  if (cause >= 0) {  // the obstacle at hand: what it is known to be right now
+    const VehicleMemory::Entry* known = v.memory.find(cause);
+    const double severity = known ? known->severity
+                            : open_window[cause] >= 0
+                                ? scenario->obstacles[open_window[cause]].severity
+                                : 1.0;
+    if (severity < 1.0) {
+      query.cost(cause, severity * config->clearance_s);
+    } else {
+      query.avoid(cause);
+    }
+  }
+  if (rules->hold_down_s > 0) {
+    held_nodes.clear();
+    v.held.held_at(t, &held_nodes);
+    for (int node : held_nodes) query.avoid(node);
+  }
+  query.finish();
+}
+
+bool Engine::Impl::plan(int start, int destination) {
+  if (!query.has_costs()) return routes.shortest_path(start, destination, query.excluded(), &path);
+  return cost_router.shortest_path(start, destination, query.excluded(), query.costs(), &path);
+}
+
 bool Engine::Impl::recalculate(int i, int start, int cause, RerouteReason reason, double t) {
   Vehicle& v = vehicles[i];
-  // With memory: O_i. Without: only the node that caused this recalculation, so a
-  // memory-less vehicle forgets every earlier obstacle. O' = O \ {start, destination}.
-  excluded.clear();
-  if (config->memory) {
-    for (int o : v.memory) {
-      if (o != start && o != v.destination) excluded.push_back(o);
-    }
-  } else if (cause != start && cause != v.destination) {
-    excluded.push_back(cause);
-  }
-  const bool found = routes.shortest_path(start, v.destination, excluded, &path);
+  gather(i, start, cause, t);
+  const bool found = plan(start, v.destination);
   ++v.metrics.recalculations;
   Event e = event(EventType::kReroute, t, i, start);
   e.reroute_reason = reason;
-  e.excluded = excluded;
+  e.excluded = query.excluded();
+  costed_nodes.clear();
+  for (const NodeCost& c : query.costs()) costed_nodes.push_back(c.node);
+  e.penalized = costed_nodes;
   e.route_found = found;
   e.route = path;
   emit(e);

@@ -14,6 +14,9 @@ struct VehicleMetrics {
   int backtracks = 0;
   double distance_m = 0.0;
   bool finished = false;
+  // The harm of false reports (docs/model.md, "False reports and trust"):
+  double detour_s = 0.0;     // travel_s - the free-flow time of its trip
+  int false_avoidances = 0;  // false reports it believed (so avoided an open node)
 };
 
 struct RunMetrics {
@@ -26,9 +29,11 @@ struct RunMetrics {
   double mean_repeat_encounters = 0.0;
   double mean_backtracks = 0.0;
   double mean_distance_m = 0.0;
+  double mean_detour_s = 0.0;
+  double mean_false_avoidances = 0.0;
   double success_rate = 0.0;  // fraction of vehicles finished, in [0, 1]
-  int messages = 0;           // broadcasts sent (one per broadcast, not per receiver)
-  int message_bytes = 0;      // kMessageBytes per message
+  int messages = 0;       // messages sent (one per broadcast, relay, false report or refutation)
+  int message_bytes = 0;  // kMessageBytes per message
 };
 
 constexpr int kMessageBytes = 16;

@@ -1,6 +1,7 @@
 #include "sim/scenario.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sim/rng.h"
 
@@ -25,10 +26,35 @@ uint64_t cell_seed(uint64_t master_seed, const ScenarioSpec& spec, int trial) {
                       static_cast<uint64_t>(spec.pattern), static_cast<uint64_t>(trial)});
 }
 
+const char* window_duration_name(WindowDuration d) {
+  switch (d) {
+    case WindowDuration::kWholeRun:
+      return "whole-run";
+    case WindowDuration::kFixed:
+      return "fixed";
+    case WindowDuration::kUniform:
+      return "uniform";
+    case WindowDuration::kExponential:
+      return "exponential";
+  }
+  return "?";
+}
+
+bool parse_window_duration(const std::string& text, WindowDuration* out) {
+  for (WindowDuration d : {WindowDuration::kWholeRun, WindowDuration::kFixed,
+                           WindowDuration::kUniform, WindowDuration::kExponential}) {
+    if (text == window_duration_name(d)) {
+      *out = d;
+      return true;
+    }
+  }
+  return false;
+}
+
 namespace {
-std::vector<int> boundary(const Network& g, bool west) {
+std::vector<int> boundary(const Network& g, bool west, double fraction) {
   std::vector<int> out;
-  const double band = 0.05 * (g.max_x() - g.min_x());
+  const double band = fraction * (g.max_x() - g.min_x());
   for (int v = 0; v < g.node_count(); ++v) {
     const double x = g.node(v).x;
     if (west ? x <= g.min_x() + band : x >= g.max_x() - band) out.push_back(v);
@@ -69,8 +95,127 @@ constexpr int kMaxDrawAttempts = 100;
 constexpr int kMaxTripAttempts = 1000;
 }  // namespace
 
-std::vector<int> west_nodes(const Network& network) { return boundary(network, true); }
-std::vector<int> east_nodes(const Network& network) { return boundary(network, false); }
+std::vector<int> west_nodes(const Network& network, double fraction) {
+  return boundary(network, true, fraction);
+}
+std::vector<int> east_nodes(const Network& network, double fraction) {
+  return boundary(network, false, fraction);
+}
+
+namespace {
+
+// The trip pattern's source and destination candidates.
+Status endpoint_candidates(const Network& network, const ScenarioSpec& spec,
+                           std::vector<int>* sources, std::vector<int>* destinations) {
+  const int n = network.node_count();
+  if (spec.pattern == Pattern::kLeftRight) {
+    *sources = west_nodes(network, spec.boundary_fraction);
+    *destinations = east_nodes(network, spec.boundary_fraction);
+    if (sources->empty() || destinations->empty() || network.max_x() <= network.min_x()) {
+      return Status::InvalidArgument(
+          "network '" + network.name() +
+          "' has no west/east boundary nodes for the left-right pattern");
+    }
+    return Status::Ok();
+  }
+  if (n < 2) return Status::InvalidArgument("the random pattern needs at least 2 nodes");
+  sources->clear();
+  for (int v = 0; v < n; ++v) sources->push_back(v);
+  *destinations = *sources;
+  return Status::Ok();
+}
+
+// The streams of what the paper does not draw, each its own so that none moves another.
+enum Stream : uint64_t {
+  kWindowStream = 1,
+  kSeverityStream,
+  kAdoptionStream,
+  kAttackerStream,
+  kFalseReportStream,
+  kChannelStream,
+};
+
+// When each obstacle window opens and closes (docs/model.md, "Obstacle windows").
+void draw_windows(const ObstacleWindowSpec& w, uint64_t seed,
+                  std::vector<ObstacleSpec>* obstacles) {
+  if (w.paper()) return;
+  Rng rng(derive_seed(seed, {kWindowStream}));
+  auto between = [&](double lo, double hi) { return lo < hi ? rng.uniform(lo, hi) : lo; };
+  for (ObstacleSpec& o : *obstacles) {
+    o.appear_s = between(w.appear_min_s, w.appear_max_s);
+    switch (w.duration) {
+      case WindowDuration::kWholeRun:
+        o.clear_s = std::numeric_limits<double>::infinity();
+        break;
+      case WindowDuration::kFixed:
+        o.clear_s = o.appear_s + w.duration_s;
+        break;
+      case WindowDuration::kUniform:
+        o.clear_s = o.appear_s + between(w.duration_min_s, w.duration_max_s);
+        break;
+      case WindowDuration::kExponential:
+        o.clear_s = o.appear_s - w.duration_s * std::log(1.0 - rng.uniform01());
+        break;
+    }
+  }
+}
+
+// Coupled draws: item k gets its own uniform u_k whatever the fraction, and is chosen iff
+// u_k < fraction, so a larger fraction chooses a superset (smooth, paired curves).
+template <typename Item, typename Choose>
+void coupled(std::vector<Item>* items, uint64_t seed, Stream stream, double fraction,
+             Choose choose) {
+  Rng rng(derive_seed(seed, {stream}));
+  for (Item& item : *items) choose(item, rng.uniform01() < fraction);
+}
+
+// Each attacker's reports, from a stream of its own: nodes that hold no obstacle and are no
+// vehicle's source or destination, at times uniform in [0, report_window_s].
+void draw_false_reports(const Network& network, const ScenarioSpec& spec, uint64_t seed,
+                        Scenario* s) {
+  std::vector<char> taken(static_cast<size_t>(network.node_count()), 0);
+  for (const VehicleSpec& v : s->vehicles) taken[v.source] = taken[v.destination] = 1;
+  for (const ObstacleSpec& o : s->obstacles) taken[o.node] = 1;
+  std::vector<int> open;
+  for (int v = 0; v < network.node_count(); ++v) {
+    if (!taken[v]) open.push_back(v);
+  }
+  if (open.empty()) return;
+  for (size_t i = 0; i < s->vehicles.size(); ++i) {
+    if (!s->vehicles[i].attacker) continue;
+    Rng rng(derive_seed(seed, {kFalseReportStream, static_cast<uint64_t>(i)}));
+    for (int r = 0; r < spec.false_reports; ++r) {
+      const int node =
+          open[static_cast<size_t>(rng.uniform_int(0, static_cast<int>(open.size()) - 1))];
+      const double t = spec.report_window_s > 0 ? rng.uniform(0.0, spec.report_window_s) : 0.0;
+      s->false_reports.push_back({static_cast<int>(i), node, t});
+    }
+  }
+  std::stable_sort(s->false_reports.begin(), s->false_reports.end(),
+                   [](const FalseReport& a, const FalseReport& b) { return a.t < b.t; });
+}
+
+// Everything beyond the paper's draw.
+void draw_beyond_the_paper(const Network& network, const ScenarioSpec& spec, uint64_t seed,
+                           Scenario* s) {
+  draw_windows(spec.windows, seed, &s->obstacles);
+  if (spec.partial_fraction > 0) {
+    coupled(&s->obstacles, seed, kSeverityStream, spec.partial_fraction,
+            [&](ObstacleSpec& o, bool partial) { o.severity = partial ? spec.severity : 1.0; });
+  }
+  if (spec.adoption < 1.0) {
+    coupled(&s->vehicles, seed, kAdoptionStream, spec.adoption,
+            [&](VehicleSpec& v, bool adopts) { v.config = adopts ? 0 : spec.fallback_config; });
+  }
+  if (spec.attackers > 0) {
+    coupled(&s->vehicles, seed, kAttackerStream, spec.attackers,
+            [](VehicleSpec& v, bool attacks) { v.attacker = attacks; });
+    draw_false_reports(network, spec, seed, s);
+  }
+  s->channel_seed = derive_seed(seed, {kChannelStream});
+}
+
+}  // namespace
 
 Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint64_t seed,
                          Scenario* out) {
@@ -79,24 +224,13 @@ Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint6
   if (spec.obstacles < 0) return Status::InvalidArgument("obstacles must not be negative");
   if (!(spec.max_depart_s >= 0)) return Status::InvalidArgument("departure window must be >= 0 s");
   std::vector<int> sources, destinations;
-  if (spec.pattern == Pattern::kLeftRight) {
-    sources = west_nodes(network);
-    destinations = east_nodes(network);
-    if (sources.empty() || destinations.empty() || network.max_x() <= network.min_x()) {
-      return Status::InvalidArgument("network '" + network.name() +
-                           "' has no west/east boundary nodes for the left-right pattern");
-    }
-  } else {
-    if (n < 2) return Status::InvalidArgument("the random pattern needs at least 2 nodes");
-    for (int v = 0; v < n; ++v) sources.push_back(v);
-    destinations = sources;
-  }
+  if (Status s = endpoint_candidates(network, spec, &sources, &destinations); !s.ok()) return s;
   // Obstacles go on nodes that are no vehicle's source or destination: at least the
   // two endpoints of one trip are taken.
   if (spec.obstacles > n - 2) {
-    return Status::InvalidArgument(std::to_string(spec.obstacles) + " obstacles cannot be placed on a " +
-                         std::to_string(n) + "-node network (at most " +
-                         std::to_string(std::max(0, n - 2)) + " nodes are free)");
+    return Status::InvalidArgument(
+        std::to_string(spec.obstacles) + " obstacles cannot be placed on a " + std::to_string(n) +
+        "-node network (at most " + std::to_string(std::max(0, n - 2)) + " nodes are free)");
   }
 
   Rng rng(seed);
@@ -114,8 +248,8 @@ Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint6
       int tries = 0;
       do {
         if (++tries > kMaxTripAttempts) {
-          return Status::InvalidArgument("no source/destination pair with a route between them in '" +
-                               network.name() + "'");
+          return Status::InvalidArgument(
+              "no source/destination pair with a route between them in '" + network.name() + "'");
         }
         v.source = pick(sources);
         v.destination = pick(destinations);
@@ -134,12 +268,13 @@ Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint6
       std::swap(free_nodes[k], free_nodes[j]);
       s.obstacles.push_back({free_nodes[k], 0.0, std::numeric_limits<double>::infinity()});
     }
+    draw_beyond_the_paper(network, spec, seed, &s);
     *out = std::move(s);
     return Status::Ok();
   }
   return Status::InvalidArgument(std::to_string(spec.obstacles) + " obstacles do not fit beside " +
-                       std::to_string(spec.vehicles) +
-                       " vehicles' sources and destinations: too few free nodes");
+                                 std::to_string(spec.vehicles) +
+                                 " vehicles' sources and destinations: too few free nodes");
 }
 
 }  // namespace loopscope

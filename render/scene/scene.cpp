@@ -45,6 +45,36 @@ void build_obstacles(const TraceHeader& h, const TraceState& state, double t, Sc
   }
   for (int node : state.active_obstacles) looks[node] = true;
   for (const auto& [node, active] : looks) out->obstacles.push_back({node, active});
+  // What attackers have reported by t: drawn apart from the real obstacles.
+  out->false_obstacles.clear();
+  for (const FalseReport& r : h.scenario.false_reports) {
+    if (r.t <= t) out->false_obstacles.push_back(r.node);
+  }
+  std::sort(out->false_obstacles.begin(), out->false_obstacles.end());
+  out->false_obstacles.erase(std::unique(out->false_obstacles.begin(), out->false_obstacles.end()),
+                             out->false_obstacles.end());
+}
+
+// A focused vehicle's memory: how far each entry has faded (a decaying policy) and which are
+// false reports.
+SceneMemory make_memory(const TraceHeader& h, const VehicleState& v, int vehicle, Color color,
+                        double t) {
+  SceneMemory m{vehicle, color, v.memory, {}, {}};
+  const MemoryRules& rules = h.config.mechanisms.memory;
+  if (rules.decays()) {
+    for (double learned : v.memory_learned_s) {
+      m.fade.push_back(std::clamp((t - learned) / rules.delta_s, 0.0, 1.0));
+    }
+  }
+  if (!h.scenario.false_reports.empty()) {
+    for (int node : v.memory) {
+      const bool fake =
+          std::any_of(h.scenario.false_reports.begin(), h.scenario.false_reports.end(),
+                      [&](const FalseReport& r) { return r.node == node; });
+      m.false_report.push_back(fake ? 1 : 0);
+    }
+  }
+  return m;
 }
 
 // Vehicle i's trail over the last options.trail_s before t, if it has one of two points.
@@ -89,7 +119,8 @@ void build_vehicles(const Timeline& timeline, const TraceState& state, double t,
 }
 
 // The focused vehicles' planned routes and memories, in focus order.
-void build_focus(const TraceState& state, const SceneOptions& options, Scene* out) {
+void build_focus(const TraceHeader& h, const TraceState& state, const SceneOptions& options,
+                 Scene* out) {
   out->routes.clear();
   out->memories.clear();
   const int n = static_cast<int>(state.vehicles.size());
@@ -106,7 +137,7 @@ void build_focus(const TraceState& state, const SceneOptions& options, Scene* ou
       out->routes.push_back(std::move(route));
     }
     if (!v.memory.empty() && v.status != VehiclePhase::kFinished) {
-      out->memories.push_back({vehicle, color_of(options, vehicle), v.memory});
+      out->memories.push_back(make_memory(h, v, vehicle, color_of(options, vehicle), state.t));
     }
   }
 }
@@ -149,7 +180,7 @@ void SceneBuilder::build(double t, const SceneOptions& options, Scene* out) {
   out->vehicle_labels = options.vehicle_labels;
   build_obstacles(h, state_, t, out);
   build_vehicles(timeline_, state_, t, options, out);
-  build_focus(state_, options, out);
+  build_focus(h, state_, options, out);
 
   SceneHud& hud = out->hud;
   hud.t_s = t;

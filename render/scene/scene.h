@@ -72,6 +72,11 @@ struct SceneMemory {
   int vehicle = 0;
   Color color;
   std::vector<int> nodes;
+  // Memory that fades (a decaying memory policy): per node, 0 just learned .. 1 about to be
+  // forgotten; empty when memory is kept for the whole trip (the paper's).
+  std::vector<double> fade;
+  // Per node (when the trace has false reports): 1 where the node is a false report.
+  std::vector<char> false_report;
   bool operator==(const SceneMemory&) const = default;
 };
 
@@ -90,6 +95,7 @@ struct Scene {
   std::vector<Point> nodes;                                   // by index, metres
   std::vector<SceneRoad> roads;
   std::vector<SceneObstacle> obstacles;  // ascending nodes
+  std::vector<int> false_obstacles;      // ascending nodes falsely reported by t (attackers)
   std::vector<SceneTrail> trails;        // by vehicle
   std::vector<SceneRoute> routes;        // focused vehicles, in focus order
   std::vector<SceneMemory> memories;     // focused vehicles with memory, in focus order

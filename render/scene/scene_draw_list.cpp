@@ -117,12 +117,27 @@ void append_scene_map(const Scene& scene, const Camera& camera, const SceneStyle
     if (!covered[v])
       out->add(disc(page(static_cast<int>(v)), style.u(style.node_radius), style.node));
   }
+  // False reports: dashed rings, apart from the real obstacles' discs and rings.
+  for (int node : scene.false_obstacles) {
+    CircleShape c = ring(page(node), style.u(style.obstacle_radius), style.false_obstacle,
+                         style.u(style.false_obstacle_width));
+    for (double d : style.false_dash) c.stroke.dash.push_back(style.u(d));
+    out->add(std::move(c));
+  }
   // Memories as rings, one size per focused vehicle so that two never hide each other.
   for (size_t k = 0; k < scene.memories.size(); ++k) {
+    const SceneMemory& m = scene.memories[k];
     const double r =
         style.u(style.memory_radius + 1.8 * style.memory_width * static_cast<double>(k));
-    for (int node : scene.memories[k].nodes) {
-      out->add(ring(page(node), r, scene.memories[k].color, style.u(style.memory_width)));
+    for (size_t n = 0; n < m.nodes.size(); ++n) {
+      // A decaying entry pales as it ages; a false report's ring is dashed.
+      const Color color =
+          m.fade.empty() ? m.color : lighten(m.color, style.memory_faded * m.fade[n]);
+      CircleShape c = ring(page(m.nodes[n]), r, color, style.u(style.memory_width));
+      if (!m.false_report.empty() && m.false_report[n]) {
+        for (double d : style.false_dash) c.stroke.dash.push_back(style.u(d));
+      }
+      out->add(std::move(c));
     }
   }
   for (const SceneObstacle& o : scene.obstacles) {

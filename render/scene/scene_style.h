@@ -44,6 +44,12 @@ struct SceneStyle {
   std::vector<double> route_dash{5.0, 3.5};
   double memory_radius = 9.5;  // rings round the nodes a vehicle remembers
   double memory_width = 1.6;
+  double memory_faded = 0.85;  // a decaying entry about to be forgotten: this far to white
+  std::vector<double> false_dash{2.0, 2.0};  // rings of false reports (in memory and on the map)
+  // A node an attacker reported: a dashed ring in the palette's reddish purple, so it is
+  // never mistaken for a real obstacle's red disc.
+  Color false_obstacle = okabe_ito::kReddishPurple;
+  double false_obstacle_width = 1.6;
 
   double label_size = 8.0;
   Color label = Color::rgb(0x333333);

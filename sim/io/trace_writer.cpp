@@ -71,6 +71,28 @@ void append_event_fields(std::string* out, const Event& e) {
       } else {
         out->append("null");
       }
+      if (!e.penalized.empty()) {
+        append_key(out, key::kPenalized);
+        append_nodes(out, e.penalized);
+      }
+      break;
+    case EventType::kForget:
+      append_int_field(out, key::kNode, e.node);
+      append_name_field(out, key::kReason, forget_reason_name(e.forget_reason));
+      break;
+    case EventType::kLost:
+      append_int_field(out, key::kNode, e.node);
+      append_int_field(out, key::kSender, e.sender);
+      append_name_field(out, key::kReason, lost_reason_name(e.lost_reason));
+      break;
+    case EventType::kReject:
+      append_int_field(out, key::kNode, e.node);
+      append_int_field(out, key::kSender, e.sender);
+      append_name_field(out, key::kReason, reject_reason_name(e.reject_reason));
+      break;
+    case EventType::kRelay:
+      append_int_field(out, key::kNode, e.node);
+      append_int_field(out, key::kSender, e.sender);
       break;
     case EventType::kUnblocked:
       append_int_field(out, key::kNode, e.node);
@@ -82,6 +104,8 @@ void append_event_fields(std::string* out, const Event& e) {
     case EventType::kFinish:
     case EventType::kObstacleOn:
     case EventType::kObstacleOff:
+    case EventType::kFalseReport:
+    case EventType::kRefute:
       append_int_field(out, key::kNode, e.node);
       break;
   }
@@ -110,6 +134,7 @@ Status TraceWriter::begin(const Network& network, const Scenario& scenario, cons
                           TraceHeaderInfo info) {
   if (Status s = file_.open(); !s.ok()) return s;
   info.receive_events = options_.receive_events;
+  harm_ = has_harm_metrics(scenario);
   file_.write(trace_header(network, scenario, config, info));
   file_.write("\n");
   return Status::Ok();
@@ -125,7 +150,7 @@ void TraceWriter::on_event(const Event& event) {
 
 Status TraceWriter::commit(const RunMetrics& metrics) {
   if (!file_.is_open()) return Status::InvalidArgument(path() + ": the trace was not begun");
-  file_.write(trace_summary(metrics));
+  file_.write(trace_summary(metrics, {}, harm_));
   file_.write("\n");
   return file_.commit();
 }

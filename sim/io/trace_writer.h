@@ -40,7 +40,8 @@ class TraceWriter : public EventSink {
  private:
   TraceWriterOptions options_;
   AtomicFile file_;
-  std::string line_;  // the event line being written, reused
+  std::string line_;   // the event line being written, reused
+  bool harm_ = false;  // the summary has the harm metrics (has_harm_metrics)
 };
 
 // Formats one event as its trace line (no newline). Exposed for tests and other sinks.

@@ -50,7 +50,8 @@ int64_t shard_slot(const ShardSpec& shard, int64_t cell) { return cell / shard.c
 // grid defines them, all fields valid.
 bool valid_cell_runs(const SweepManifest& m, int64_t cell, std::string_view rows) {
   std::vector<RunRecord> records;
-  if (!parse_runs_csv(runs_csv_header() + std::string(rows), "checkpoint", &records).ok()) {
+  if (!parse_runs_csv(runs_csv_header(m.grid) + std::string(rows), "checkpoint", m.grid, &records)
+           .ok()) {
     return false;
   }
   const auto nconf = static_cast<int64_t>(m.grid.configs.size());
@@ -174,7 +175,7 @@ struct FoundCell {
 // not. *torn: something after them (a record cut by a kill, or not this sweep's rows).
 std::vector<FoundCell> scan_runs(const std::string& text, const SweepManifest& manifest,
                                  size_t slots, bool* torn) {
-  const std::string header = runs_csv_header();
+  const std::string header = runs_csv_header(manifest.grid);
   const auto nconf = static_cast<int64_t>(manifest.grid.configs.size());
   std::vector<FoundCell> found;
   *torn = false;
@@ -267,7 +268,7 @@ Status SweepCheckpoint::reopen(const std::string& out_dir, const SweepManifest& 
                                std::unique_ptr<SweepCheckpoint>* out) {
   const std::string dir = checkpoint_dir(out_dir);
   const std::string runs_path = join(dir, "runs.csv"), vehicles_path = join(dir, "vehicles.csv");
-  const std::string runs_header = runs_csv_header();
+  const std::string runs_header = runs_csv_header(manifest.grid);
   std::unique_ptr<SweepCheckpoint> cp(new SweepCheckpoint(dir, manifest));
 
   std::string text;
@@ -313,7 +314,8 @@ Status SweepCheckpoint::reopen(const std::string& out_dir, const SweepManifest& 
 
 Status SweepCheckpoint::start_files() {
   if (Status s = open_files(0, 0); !s.ok()) return s;
-  const std::string runs_header = runs_csv_header(), vehicles_header = vehicles_csv_header();
+  const std::string runs_header = runs_csv_header(manifest_.grid);
+  const std::string vehicles_header = vehicles_csv_header();
   if (Status s = write_all(vehicles_fd_, vehicles_header, join(dir_, "vehicles.csv")); !s.ok()) {
     return s;
   }
@@ -357,7 +359,7 @@ Status SweepCheckpoint::sync() {
 }
 
 std::string SweepCheckpoint::runs_csv() const {
-  std::string text = runs_csv_header();
+  std::string text = runs_csv_header(manifest_.grid);
   for (const Cell& c : cells_) text += c.runs_rows;
   return text;
 }

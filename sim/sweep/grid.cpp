@@ -1,6 +1,7 @@
 #include "sim/sweep/grid.h"
 
 #include <algorithm>
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <set>
@@ -11,16 +12,42 @@
 
 #include "sim/base/file_io.h"
 #include "sim/base/input_limits.h"
+#include "sim/base/json_text.h"
 #include "sim/config.h"
 
 namespace loopscope {
 
+bool is_grid_dimension_key(std::string_view key) {
+  static constexpr std::string_view kOwn[] = {
+      "network", "seed", "trial", "vehicles", "obstacles", "pattern", "departure_window_s"};
+  return std::find(std::begin(kOwn), std::end(kOwn), key) != std::end(kOwn);
+}
+
+int64_t SweepGrid::variant_count() const {
+  int64_t n = 1;
+  for (const VariedKey& v : vary) {
+    n *= static_cast<int64_t>(v.values.size());
+    if (n > limits::kMaxSweepRuns) return limits::kMaxSweepRuns + 1;  // check_grid refuses it
+  }
+  return n;
+}
+
 int64_t SweepGrid::condition_count() const {
   return static_cast<int64_t>(vehicles.size()) * static_cast<int64_t>(obstacles.size()) *
-         static_cast<int64_t>(patterns.size());
+         static_cast<int64_t>(patterns.size()) * variant_count();
 }
 
 int64_t SweepGrid::cell_count() const { return condition_count() * trials; }
+
+std::vector<std::string> SweepGrid::variant_values(int64_t v) const {
+  std::vector<std::string> out(vary.size());
+  for (size_t k = vary.size(); k-- > 0;) {  // the last key fastest
+    const auto n = static_cast<int64_t>(vary[k].values.size());
+    out[k] = vary[k].values[static_cast<size_t>(v % n)];
+    v /= n;
+  }
+  return out;
+}
 
 SweepCell sweep_cell(const SweepGrid& grid, int64_t cell_index) {
   SweepCell c;
@@ -28,14 +55,25 @@ SweepCell sweep_cell(const SweepGrid& grid, int64_t cell_index) {
   c.trial = static_cast<int>(cell_index % grid.trials);
   int64_t rest = cell_index / grid.trials;
   c.condition = rest;
+  const int64_t nv = grid.variant_count();
+  c.variant = rest % nv;
+  rest /= nv;
   const auto np = static_cast<int64_t>(grid.patterns.size());
   const auto no = static_cast<int64_t>(grid.obstacles.size());
-  c.spec.pattern = grid.patterns[static_cast<size_t>(rest % np)];
+  c.settings = grid.scenario;
+  const std::vector<std::string> values = grid.variant_values(c.variant);
+  for (size_t k = 0; k < values.size(); ++k) {
+    [[maybe_unused]] const Status s = set_scenario_key(&c.settings, grid.vary[k].key, values[k]);
+    assert(s.ok() && "check_grid has tried every value");
+  }
+  ScenarioSpec& spec = c.settings.spec;
+  spec.pattern = grid.patterns[static_cast<size_t>(rest % np)];
   rest /= np;
-  c.spec.obstacles = grid.obstacles[static_cast<size_t>(rest % no)];
+  spec.obstacles = grid.obstacles[static_cast<size_t>(rest % no)];
   rest /= no;
-  c.spec.vehicles = grid.vehicles[static_cast<size_t>(rest)];
-  c.spec.max_depart_s = grid.max_depart_s;
+  spec.vehicles = grid.vehicles[static_cast<size_t>(rest)];
+  spec.max_depart_s = grid.max_depart_s;
+  c.spec = spec;
   return c;
 }
 
@@ -62,6 +100,38 @@ Status check_list(const std::vector<T>& list, const char* field, T min, T max) {
 
 // What a grid JSON integer may be before check_grid's per-field limits look at it.
 constexpr int kMaxCount = 1000000;
+
+// "vary": known keys that are not the grid's own, each once, with distinct values that each
+// make a possible scenario.
+Status check_varied_keys(const SweepGrid& g) {
+  if (Status s = check_scenario(g.scenario); !s.ok()) return s.prefixed("scenario: ");
+  std::set<std::string> keys;
+  for (const VariedKey& v : g.vary) {
+    const std::string field = "vary." + v.key;
+    if (!is_scenario_key(v.key)) {
+      const std::string close = closest_scenario_key(v.key);
+      return Status::InvalidArgument(field + ": unknown key" +
+                                     (close.empty() ? "" : " (did you mean " + close + "?)"));
+    }
+    if (is_grid_dimension_key(v.key)) {
+      return Status::InvalidArgument(field + ": is the grid's own field: list its values there");
+    }
+    if (!keys.insert(v.key).second) return Status::InvalidArgument(field + ": is listed twice");
+    if (v.values.empty()) return Status::InvalidArgument(field + ": must list at least one value");
+    std::set<std::string> seen;
+    for (size_t i = 0; i < v.values.size(); ++i) {
+      const std::string at = field + "[" + std::to_string(i) + "]";
+      if (!seen.insert(v.values[i]).second) {
+        return Status::InvalidArgument(at + ": " + v.values[i] + " is listed twice");
+      }
+      ScenarioSettings trial = g.scenario;
+      Status s = set_scenario_key(&trial, v.key, v.values[i]);
+      if (s.ok()) s = check_scenario(trial);
+      if (!s.ok()) return s.prefixed(at + ": ");
+    }
+  }
+  return Status::Ok();
+}
 
 }  // namespace
 
@@ -93,8 +163,15 @@ Status check_grid(const SweepGrid& g) {
     return Status::InvalidArgument("max_depart_s: too large (limit " +
                                    std::to_string(static_cast<int64_t>(limits::kMaxSeconds)) + ")");
   }
+  if (Status s = check_varied_keys(g); !s.ok()) return s;
   // Every run is kept in memory until the tables are written: refuse absurd grids up front.
-  // The lists are at most 100,000 long each, so the product cannot overflow before the test.
+  // The lists are at most 100,000 long each, and the variants are capped, so the product
+  // cannot overflow before the test.
+  if (g.variant_count() > limits::kMaxSweepRuns) {
+    return Status::InvalidArgument("vary: more than " + std::to_string(limits::kMaxSweepRuns) +
+                                   " combinations (limit " + std::to_string(limits::kMaxSweepRuns) +
+                                   ")");
+  }
   const int64_t per_trial = g.condition_count() * static_cast<int64_t>(g.configs.size());
   if (per_trial > limits::kMaxSweepRuns / g.trials) {
     return Status::InvalidArgument("the grid has more than " +
@@ -131,6 +208,40 @@ Status read_int_list(const nlohmann::json& j, const std::string& name, const std
     list.push_back(v);
   }
   *out = std::move(list);
+  return Status::Ok();
+}
+
+// "scenario": scenario-file keys (docs/scenario.md), lines and all, but the grid's own.
+Status read_grid_scenario(std::string_view text, const std::string& name, const nlohmann::json& j,
+                          ScenarioSettings* out) {
+  if (!j.is_object()) return field_error(name, "scenario", "must be an object of scenario keys");
+  for (const auto& [key, value] : j.items()) {
+    if (is_grid_dimension_key(key)) {
+      return field_error(name, "scenario." + key, "is the grid's own field: set it there");
+    }
+  }
+  ScenarioSource source;
+  source.name = name;
+  source.require_format = false;
+  source.member = "scenario";
+  return parse_scenario(text, source, out);
+}
+
+// "vary": {"key": [values...], ...}, in the order written (the first key slowest), so read
+// from the text again with its order kept.
+Status read_vary(std::string_view text, const std::string& name, std::vector<VariedKey>* out) {
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text)["vary"];
+  if (!j.is_object()) {
+    return field_error(name, "vary", "must be an object of scenario keys and value lists");
+  }
+  out->clear();
+  for (const auto& [key, values] : j.items()) {
+    if (!values.is_array()) return field_error(name, "vary." + key, "must be an array of values");
+    VariedKey v;
+    v.key = key;
+    for (const auto& value : values) v.values.push_back(json_text(value));
+    out->push_back(std::move(v));
+  }
   return Status::Ok();
 }
 
@@ -182,10 +293,14 @@ Status parse_grid_json(std::string_view text, const std::string& name, SweepGrid
         }
         g.patterns.push_back(p);
       }
+    } else if (key == "scenario") {
+      s = read_grid_scenario(text, name, value, &g.scenario);
+    } else if (key == "vary") {
+      s = read_vary(text, name, &g.vary);
     } else {
       return field_error(name, key,
                          "is not a grid field (vehicles, obstacles, patterns, configs, trials, "
-                         "max_depart_s)");
+                         "max_depart_s, scenario, vary)");
     }
     if (!s.ok()) return s;
   }
@@ -210,6 +325,24 @@ nlohmann::ordered_json grid_to_json(const SweepGrid& g) {
   j["configs"] = g.configs;
   j["trials"] = g.trials;
   j["max_depart_s"] = g.max_depart_s;
+  // Beyond the paper's grid, only when there is something to say (the paper's grid keeps its
+  // bytes).
+  if (!(g.scenario == ScenarioSettings{})) {
+    j["scenario"] = nlohmann::ordered_json::parse(scenario_changes_json(g.scenario));
+    for (const std::string key :
+         {"network", "seed", "trial", "vehicles", "obstacles", "pattern", "departure_window_s"}) {
+      j["scenario"].erase(key);
+    }
+  }
+  if (!g.vary.empty()) {
+    j["vary"] = nlohmann::ordered_json::object();
+    for (const VariedKey& v : g.vary) {
+      nlohmann::ordered_json values = nlohmann::ordered_json::array();
+      for (const std::string& text : v.values)
+        values.push_back(nlohmann::ordered_json::parse(text));
+      j["vary"][v.key] = std::move(values);
+    }
+  }
   return j;
 }
 

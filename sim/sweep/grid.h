@@ -1,10 +1,14 @@
 #pragma once
-// The factorial grid of a sweep: vehicle counts x obstacle counts x patterns x trials
-// (the cells) x configurations (the runs of a cell, all played on the cell's one draw).
+// The factorial grid of a sweep: vehicle counts x obstacle counts x patterns x variants x
+// trials (the cells) x configurations (the runs of a cell, all played on the cell's one draw).
+// A variant is one combination of the values of the scenario keys the grid varies ("vary":
+// {"memory.capacity": [1, 2, null]}: docs/sweep.md); without "vary" there is one, the base
+// scenario (the grid's "scenario", else the paper's).
 //
 // Grid order, which every output follows: cells by vehicles, then obstacles, then pattern,
-// then trial, each in the order the grid lists them; the runs of a cell by configuration in
-// the grid's order. run index = cell index * configs.size() + configuration position.
+// then variant (the first varied key slowest), then trial, each in the order the grid lists
+// them; the runs of a cell by configuration in the grid's order. run index = cell index *
+// configs.size() + configuration position.
 
 #include <cstdint>
 #include <string>
@@ -15,8 +19,20 @@
 
 #include "sim/base/status.h"
 #include "sim/scenario.h"
+#include "sim/scenario_file.h"
 
 namespace loopscope {
+
+// One scenario key a grid varies, and its values as JSON texts ("1", "null", "\"expiry\"").
+struct VariedKey {
+  std::string key;
+  std::vector<std::string> values;
+  bool operator==(const VariedKey&) const = default;
+};
+
+// The scenario keys a grid sets with its own fields (and a sweep with its flags): its
+// "scenario" and "vary" may not name them.
+bool is_grid_dimension_key(std::string_view key);
 
 struct SweepGrid {
   std::vector<int> vehicles{15, 35, 55};
@@ -25,21 +41,30 @@ struct SweepGrid {
   std::vector<int> configs{1, 2, 3, 4, 5, 6};
   int trials = 3;
   double max_depart_s = 10.0;
+  // Every other scenario key (the grid's dimensions above are its own): the paper's unless
+  // the grid's "scenario" says otherwise.
+  ScenarioSettings scenario;
+  std::vector<VariedKey> vary;
 
+  int64_t variant_count() const;
   int64_t cell_count() const;
   int64_t run_count() const { return cell_count() * static_cast<int64_t>(configs.size()); }
-  // The table rows: (vehicles, obstacles, pattern) combinations.
+  // The table rows: (vehicles, obstacles, pattern, variant) combinations.
   int64_t condition_count() const;
+  // The values of variant `v`, one JSON text per varied key.
+  std::vector<std::string> variant_values(int64_t v) const;
 
   bool operator==(const SweepGrid&) const = default;
 };
 
-// One (vehicles, obstacles, pattern, trial) cell.
+// One (vehicles, obstacles, pattern, variant, trial) cell.
 struct SweepCell {
   int64_t index = 0;
-  int64_t condition = 0;  // index of its (vehicles, obstacles, pattern) row
+  int64_t condition = 0;  // index of its (vehicles, obstacles, pattern, variant) row
   ScenarioSpec spec;
   int trial = 0;
+  int64_t variant = 0;
+  ScenarioSettings settings;  // the cell's whole scenario (spec is its draw)
 };
 
 SweepCell sweep_cell(const SweepGrid& grid, int64_t cell_index);
@@ -51,7 +76,9 @@ SweepCell sweep_cell(const SweepGrid& grid, int64_t cell_index);
 Status check_grid(const SweepGrid& grid);
 
 // {"vehicles":[..],"obstacles":[..],"patterns":["left-right",..],"configs":[..],
-//  "trials":n,"max_depart_s":x}: every key optional (the paper's values), no other key.
+//  "trials":n,"max_depart_s":x,"scenario":{..},"vary":{"key":[..]}}: every key optional (the
+//  paper's values), no other key. "scenario" holds scenario-file keys (docs/scenario.md) but
+//  the grid's own; "vary" lists values for scenario keys but the grid's own.
 // Errors name the source and the field: "grid.json: field 'trials': must be an integer".
 // A grid text over 1 MiB or nesting deeper than 64 is refused before it is parsed.
 Status parse_grid_json(std::string_view text, const std::string& name, SweepGrid* out);

@@ -163,7 +163,7 @@ Status read_runs(std::span<const std::string> dirs, const std::vector<SweepManif
     std::string text;
     std::vector<RunRecord> runs;
     if (Status s = read_text(name, &text); !s.ok()) return s;
-    if (Status s = parse_runs_csv(text, name, &runs); !s.ok()) return s;
+    if (Status s = parse_runs_csv(text, name, manifests[i].grid, &runs); !s.ok()) return s;
     if (Status s = check_shard_runs(manifests[i], name, runs); !s.ok()) return s;
     for (RunRecord& r : runs) (*records)[static_cast<size_t>(r.run)] = std::move(r);
   }
@@ -251,8 +251,9 @@ Status merge_sweep(std::span<const std::string> dirs, const PaperData& paper,
   OutputStream* vehicles_out = nullptr;
   if (Status s = files.open_stream("runs.csv", &runs_out); !s.ok()) return s;
   if (Status s = files.open_stream("vehicles.csv", &vehicles_out); !s.ok()) return s;
-  std::string text = runs_csv_header();
-  for (const RunRecord& r : records) append_runs_csv_row(r, &text);
+  const SweepGrid& grid = manifests[0].grid;
+  std::string text = runs_csv_header(grid);
+  for (const RunRecord& r : records) append_runs_csv_row(grid, r, &text);
   runs_out->write(text);
   if (Status s = copy_vehicles(manifests[0].grid, readers, vehicles_out); !s.ok()) return s;
 

@@ -27,9 +27,14 @@ Status add_sweep_reports(OutputFileSet* files, const SweepManifest& manifest,
   if (s = files->add("table1.csv", table1_csv(tables)); !s.ok()) return s;
   if (s = files->add("table1.md", table1_md(tables)); !s.ok()) return s;
   if (s = files->add("table1.tex", table1_tex(tables)); !s.ok()) return s;
-  if (s = files->add("paper-comparison.md", paper_comparison_md(tables, paper, desc)); !s.ok()) {
-    return s;
-  }
+  // The paper measured its own model: a grid that varies scenario keys has no paper to match.
+  const std::string comparison =
+      manifest.grid.vary.empty() && manifest.grid.scenario == ScenarioSettings{}
+          ? paper_comparison_md(tables, paper, desc)
+          : "# Comparison with the paper\n\nThis grid plays scenario keys the paper did not "
+            "vary (its \"scenario\" or \"vary\", docs/sweep.md), so there is no published "
+            "number to compare with: see table1.md.\n";
+  if (s = files->add("paper-comparison.md", comparison); !s.ok()) return s;
   if (tables_out) *tables_out = std::move(tables);
   return Status::Ok();
 }
@@ -57,7 +62,7 @@ void prepare_rows(const SweepGrid& grid, CellResult& cell) {
   std::string runs_text, vehicles_text;
   const std::vector<RunRecord> cell_runs = cell_records(grid, cell);
   for (size_t k = 0; k < cell_runs.size(); ++k) {
-    append_runs_csv_row(cell_runs[k], &runs_text);
+    append_runs_csv_row(grid, cell_runs[k], &runs_text);
     append_vehicles_csv_rows(cell_runs[k], cell.runs[k].vehicles, &vehicles_text);
     std::vector<VehicleMetrics>().swap(cell.runs[k].vehicles);
   }
@@ -73,7 +78,9 @@ Status write_final_files(const std::string& dir, const SweepManifest& manifest,
   OutputFileSet files(dir);
   const std::string runs_text = checkpoint.runs_csv();
   std::vector<RunRecord> records;
-  if (Status s = parse_runs_csv(runs_text, checkpoint_dir(dir) + "/runs.csv", &records); !s.ok()) {
+  if (Status s =
+          parse_runs_csv(runs_text, checkpoint_dir(dir) + "/runs.csv", manifest.grid, &records);
+      !s.ok()) {
     return s;
   }
   if (Status s = files.add("runs.csv", runs_text); !s.ok()) return s;

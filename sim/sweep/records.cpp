@@ -49,6 +49,7 @@ std::vector<RunRecord> cell_records(const SweepGrid& grid, const CellResult& res
     r.vehicles = result.cell.spec.vehicles;
     r.obstacles = result.cell.spec.obstacles;
     r.pattern = result.cell.spec.pattern;
+    r.variant = result.cell.variant;
     r.trial = result.cell.trial;
     r.config = grid.configs[k];
     r.seed = result.seed;
@@ -64,11 +65,42 @@ std::vector<RunRecord> cell_records(const SweepGrid& grid, const CellResult& res
 std::string runs_csv_header() { return header_of(kRunsColumns); }
 std::string vehicles_csv_header() { return header_of(kVehicleColumns); }
 
+namespace {
+// Where a grid's varied-key columns go: after `trial`.
+constexpr size_t kVariedColumnsAt = 6;
+}  // namespace
+
+std::string runs_csv_header(const SweepGrid& grid) {
+  CsvLine line;
+  for (size_t c = 0; c < std::size(kRunsColumns); ++c) {
+    if (c == kVariedColumnsAt) {
+      for (const VariedKey& v : grid.vary) line.add(v.key);
+    }
+    line.add(kRunsColumns[c]);
+  }
+  return line.str();
+}
+
+std::string csv_value_of(const std::string& json_value) {
+  if (json_value.size() >= 2 && json_value.front() == '"' && json_value.back() == '"') {
+    return json_value.substr(1, json_value.size() - 2);
+  }
+  return json_value;
+}
+
 void append_runs_csv_row(const RunRecord& r, std::string* out) {
+  append_runs_csv_row(SweepGrid{}, r, out);
+}
+
+void append_runs_csv_row(const SweepGrid& grid, const RunRecord& r, std::string* out) {
   const RunMetrics& m = r.metrics;
   CsvLine line;
   line.add(r.run).add(r.cell).add(r.vehicles).add(r.obstacles).add(pattern_name(r.pattern));
-  line.add(r.trial).add(r.config).add(config_by_id(r.config).name).add(r.seed);
+  line.add(r.trial);
+  if (!grid.vary.empty()) {
+    for (const std::string& value : grid.variant_values(r.variant)) line.add(csv_value_of(value));
+  }
+  line.add(r.config).add(config_by_id(r.config).name).add(r.seed);
   line.add(m.end_s).add(m.mean_travel_s).add(m.mean_wait_s).add(m.mean_recalculations);
   line.add(m.mean_encounters).add(m.mean_repeat_encounters).add(m.mean_backtracks);
   line.add(m.mean_distance_m).add(m.success_rate).add(m.messages).add(m.message_bytes);
@@ -88,9 +120,46 @@ void append_vehicles_csv_rows(const RunRecord& r, std::span<const VehicleMetrics
   }
 }
 
+namespace {
+Status parse_runs_table(const CsvTable& table, const std::string& name,
+                        std::vector<RunRecord>* out);
+}  // namespace
+
 Status parse_runs_csv(std::string_view text, const std::string& name, std::vector<RunRecord>* out) {
   CsvTable table;
   if (Status s = parse_csv(text, name, &table); !s.ok()) return s;
+  return parse_runs_table(table, name, out);
+}
+
+Status parse_runs_csv(std::string_view text, const std::string& name, const SweepGrid& grid,
+                      std::vector<RunRecord>* out) {
+  CsvTable table;
+  if (Status s = parse_csv(text, name, &table); !s.ok()) return s;
+  const size_t n = grid.vary.size();
+  if (n > 0) {
+    for (size_t k = 0; k < n; ++k) {
+      const size_t c = kVariedColumnsAt + k;
+      if (c >= table.header.size() || table.header[c] != grid.vary[k].key) {
+        return Status::Corrupt(name + ":1: column " + std::to_string(c + 1) +
+                               " must be the varied key '" + grid.vary[k].key + "'");
+      }
+    }
+    const auto drop = [&](std::vector<std::string>& fields) {
+      const auto at = fields.begin() + static_cast<std::ptrdiff_t>(kVariedColumnsAt);
+      fields.erase(at, at + static_cast<std::ptrdiff_t>(n));
+    };
+    drop(table.header);
+    for (auto& row : table.rows) drop(row);
+  }
+  if (Status s = parse_runs_table(table, name, out); !s.ok()) return s;
+  const int64_t variants = grid.variant_count();
+  for (RunRecord& r : *out) r.variant = (r.cell / grid.trials) % variants;
+  return Status::Ok();
+}
+
+namespace {
+Status parse_runs_table(const CsvTable& table, const std::string& name,
+                        std::vector<RunRecord>* out) {
   const std::string header = runs_csv_header();
   const std::vector<std::string_view> expected =
       split_csv_line(std::string_view(header).substr(0, header.size() - 1));
@@ -157,5 +226,6 @@ Status parse_runs_csv(std::string_view text, const std::string& name, std::vecto
   *out = std::move(records);
   return Status::Ok();
 }
+}  // namespace
 
 }  // namespace loopscope

@@ -26,6 +26,7 @@ struct RunRecord {
   int vehicles = 0;
   int obstacles = 0;
   Pattern pattern = Pattern::kLeftRight;
+  int64_t variant = 0;  // of a grid that varies scenario keys (its columns follow trial)
   int trial = 0;
   int config = 0;
   uint64_t seed = 0;
@@ -35,8 +36,11 @@ struct RunRecord {
 // The records of one finished cell, in configuration order (metrics without vehicles).
 std::vector<RunRecord> cell_records(const SweepGrid& grid, const CellResult& result);
 
+// The paper's grid (no varied keys); with `grid`, a column per varied key after `trial`.
 std::string runs_csv_header();
+std::string runs_csv_header(const SweepGrid& grid);
 void append_runs_csv_row(const RunRecord& record, std::string* out);
+void append_runs_csv_row(const SweepGrid& grid, const RunRecord& record, std::string* out);
 std::string vehicles_csv_header();
 void append_vehicles_csv_rows(const RunRecord& record, std::span<const VehicleMetrics> vehicles,
                               std::string* out);
@@ -44,6 +48,12 @@ void append_vehicles_csv_rows(const RunRecord& record, std::span<const VehicleMe
 // Parses runs.csv; the header must be runs_csv_header(). Messages name the file, line and
 // field.
 Status parse_runs_csv(std::string_view text, const std::string& name, std::vector<RunRecord>* out);
+// The same for a grid's runs.csv: the varied keys' columns are checked by name and skipped
+// (a record's variant follows from its cell).
+Status parse_runs_csv(std::string_view text, const std::string& name, const SweepGrid& grid,
+                      std::vector<RunRecord>* out);
+// A varied key's value as runs.csv writes it: strings without their quotes.
+std::string csv_value_of(const std::string& json_value);
 // Where a vehicles.csv row's run and vehicle index are (for checks that need no full parse).
 inline constexpr int kVehiclesCsvRunColumn = 0;
 inline constexpr int kVehiclesCsvVehicleColumn = 6;

@@ -13,10 +13,13 @@ namespace loopscope {
 
 namespace {
 
-std::string cell_name(const SweepCell& c) {
+std::string cell_name(const SweepGrid& grid, const SweepCell& c) {
+  std::string variant;
+  const std::vector<std::string> values = grid.variant_values(c.variant);
+  for (size_t k = 0; k < values.size(); ++k) variant += ", " + grid.vary[k].key + " " + values[k];
   return "cell (" + std::to_string(c.spec.vehicles) + " vehicles, " +
          std::to_string(c.spec.obstacles) + " obstacles, " + pattern_name(c.spec.pattern) +
-         ", trial " + std::to_string(c.trial) + ")";
+         variant + ", trial " + std::to_string(c.trial) + ")";
 }
 
 // Hands finished cells to the sink in order. Whoever completes the next cell in line writes
@@ -86,7 +89,7 @@ Status check_sweep_cells(const Network& network, const SweepGrid& grid, uint64_t
     if (Status s =
             generate_scenario(network, cell.spec, cell_seed(seed, cell.spec, cell.trial), &scratch);
         !s.ok()) {
-      return s.prefixed(cell_name(cell) + ": ");
+      return s.prefixed(cell_name(grid, cell) + ": ");
     }
   }
   return Status::Ok();
@@ -104,8 +107,6 @@ Status run_sweep(const Network& network, const SweepGrid& grid, const SweepRunOp
     if (!options.skip_cell || !options.skip_cell(cell)) cells.push_back(cell);
   }
   const auto work = static_cast<int64_t>(cells.size());
-  std::vector<Config> configs;
-  for (int id : grid.configs) configs.push_back(config_by_id(id));
   auto stopped = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
 
   OrderedDelivery delivery(sink);
@@ -132,13 +133,14 @@ Status run_sweep(const Network& network, const SweepGrid& grid, const SweepRunOp
       result.seed = cell_seed(options.seed, result.cell.spec, result.cell.trial);
       if (Status s = generate_scenario(network, result.cell.spec, result.seed, &scenario);
           !s.ok()) {
-        delivery.fail(s.prefixed(cell_name(result.cell) + ": "));
+        delivery.fail(s.prefixed(cell_name(grid, result.cell) + ": "));
         return;
       }
-      result.runs.reserve(configs.size());
-      for (const Config& config : configs) {
+      result.runs.reserve(grid.configs.size());
+      for (int id : grid.configs) {
         if (stopped()) return;  // abandon the cell: only whole cells are delivered
-        result.runs.push_back(engine.run(scenario, config));
+        // The cell's model parameters and mechanisms: the paper's unless the grid says.
+        result.runs.push_back(engine.run(scenario, result.cell.settings.config(id)));
         if (options.runs_done) options.runs_done->fetch_add(1, std::memory_order_relaxed);
       }
       if (options.prepare) options.prepare(result);

@@ -34,11 +34,11 @@ double percent_change(double value, double baseline) {
   return (value - baseline) / baseline * 100.0;
 }
 
-const ConditionStats* SweepTables::find(int vehicles, int obstacles, Pattern pattern,
-                                        int config) const {
+const ConditionStats* SweepTables::find(int vehicles, int obstacles, Pattern pattern, int config,
+                                        int64_t variant) const {
   for (const ConditionStats& c : conditions) {
     if (c.vehicles == vehicles && c.obstacles == obstacles && c.pattern == pattern &&
-        c.config == config) {
+        c.config == config && c.variant == variant) {
       return &c;
     }
   }
@@ -70,7 +70,8 @@ Status build_sweep_tables(const SweepGrid& grid, std::span<const RunRecord> reco
   for (size_t cond = 0; cond < nconditions; ++cond) {
     for (size_t k = 0; k < nconf; ++k) {
       const RunRecord& first = record(cond, 0, k);
-      ConditionStats c{first.vehicles, first.obstacles, first.pattern, first.config, {}};
+      ConditionStats c{first.vehicles, first.obstacles, first.pattern,
+                       first.config,   first.variant,   {}};
       for (const SweepMetric& metric : kMetrics) {
         for (size_t tr = 0; tr < trials; ++tr) values[tr] = metric.get(record(cond, tr, k).metrics);
         c.metrics.push_back(mean_ci95(values));
@@ -192,12 +193,19 @@ std::string summary_md(const SweepTables& t) {
 
 std::string table1_csv(const SweepTables& t) {
   CsvLine header;
-  header.add("vehicles").add("obstacles").add("pattern").add("config").add("name").add("trials");
+  header.add("vehicles").add("obstacles").add("pattern");
+  for (const VariedKey& v : t.grid.vary) header.add(v.key);
+  header.add("config").add("name").add("trials");
   for (const SweepMetric& m : kMetrics) add_ci_header(&header, m.column);
   std::string out = header.str();
   for (const ConditionStats& c : t.conditions) {
     CsvLine line;
-    line.add(c.vehicles).add(c.obstacles).add(pattern_name(c.pattern)).add(c.config);
+    line.add(c.vehicles).add(c.obstacles).add(pattern_name(c.pattern));
+    if (!t.grid.vary.empty()) {
+      for (const std::string& value : t.grid.variant_values(c.variant))
+        line.add(csv_value_of(value));
+    }
+    line.add(c.config);
     line.add(config_by_id(c.config).name).add(t.grid.trials);
     for (const MeanCi& ci : c.metrics) add_ci(&line, ci);
     out += line.str();
@@ -206,14 +214,26 @@ std::string table1_csv(const SweepTables& t) {
 }
 
 namespace {
-// The (vehicles, obstacles, pattern) rows in grid order.
+// The (vehicles, obstacles, pattern, variant) rows in grid order.
 template <typename F>
 void for_each_row(const SweepTables& t, F&& f) {
   for (int v : t.grid.vehicles) {
     for (int o : t.grid.obstacles) {
-      for (Pattern p : t.grid.patterns) f(v, o, p);
+      for (Pattern p : t.grid.patterns) {
+        for (int64_t x = 0; x < t.grid.variant_count(); ++x) f(v, o, p, x);
+      }
     }
   }
+}
+
+// A row's varied-key values, each after `separator`.
+std::string variant_cells(const SweepTables& t, int64_t variant, const char* separator) {
+  std::string out;
+  if (t.grid.vary.empty()) return out;
+  for (const std::string& value : t.grid.variant_values(variant)) {
+    out += separator + csv_value_of(value);
+  }
+  return out;
 }
 }  // namespace
 
@@ -223,16 +243,21 @@ std::string table1_md(const SweepTables& t) {
                     " trials (T = travel time s, W = wait time s, R = recalculations)\n\n"
                     "The 95% confidence intervals are in table1.csv.\n\n| Cars | Obs | Pattern |";
   std::string rule = "|---:|---:|---|";
+  for (const VariedKey& v : t.grid.vary) {
+    out += " " + v.key + " |";
+    rule += "---|";
+  }
   for (int id : order) {
     const std::string label = std::string(paper_config_label(id)) + " (" + std::to_string(id) + ")";
     out += " " + label + " T | W | R |";
     rule += "---:|---:|---:|";
   }
   out += "\n" + rule + "\n";
-  for_each_row(t, [&](int v, int o, Pattern p) {
-    out += "| " + std::to_string(v) + " | " + std::to_string(o) + " | " + short_pattern(p) + " |";
+  for_each_row(t, [&](int v, int o, Pattern p, int64_t x) {
+    out += "| " + std::to_string(v) + " | " + std::to_string(o) + " | " + short_pattern(p) +
+           variant_cells(t, x, " | ") + " |";
     for (int id : order) {
-      const auto& m = t.find(v, o, p, id)->metrics;
+      const auto& m = t.find(v, o, p, id, x)->metrics;
       out += " " + fixed_number(m[kTravel].mean, 1) + " | " + fixed_number(m[kWait].mean, 1) +
              " | " + fixed_number(m[kRecalculations].mean, 1) + " |";
     }
@@ -244,13 +269,21 @@ std::string table1_md(const SweepTables& t) {
 std::string table1_tex(const SweepTables& t) {
   const std::vector<int> order = paper_column_order(t.grid.configs);
   std::string cols = "|l|l|l|";
+  for (size_t k = 0; k < t.grid.vary.size(); ++k) cols += "l|";
+  const size_t label_columns = 3 + t.grid.vary.size();
   std::string groups;
   for (int id : order) {
     cols += "ccc|";
     groups += " & \\multicolumn{3}{c|}{\\textbf{" + std::string(paper_config_label(id)) + " (" +
               std::to_string(id) + ")}}";
   }
-  const std::string last = std::to_string(3 + 3 * order.size());
+  const std::string last = std::to_string(label_columns + 3 * order.size());
+  std::string ampersands;  // the label columns of the second header line, "& & &"
+  for (size_t k = 0; k < label_columns; ++k) ampersands += k ? " &" : "&";
+  std::string varied_heads;
+  for (const VariedKey& v : t.grid.vary) {
+    varied_heads += " & \\multirow{2}{*}{\\textbf{\\detokenize{" + v.key + "}}}";
+  }
   std::string out = "% Table I as the sweep measured it (loopscope sweep; means over " +
                     std::to_string(t.grid.trials) +
                     " trials).\n"
@@ -259,16 +292,18 @@ std::string table1_tex(const SweepTables& t) {
                     "}\n\\hline\n"
                     "\\multirow{2}{*}{\\textbf{Cars}} & \\multirow{2}{*}{\\textbf{Obs}} & "
                     "\\multirow{2}{*}{\\textbf{Pattern}}" +
-                    groups + " \\\\\n\\cline{4-" + last + "}\n& & &";
+                    varied_heads + groups + " \\\\\n\\cline{" + std::to_string(label_columns + 1) +
+                    "-" + last + "}\n" + ampersands;
   for (size_t k = 0; k < order.size(); ++k) out += std::string(k ? " &" : "") + " T & W & R";
   out += " \\\\\n\\hline\n";
   int last_vehicles = -1;
-  for_each_row(t, [&](int v, int o, Pattern p) {
+  for_each_row(t, [&](int v, int o, Pattern p, int64_t x) {
     if (last_vehicles != -1 && v != last_vehicles) out += "\\hline\n";
     last_vehicles = v;
-    out += std::to_string(v) + " & " + std::to_string(o) + " & " + short_pattern(p);
+    out += std::to_string(v) + " & " + std::to_string(o) + " & " + short_pattern(p) +
+           variant_cells(t, x, " & ");
     for (int id : order) {
-      const auto& m = t.find(v, o, p, id)->metrics;
+      const auto& m = t.find(v, o, p, id, x)->metrics;
       out += " & " + fixed_number(m[kTravel].mean, 1) + " & " + fixed_number(m[kWait].mean, 1) +
              " & " + fixed_number(m[kRecalculations].mean, 1);
     }

@@ -1,6 +1,7 @@
 #pragma once
 // The paper's tables from a sweep's runs (docs/sweep.md):
-//   Table I  one row per (vehicles, obstacles, pattern) condition, per configuration the mean
+//   Table I  one row per (vehicles, obstacles, pattern[, variant]) condition, per configuration the
+//   mean
 //            over trials of each run metric with its 95% CI (sim/sweep_stats.h);
 //   Table II per configuration the mean over all conditions, with its 95% CI over trials
 //            (for each trial the mean over conditions, then mean and CI of those), and the
@@ -44,6 +45,7 @@ struct ConditionStats {
   int obstacles = 0;
   Pattern pattern = Pattern::kLeftRight;
   int config = 0;
+  int64_t variant = 0;          // of a grid that varies scenario keys
   std::vector<MeanCi> metrics;  // indexed by SweepMetricIndex
 };
 
@@ -68,7 +70,8 @@ struct SweepTables {
   std::vector<ConfigSummary> summary;         // configurations in grid order
   std::vector<ConfigComparison> comparisons;  // 4 vs 2, 6 vs 2, 6 vs 4, where both are run
 
-  const ConditionStats* find(int vehicles, int obstacles, Pattern pattern, int config) const;
+  const ConditionStats* find(int vehicles, int obstacles, Pattern pattern, int config,
+                             int64_t variant = 0) const;
   const ConfigSummary* find_summary(int config) const;
 };
 

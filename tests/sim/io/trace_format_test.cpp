@@ -61,7 +61,15 @@ std::set<std::string> keys_of(EventType type) {
       keys.insert({key::kAt, key::kReason, key::kExcluded, key::kRoute});
       break;
     case EventType::kUnblocked:
+    case EventType::kForget:
       keys.insert({key::kNode, key::kReason});
+      break;
+    case EventType::kLost:
+    case EventType::kReject:
+      keys.insert({key::kNode, key::kSender, key::kReason});
+      break;
+    case EventType::kRelay:
+      keys.insert({key::kNode, key::kSender});
       break;
     default:
       keys.insert(key::kNode);

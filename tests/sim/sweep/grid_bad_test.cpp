@@ -46,7 +46,7 @@ const BadGrid kBadGrids[] = {
     {"not_object.json", "must be a JSON object"},
     {"unknown_field.json",
      "field 'trails': is not a grid field (vehicles, obstacles, patterns, configs, trials, "
-     "max_depart_s)"},
+     "max_depart_s, scenario, vary)"},
     {"trials_string.json", "field 'trials': must be an integer"},
     {"trials_zero.json", "trials: must be at least 1 (got 0)"},
     {"trials_float.json", "field 'trials': must be an integer"},

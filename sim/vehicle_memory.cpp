@@ -1,0 +1,70 @@
+#include "sim/vehicle_memory.h"
+
+#include <algorithm>
+
+namespace loopscope {
+
+namespace {
+
+bool by_node(const VehicleMemory::Entry& e, int node) { return e.node < node; }
+
+}  // namespace
+
+void VehicleMemory::reset(int capacity) {
+  entries_.clear();
+  capacity_ = capacity;
+  next_order_ = 0;
+}
+
+int VehicleMemory::learn(int node, double t, double severity, int source, bool* added) {
+  auto it = std::lower_bound(entries_.begin(), entries_.end(), node, by_node);
+  const bool fresh = it == entries_.end() || it->node != node;
+  if (added) *added = fresh;
+  if (!fresh) {
+    it->learned_s = t;
+    it->severity = severity;
+    it->order = ++next_order_;
+    return -1;
+  }
+  entries_.insert(it, Entry{node, t, severity, source, ++next_order_});
+  if (capacity_ <= 0 || static_cast<int>(entries_.size()) <= capacity_) return -1;
+  auto oldest = std::min_element(entries_.begin(), entries_.end(),
+                                 [](const Entry& a, const Entry& b) { return a.order < b.order; });
+  const int evicted = oldest->node;
+  entries_.erase(oldest);
+  return evicted;
+}
+
+bool VehicleMemory::forget(int node) {
+  auto it = std::lower_bound(entries_.begin(), entries_.end(), node, by_node);
+  if (it == entries_.end() || it->node != node) return false;
+  entries_.erase(it);
+  return true;
+}
+
+const VehicleMemory::Entry* VehicleMemory::find(int node) const {
+  auto it = std::lower_bound(entries_.begin(), entries_.end(), node, by_node);
+  return it == entries_.end() || it->node != node ? nullptr : &*it;
+}
+
+void VehicleMemory::nodes(std::vector<int>* out) const {
+  out->clear();
+  for (const Entry& e : entries_) out->push_back(e.node);
+}
+
+void VehicleMemory::plan_entries(int cause, std::vector<const Entry*>* out) const {
+  out->clear();
+  for (const Entry& e : entries_) {
+    if (e.node != cause) out->push_back(&e);
+  }
+  const size_t keep = capacity_ > 0 ? static_cast<size_t>(capacity_ - 1) : out->size();
+  if (out->size() <= keep) return;
+  // The `keep` most recent, then back in node order.
+  std::nth_element(out->begin(), out->begin() + static_cast<std::ptrdiff_t>(keep), out->end(),
+                   [](const Entry* a, const Entry* b) { return a->order > b->order; });
+  out->resize(keep);
+  std::sort(out->begin(), out->end(),
+            [](const Entry* a, const Entry* b) { return a->node < b->node; });
+}
+
+}  // namespace loopscope
