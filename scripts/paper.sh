@@ -44,4 +44,10 @@ done
 # Config 6 side by side, captioned, in step.
 "$bin" render loop --seed 1 -o "$out/loop_config4.mp4" --quiet
 "$bin" render loop --seed 1 --side-by-side -o "$out/loop_config4_vs_config6.mp4" --quiet
-echo "wrote $out/ (comparison, sweep tables, paper-comparison.md, figures/, loop_config4.mp4, loop_config4_vs_config6.mp4)" >&2
+# Beyond the paper (issue 13, docs/studies.md): the paper's open questions as studies, each
+# one scenario key swept over its values (study.csv, line charts with CI bands, summary.md).
+studies=${LOOPSCOPE_STUDIES:-$(dirname "$0")/../assets/studies}
+for study in "$studies"/*.json; do
+  "$bin" study "$study" --out "$out/studies/$(basename "$study" .json)" --quiet
+done
+echo "wrote $out/ (comparison, sweep tables, paper-comparison.md, figures/, loop_config4.mp4, loop_config4_vs_config6.mp4, studies/)" >&2
