@@ -103,6 +103,33 @@ TEST(ScenarioOptions, AMechanismTraceVerifies) {
   EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
 }
 
+TEST(ScenarioOptions, EveryMechanismsTraceVerifiesAndClips) {
+  const char* sets[] = {
+      "--set memory.policy=confirmation --set memory.delta_s=15 --set "
+      "obstacle_windows.duration=fixed --set obstacle_windows.duration_s=20",
+      "--set memory.policy=soft --set memory.delta_s=30 --set blockage.partial_fraction=0.5",
+      "--set memory.capacity=2 --set hold_down.duration_s=30 --set adoption.p=0.5",
+      "--set comm.latency_s=0.5 --set comm.relay=true --set comm.range_m=120",
+      "--set trust.attackers=0.3 --set trust.defence=reputation",
+      "--set trust.attackers=0.3 --set trust.defence=consensus",
+  };
+  int k = 0;
+  for (const char* set : sets) {
+    SCOPED_TRACE(set);
+    const std::string t = scratch().fresh("v" + std::to_string(k) + ".jsonl").string();
+    const std::string c = scratch().fresh("c" + std::to_string(k++) + ".jsonl").string();
+    ASSERT_EQ(run_loopscope(std::string("run --config 6 --vehicles 25 ") + set + " --trace " + t)
+                  .exit_code,
+              0);
+    const auto v = run_loopscope("replay verify " + t);
+    EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
+    const auto clip = run_loopscope("replay clip " + t + " --from 5 --to 40 -o " + c);
+    EXPECT_EQ(clip.exit_code, 0) << clip.err;
+    const auto vc = run_loopscope("replay verify " + c);
+    EXPECT_EQ(vc.exit_code, 0) << vc.out << vc.err;
+  }
+}
+
 TEST(StudyCommand, WritesCsvAndSummaryAndRefusesABadStudy) {
   const std::string study = write("s.json", R"({"format":"loopscope-study","version":1,
     "title":"t","base":{"vehicles":10,"obstacles":4},"parameter":"memory.capacity",

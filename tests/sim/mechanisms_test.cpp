@@ -206,6 +206,48 @@ TEST(Trust, AFalseReportIsBelievedByAcceptAllAndHeldByConsensus) {
   EXPECT_EQ(rejects[0]->event.reject_reason, RejectReason::kConsensus);
 }
 
+TEST(Trust, PlausibilityRefutesAnOpenNodeAndReputationThenDistrustsTheLiar) {
+  // A line 0-1-2-3-4 (2 s an arc): vehicle 0 cannot avoid node 2, which the attacker (vehicle
+  // 1, departing late) falsely reports at 0 s. It arrives there at 4 s, finds it open, forgets
+  // it and says so; the attacker's second report (node 3 at 5 s) is then believed under
+  // plausibility (and refuted in turn at 6 s) and rejected under reputation.
+  const Network g = testing::two_way_network({{0, 0}, {10, 0}, {20, 0}, {30, 0}, {40, 0}},
+                                             {{0, 1, 2.0}, {1, 2, 2.0}, {2, 3, 2.0}, {3, 4, 2.0}});
+  Scenario s;
+  s.vehicles = {{0, 4, 0.0}, {0, 4, 50.0}};
+  s.vehicles[1].attacker = true;
+  s.false_reports = {{1, 2, 0.0}, {1, 3, 5.0}};
+  for (TrustDefence defence : {TrustDefence::kPlausibility, TrustDefence::kReputation}) {
+    SCOPED_TRACE(trust_defence_name(defence));
+    Mechanisms m;
+    m.trust.defence = defence;
+    RecordingSink sink;
+    const RunMetrics r = simulate(g, s, with(6, m), &sink);
+    EXPECT_DOUBLE_EQ(r.vehicles[0].travel_s, 8.0);
+    const bool reputation = defence == TrustDefence::kReputation;
+    const auto forgets = sink.of(EventType::kForget, 0);
+    ASSERT_EQ(forgets.size(), reputation ? 1u : 2u);
+    EXPECT_EQ(forgets[0]->event.node, 2);
+    EXPECT_DOUBLE_EQ(forgets[0]->event.t, 4.0);
+    EXPECT_EQ(forgets[0]->event.forget_reason, ForgetReason::kRefuted);
+    const auto refutes = sink.of(EventType::kRefute, 0);
+    ASSERT_EQ(refutes.size(), forgets.size());
+    EXPECT_EQ(refutes[0]->event.node, 2);
+    const auto rejects = sink.of(EventType::kReject, 0);
+    if (reputation) {
+      ASSERT_EQ(rejects.size(), 1u);
+      EXPECT_EQ(rejects[0]->event.node, 3);
+      EXPECT_EQ(rejects[0]->event.reject_reason, RejectReason::kReputation);
+      EXPECT_EQ(r.vehicles[0].false_avoidances, 1);
+    } else {
+      EXPECT_TRUE(rejects.empty());
+      EXPECT_EQ(forgets[1]->event.node, 3);
+      EXPECT_DOUBLE_EQ(forgets[1]->event.t, 6.0);
+      EXPECT_EQ(r.vehicles[0].false_avoidances, 2);
+    }
+  }
+}
+
 // The identities, event line for event line, on paper-sized draws.
 TEST_F(MechanismsOnDefaultNetwork, NeutralSettingsPlayThePaperEventForEvent) {
   const ScenarioSettings paper;
