@@ -66,6 +66,33 @@ TEST(SweepCommand, ThreadCountDoesNotChangeAnyByte) {
   }
 }
 
+TEST(SweepCommand, AGridVariesScenarioKeysInNamedColumnsOnAnyThreadCount) {
+  const fs::path dir = scratch("vary");
+  fs::create_directories(dir);
+  std::ofstream(dir / "grid.json")
+      << R"({"vehicles":[10],"obstacles":[4],"patterns":["left-right"],"trials":2,"configs":[4,6],
+            "scenario":{"hold_down":{"duration_s":20}},
+            "vary":{"memory.capacity":[1,null],"memory.policy":["persistent","expiry"]}})";
+  const std::string grid = " --grid " + (dir / "grid.json").string();
+  ASSERT_EQ(run_loopscope("sweep" + grid + " --threads 1 --out " + (dir / "a").string()).exit_code,
+            0);
+  ASSERT_EQ(run_loopscope("sweep" + grid + " --threads 2 --out " + (dir / "b").string()).exit_code,
+            0);
+  const std::string runs = slurp((dir / "a" / "runs.csv").string());
+  EXPECT_EQ(
+      runs.substr(0, runs.find('\n'))
+          .find("run,cell,vehicles,obstacles,pattern,trial,memory.capacity,memory.policy,config,"),
+      0u)
+      << runs.substr(0, 200);
+  EXPECT_EQ(lines(dir / "a" / "runs.csv"), 1u + 4 * 2 * 2);  // 4 variants x 2 trials x 2 configs
+  EXPECT_NE(runs.find(",1,persistent,4,"), std::string::npos);
+  EXPECT_NE(runs.find(",null,expiry,6,"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir / "a")) {
+    EXPECT_EQ(slurp(e.path().string()), slurp((dir / "b" / e.path().filename()).string()))
+        << e.path().filename();
+  }
+}
+
 TEST(SweepCommand, BadFlagsAreUsageErrors) {
   for (const char* args : {"--trials 0", "--trials x", "--vehicles 15,abc", "--vehicles 0",
                            "--configs 7", "--configs 1,1", "--patterns diagonal", "--shard 0/3",
