@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "render/scene/scene_style.h"
+#include "sim/engine.h"
+#include "sim/io/trace_writer.h"
 #include "tests/render/render_fixtures.h"
 
 namespace loopscope {
@@ -93,6 +95,46 @@ TEST(Scene, ObstaclesArePendingThenActiveThenClearedAndMemoryIsShown) {
   ASSERT_FALSE(scene.memories.empty()) << "Config 6 vehicles remember broadcast obstacles";
   for (const SceneMemory& m : scene.memories) {
     EXPECT_EQ(m.nodes, builder.state().vehicles[m.vehicle].memory);
+  }
+}
+
+TEST(Scene, DecayingMemoryFadesAndFalseReportsAreDrawnApartFromObstacles) {
+  // The loop network under Config 6 with memory lapsing after 20 s, and an attacker (vehicle
+  // 1, departing late) reporting node C at 1 s: C is a false obstacle, never a real one.
+  testing::RenderFixture f = testing::render_fixture("render_loop");
+  f.config = config_by_id(6);
+  f.config.horizon_s = 90.0;
+  f.config.mechanisms.memory.policy = MemoryPolicy::kExpiry;
+  f.config.mechanisms.memory.delta_s = 20.0;
+  f.scenario.vehicles[1].depart_s = 60.0;
+  f.scenario.vehicles[1].attacker = true;
+  f.scenario.false_reports = {{1, testing::kLoopC, 1.0}};
+  const std::string path = std::string(LOOPSCOPE_TEST_BUILD_DIR) + "/scene_mechanisms.jsonl";
+  {
+    TraceWriter writer(path);
+    ASSERT_TRUE(writer.begin(f.network, f.scenario, f.config, TraceHeaderInfo{}).ok());
+    Engine engine(f.network);
+    ASSERT_TRUE(writer.commit(engine.run(f.scenario, f.config, &writer)).ok());
+  }
+  Timeline timeline;
+  ASSERT_TRUE(Timeline::load(path, &timeline).ok());
+  SceneBuilder builder(timeline);
+  SceneOptions options;
+  options.focus = {0};
+  Scene scene;
+  builder.build(0.5, options, &scene);
+  EXPECT_TRUE(scene.false_obstacles.empty()) << "not reported yet";
+  builder.build(6.0, options, &scene);
+  EXPECT_EQ(scene.false_obstacles, (std::vector<int>{testing::kLoopC}));
+  for (const SceneObstacle& o : scene.obstacles) EXPECT_NE(o.node, testing::kLoopC);
+  ASSERT_EQ(scene.memories.size(), 1u);
+  const SceneMemory& m = scene.memories[0];
+  ASSERT_EQ(m.fade.size(), m.nodes.size());
+  ASSERT_EQ(m.false_report.size(), m.nodes.size());
+  for (size_t k = 0; k < m.nodes.size(); ++k) {
+    EXPECT_GE(m.fade[k], 0.0);
+    EXPECT_LE(m.fade[k], 1.0);
+    EXPECT_EQ(m.false_report[k] != 0, m.nodes[k] == testing::kLoopC) << m.nodes[k];
   }
 }
 
