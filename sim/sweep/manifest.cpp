@@ -80,9 +80,10 @@ std::string sweep_manifest_json(const SweepManifest& m) {
 }
 
 Status parse_sweep_manifest(std::string_view text, const std::string& name, SweepManifest* out) {
-  nlohmann::json j;
+  // Ordered: a grid's "vary" keys keep their order (the first varies slowest).
+  nlohmann::ordered_json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = nlohmann::ordered_json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     return Status::Corrupt(name + ": not valid JSON: " + e.what());
   }

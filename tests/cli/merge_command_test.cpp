@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "tests/cli/cli_support.h"
 
@@ -44,6 +45,32 @@ TEST(MergeCommand, ShardsMergeIntoTheUnshardedFilesByteForByte) {
   EXPECT_EQ(
       static_cast<size_t>(std::distance(fs::directory_iterator(merged), fs::directory_iterator())),
       9u);
+}
+
+TEST(MergeCommand, ShardsOfAGridVaryingScenarioKeysMergeByteForByte) {
+  // Keys in an order that is not alphabetical: the manifest must keep it.
+  const fs::path grid = scratch("vary.json");
+  std::ofstream(grid) << R"({"vehicles":[8],"obstacles":[4],"trials":2,"configs":[4,6],
+      "vary":{"memory.capacity":[1,null],"comm.loss":[0,0.3]}})";
+  const std::string g = "--grid " + grid.string();
+  const fs::path whole = scratch("vary_whole");
+  ASSERT_EQ(run_loopscope("sweep " + g + " --out " + whole.string()).exit_code, 0);
+  std::string dirs;
+  for (int k = 1; k <= 2; ++k) {
+    const fs::path shard = scratch("vary_shard" + std::to_string(k));
+    ASSERT_EQ(
+        run_loopscope("sweep " + g + " --shard " + std::to_string(k) + "/2 --out " + shard.string())
+            .exit_code,
+        0);
+    dirs += " " + shard.string();
+  }
+  const fs::path merged = scratch("vary_merged");
+  const auto r = run_loopscope("merge" + dirs + " --out " + merged.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& e : fs::directory_iterator(whole)) {
+    EXPECT_EQ(slurp(e.path().string()), slurp((merged / e.path().filename()).string()))
+        << e.path().filename();
+  }
 }
 
 TEST(MergeCommand, IncompleteShardSetIsARuntimeError) {
