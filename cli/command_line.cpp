@@ -1,6 +1,7 @@
 #include "cli/command_line.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 
 #include "sim/base/number_text.h"
@@ -145,8 +146,14 @@ std::string unknown_word_message(CLI::App& app, int argc, char** argv) {
   return "";
 }
 
+// A bound as a person types it: whole numbers in full ("100000", not "1e+05").
+static std::string bound_text(double v) {
+  if (std::abs(v) < 1e15 && v == std::floor(v)) return std::to_string(static_cast<long long>(v));
+  return shortest_number(v);
+}
+
 CLI::Validator number_range(double lo, double hi) {
-  const std::string bounds = shortest_number(lo) + " to " + shortest_number(hi);
+  const std::string bounds = bound_text(lo) + " to " + bound_text(hi);
   return CLI::Validator(
       [lo, hi, bounds](std::string& text) -> std::string {
         double value = 0.0;

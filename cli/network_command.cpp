@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/assets.h"
+#include "cli/command_line.h"
 #include "cli/exit_code.h"
 #include "cli/seed_option.h"
 #include "sim/base/json_text.h"
@@ -59,7 +60,7 @@ NetworkCommand add_network_command(CLI::App& app, NetworkCommandOptions* o) {
   out.info->add_option("file", o->input, "Network file (default: the shipped network)");
   out.info->add_flag("--json", o->json, "Machine-readable output");
   out.info->add_option("--threads", o->threads, "Searches in parallel (default 2)")
-      ->check(CLI::Range(1, 256));
+      ->check(number_range(1, 256));
   add_network_load_flags(out.info, &o->load);
   out.import = cmd->add_subcommand(
       "import",

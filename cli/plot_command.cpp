@@ -10,6 +10,7 @@
 #include "cli/render_module.h"
 #include "render/cairo/cairo_canvas.h"
 #include "render/cairo/figure_file.h"
+#include "render/charts/study_chart_data.h"
 #include "render/charts/sweep_chart_data.h"
 #include "sim/sweep/grid.h"
 
@@ -133,8 +134,55 @@ PlotCommand add_plot_command(CLI::App& app, PlotCommandOptions* o) {
                    "the lines' intervals overlap, else bands), bands, bars or none")
       ->check(CLI::IsMember({"auto", "bands", "bars", "none"}));
   out.lines->add_flag("--no-bands", o->no_bands, "The same as --ci none");
+  out.lines->add_option("--study", o->study,
+                        "A study's output directory (study.csv, docs/studies.md) instead of a "
+                        "sweep's: the chart of --metric over the study's parameter (travel, "
+                        "wait, recalculations, repeat-encounters, success, messages, encounters, "
+                        "detour, false-avoidances)");
   return out;
 }
+
+namespace {
+
+// A study's chart (docs/studies.md): --metric over the study's parameter, one line per
+// configuration (and series value), with 95% confidence bands.
+int plot_study_chart(const PlotCommandOptions& o) {
+  static constexpr const char* kNames[] = {
+      "travel",   "wait",       "recalculations", "repeat-encounters", "success",
+      "messages", "encounters", "detour",         "false-avoidances"};
+  static_assert(std::size(kNames) == 9, "one name per study metric (sim/sweep/study.h)");
+  const auto it = std::find(std::begin(kNames), std::end(kNames), o.metric);
+  if (it == std::end(kNames)) {
+    std::cerr << "loopscope plot lines: --metric: '" << o.metric
+              << "' is not a study metric (travel, wait, recalculations, repeat-encounters, "
+                 "success, messages, encounters, detour, false-avoidances)\n";
+    return 2;
+  }
+  FigureFormat format;
+  if (Status s = figure_format_for_path(o.output, &format); !s.ok()) {
+    std::cerr << "loopscope plot lines: --output " << s.message() << "\n";
+    return 2;
+  }
+  std::vector<StudyChartRow> rows;
+  if (Status s = read_study_csv(o.study + "/study.csv", &rows); !s.ok()) {
+    return report_failure("plot lines", s);
+  }
+  LineChartSpec spec =
+      make_study_chart(rows, static_cast<size_t>(it - std::begin(kNames)), o.title.value_or(""));
+  if (o.title && o.title->empty()) spec.title.clear();
+  // As for a sweep's lines: error bars, dodged, where bands would merge (--ci auto).
+  const std::string ci = o.no_bands ? "none" : o.ci;
+  const bool bars = ci == "bars" || (ci == "auto" && intervals_overlap(spec));
+  spec.ci = ci == "none" ? CiStyle::kNone : bars ? CiStyle::kBars : CiStyle::kBands;
+  spec.dodge = bars;
+  spec.width_in = o.width_in;
+  spec.height_in = o.height_in;
+  FontSet fonts;
+  if (int rc = load_fonts("lines", &fonts); rc != 0) return rc;
+  return write_figure("lines", build_line_chart(spec, fonts), fonts, o);
+}
+
+}  // namespace
 
 int plot_boxplot_command(const PlotCommandOptions& o) {
   ChartMetric metric;
@@ -172,6 +220,7 @@ int plot_boxplot_command(const PlotCommandOptions& o) {
 }
 
 int plot_lines_command(const PlotCommandOptions& o) {
+  if (!o.study.empty()) return plot_study_chart(o);
   ChartMetric metric;
   LineSelection sel;
   if (int rc = check_usage("lines", o, &metric, &sel.configs); rc != 0) return rc;

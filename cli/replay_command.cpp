@@ -97,6 +97,20 @@ std::string describe(const Event& e, const NodeNames& name) {
       return "obstacle at " + name(e.node) + " appears";
     case EventType::kObstacleOff:
       return "obstacle at " + name(e.node) + " clears";
+    case EventType::kForget:
+      return v + " forgets " + name(e.node) + " (" + forget_reason_name(e.forget_reason) + ")";
+    case EventType::kLost:
+      return v + " misses obstacle " + name(e.node) + " from v" + std::to_string(e.sender) + " (" +
+             lost_reason_name(e.lost_reason) + ")";
+    case EventType::kReject:
+      return v + " does not believe obstacle " + name(e.node) + " from v" +
+             std::to_string(e.sender) + " (" + reject_reason_name(e.reject_reason) + ")";
+    case EventType::kRelay:
+      return v + " relays obstacle " + name(e.node) + " of v" + std::to_string(e.sender);
+    case EventType::kFalseReport:
+      return v + " falsely reports obstacle " + name(e.node);
+    case EventType::kRefute:
+      return v + " finds " + name(e.node) + " open and refutes it";
   }
   return "?";
 }

@@ -57,7 +57,7 @@ const BadArguments kBadArguments[] = {
     // The command line itself.
     {"no_subcommand", "", 2, "A subcommand is required"},
     {"unknown_subcommand", "frobnicate", 2,
-     "loopscope: unknown subcommand 'frobnicate' (one of: run, replay, sweep, merge, plot, "
+     "loopscope: unknown subcommand 'frobnicate' (one of: run, replay, sweep, merge, study, plot, "
      "render, network) (see loopscope --help)"},
     {"unknown_flag", "run --vehicels 5", 2,
      "loopscope run: unknown option '--vehicels'; did you mean '--vehicles'? (see loopscope run "
@@ -82,13 +82,13 @@ const BadArguments kBadArguments[] = {
      "loopscope run: unknown option '--zebra' (see loopscope run --help)"},
     // run
     {"run_vehicles_negative", "run --vehicles -3", 2,
-     "--vehicles: Value -3 not in range 1 to 100000"},
+     "loopscope run: --vehicles: -3 is out of range (1 to 100000)"},
     {"run_vehicles_over_limit", "run --vehicles 100001", 2,
-     "--vehicles: Value 100001 not in range 1 to 100000"},
+     "--vehicles: 100001 is out of range (1 to 100000)"},
     {"run_vehicles_not_a_number", "run --vehicles many", 2,
-     "--vehicles: Value many not in range 1 to 100000"},
+     "--vehicles: 'many' is not a number"},
     {"run_obstacles_negative", "run --obstacles -1", 2,
-     "--obstacles: Value -1 not in range 0 to 1000000"},
+     "--obstacles: -1 is out of range (0 to 1000000)"},
     {"run_config_9", "run --config 9", 2, "--config: 9 not in {1,2,3,4,5,6,all}"},
     {"run_pattern_unknown", "run --pattern zigzag", 2,
      "--pattern: zigzag not in {left-right,random}"},
@@ -99,7 +99,7 @@ const BadArguments kBadArguments[] = {
      "--seed: 18446744073709551616 is not a seed"},
     {"network_generate_seed_abc", "network generate --seed abc -o {out}.graphml", 2,
      "--seed: abc is not a seed"},
-    {"run_trial_negative", "run --trial -1", 2, "--trial: Value -1 not in range"},
+    {"run_trial_negative", "run --trial -1", 2, "--trial: -1 is out of range (0 to 1000000000)"},
     {"run_missing_network", "run --network /no/such/net.graphml --trace {out}", 1,
      "loopscope run: cannot read /no/such/net.graphml: No such file or directory"},
     {"run_network_too_deep", "run --network {data}/networks/bad/limit_too_deep.json --trace {out}",
