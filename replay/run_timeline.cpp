@@ -8,7 +8,7 @@ namespace loopscope {
 
 Status run_timeline(const Network& network, const Scenario& scenario, const Config& config,
                     const TraceHeaderInfo& info, const std::string& name, Timeline* out,
-                    RunMetrics* metrics) {
+                    RunMetrics* metrics, EventSink* also) {
   // The header and summary go through their text form and the reader's parsers, so the
   // Timeline holds exactly what it would read back from the file.
   TraceHeader header;
@@ -17,8 +17,20 @@ Status run_timeline(const Network& network, const Scenario& scenario, const Conf
   const TraceHeader summary_header = header;  // the summary is checked against it
   Engine engine(network);
   RunMetrics run;
+  // Both sinks see each event, the timeline's first.
+  struct Tee final : EventSink {
+    EventSink* first = nullptr;
+    EventSink* second = nullptr;
+    void on_event(const Event& e) override {
+      first->on_event(e);
+      second->on_event(e);
+    }
+  };
   const auto play = [&](EventSink* sink, TraceSummary* summary) -> Status {
-    run = engine.run(scenario, config, sink);
+    Tee tee;
+    tee.first = sink;
+    tee.second = also;
+    run = engine.run(scenario, config, also ? static_cast<EventSink*>(&tee) : sink);
     return parse_trace_summary(trace_summary(run), name + ": summary", summary_header, summary);
   };
   if (Status s = Timeline::from_events(name, std::move(header), play, out); !s.ok()) return s;
