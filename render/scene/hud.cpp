@@ -123,7 +123,7 @@ std::string hud_counters_text(const SceneHud& hud) {
 }
 
 void append_hud(const Scene& scene, const FrameLayout& layout, const SceneStyle& style,
-                const FontSet& fonts, DrawList* shapes, DrawList* text) {
+                const FontSet& fonts, DrawList* shapes, DrawList* text, bool legend) {
   if (layout.top_bar.height <= 0) return;
   const double pad = style.u(kPad);
 
@@ -151,6 +151,7 @@ void append_hud(const Scene& scene, const FrameLayout& layout, const SceneStyle&
     t->size *= shrink;
     text->add(*t);
   }
+  if (!legend) return;
 
   // Legend: symbol, label, symbol, label, ... centred in the bottom bar.
   std::vector<LegendEntry> entries = {{0, "vehicle"}, {1, "obstacle"}, {2, "cleared obstacle"}};

@@ -21,9 +21,10 @@ struct FrameLayout {
 FrameLayout frame_layout(double width, double height, const SceneStyle& style, bool hud);
 
 // Appends the HUD's panels and legend symbols to `shapes` and its text to `text`. Text
-// shrinks (to 60% at least) when a narrow frame cannot hold it at its size.
+// shrinks (to 60% at least) when a narrow frame cannot hold it at its size. `legend` false
+// leaves the legend bar to the caller (a story frame draws its own: story_overlay.h).
 void append_hud(const Scene& scene, const FrameLayout& layout, const SceneStyle& style,
-                const FontSet& fonts, DrawList* shapes, DrawList* text);
+                const FontSet& fonts, DrawList* shapes, DrawList* text, bool legend = true);
 
 // "t = 12.3 s" and the like, as the HUD prints them.
 std::string hud_clock_text(const SceneHud& hud);
