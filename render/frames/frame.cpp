@@ -13,7 +13,8 @@ constexpr double kMapMargin = 24.0;  // style units round the fitted network
 
 Camera frame_camera(const Scene& scene, const TraceState& state, const FrameOptions& options,
                     const SceneStyle& style) {
-  const FrameLayout layout = frame_layout(options.width, options.height, style, options.hud);
+  FrameLayout layout = frame_layout(options.width, options.height, style, options.hud);
+  if (options.story) layout = story_layout(layout, style).frame;  // the strip under the map
   CameraOptions c;
   c.viewport = layout.map;
   c.margin = std::min(style.u(kMapMargin), 0.2 * std::min(layout.map.width, layout.map.height));
@@ -38,6 +39,7 @@ void FrameBuilder::build(double t, const FrameOptions& options, FrameLayers* out
                                        options.follow) == scene_options.focus.end()) {
     scene_options.focus.push_back(options.follow);  // the followed vehicle is in focus
   }
+  if (options.story) apply_story_scene_options(*options.story, &scene_options);
   scenes_.build(t, scene_options, &scene_);
   camera_ = frame_camera(scene_, scenes_.state(), options, style_);
 
@@ -51,7 +53,27 @@ void FrameBuilder::build(double t, const FrameOptions& options, FrameLayers* out
   append_scene_map(scene_, camera_, style_, &out->shapes);
   append_scene_labels(scene_, camera_, style_, &out->text);
   const FrameLayout layout = frame_layout(w, h, style_, options.hud);
-  append_hud(scene_, layout, style_, fonts_, &out->shapes, &out->text);
+  if (!options.story) {
+    append_hud(scene_, layout, style_, fonts_, &out->shapes, &out->text);
+    return;
+  }
+  const StoryLayout story = story_layout(layout, style_);
+  append_hud(scene_, story.frame, style_, fonts_, &out->shapes, &out->text, /*legend=*/false);
+  append_story(*options.story, scene_, scenes_.state(), camera_, story, style_, fonts_,
+               &out->shapes, &out->text);
+}
+
+void FrameBuilder::build_card(StoryCard card, const FrameOptions& options, FrameLayers* out) {
+  for (DrawList* list : {&out->shapes, &out->text}) {
+    list->width = options.width;
+    list->height = options.height;
+    list->commands.clear();
+  }
+  out->shapes.background = style_.background;
+  out->text.background = kNoColor;
+  const FrameStory& story = *options.story;
+  append_story_card(card == StoryCard::kTitle ? story.title_card : story.end_card, story.color,
+                    options.width, options.height, fonts_, &out->shapes, &out->text);
 }
 
 }  // namespace loopscope

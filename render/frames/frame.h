@@ -11,6 +11,8 @@
 #include "render/scene/hud.h"
 #include "render/scene/scene.h"
 #include "render/scene/scene_style.h"
+#include "render/scene/story_cards.h"
+#include "render/scene/story_overlay.h"
 #include "replay/timeline.h"
 
 namespace loopscope {
@@ -21,6 +23,9 @@ struct FrameOptions {
   bool hud = true;
   int follow = -1;    // vehicle the camera stays centred on; -1: the whole network
   double zoom = 1.0;  // 1: the network fits; about the followed vehicle when following
+  // The story layer of a loop video (render/scene/story_overlay.h); null: the plain frame,
+  // unchanged. Shared, read only, by every worker.
+  std::shared_ptr<const FrameStory> story;
 };
 
 struct FrameLayers {
@@ -35,6 +40,9 @@ class FrameBuilder {
   FrameBuilder(const Timeline& timeline, FontSet fonts);
 
   void build(double t, const FrameOptions& options, FrameLayers* out);
+  // A title or end card of options.story (render/scene/story_cards.h) at the frame's size.
+  // REQUIRES: options.story.
+  void build_card(StoryCard card, const FrameOptions& options, FrameLayers* out);
 
   // What the last build drew, and through which camera.
   const Scene& scene() const { return scene_; }

@@ -20,7 +20,8 @@ std::string frame_file_name(int index, int count) {
 Status write_frame_pngs(const Timeline& timeline, const FontSet& fonts,
                         const FrameSequenceOptions& options, const FramePlan& plan, int workers,
                         const std::string& dir,
-                        const std::function<void(int written, int total)>& progress) {
+                        const std::function<void(int written, int total)>& progress,
+                        FrameDigests* digests) {
   if (Status s = create_directories(dir); !s.ok()) return s;
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) {
@@ -31,6 +32,7 @@ Status write_frame_pngs(const Timeline& timeline, const FontSet& fonts,
         const std::string path =
             (std::filesystem::path(dir) / frame_file_name(index, plan.count)).string();
         if (Status s = write_png(image, path); !s.ok()) return s;
+        if (digests) digests->set(index, rgba_digest(image));
         if (progress) progress(index + 1, plan.count);
         return Status::Ok();
       });

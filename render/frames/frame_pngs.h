@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "render/frames/frame_manifest.h"
 #include "render/frames/frame_sequence.h"
 
 namespace loopscope {
@@ -16,9 +17,11 @@ std::string frame_file_name(int index, int count);
 
 // Creates `dir` if needed and writes every frame of `plan` there. `progress` (optional)
 // is called after each file with the number written so far. Errors name the file.
+// `digests` (may be null) gets each frame's RGBA SHA-256 (render/frames/frame_manifest.h).
 Status write_frame_pngs(const Timeline& timeline, const FontSet& fonts,
                         const FrameSequenceOptions& options, const FramePlan& plan, int workers,
                         const std::string& dir,
-                        const std::function<void(int written, int total)>& progress = {});
+                        const std::function<void(int written, int total)>& progress = {},
+                        FrameDigests* digests = nullptr);
 
 }  // namespace loopscope

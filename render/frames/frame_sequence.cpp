@@ -83,6 +83,11 @@ Status SequenceFrameRenderer::render_at(double t, RgbaImage* out) {
   return renderer_->render(layers_, out);
 }
 
+Status SequenceFrameRenderer::render_card(StoryCard card, RgbaImage* out) {
+  builder_.build_card(card, options_.frame, &layers_);
+  return renderer_->render(layers_, out);
+}
+
 Status SequenceFrameRenderer::render(const FramePlan& plan, int index, RgbaImage* out) {
   return render_at(plan.time(index), out);
 }

@@ -57,6 +57,8 @@ class SequenceFrameRenderer {
   Status render(const FramePlan& plan, int index, RgbaImage* out);
   // The frame at sim time t into *out.
   Status render_at(double t, RgbaImage* out);
+  // A title or end card of the story into *out. REQUIRES: options.frame.story.
+  Status render_card(StoryCard card, RgbaImage* out);
   const FrameBuilder& builder() const { return builder_; }
 
  private:

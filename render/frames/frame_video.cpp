@@ -24,7 +24,8 @@ struct Worker {
 Status write_frame_video(const Timeline& timeline, const FontSet& fonts,
                          const FrameSequenceOptions& options, const FramePlan& plan, int workers,
                          VideoOptions video, const std::string& path,
-                         const std::function<void(int, int)>& progress, FrameVideoResult* result) {
+                         const std::function<void(int, int)>& progress, FrameVideoResult* result,
+                         FrameDigests* digests) {
   video.width = options.frame.width;
   video.height = options.frame.height;
   if (options.fps != std::round(options.fps)) {
@@ -53,6 +54,7 @@ Status write_frame_video(const Timeline& timeline, const FontSet& fonts,
         return s;
     }
     if (Status s = w.renderer->render(plan, index, &w.rgba); !s.ok()) return s;
+    if (digests) digests->set(index, rgba_digest(w.rgba));
     {
       std::lock_guard lock(pool_mutex);
       if (!pool.empty()) {

@@ -9,6 +9,7 @@
 #include <functional>
 #include <string>
 
+#include "render/frames/frame_manifest.h"
 #include "render/frames/frame_sequence.h"
 #include "render/video/video_encoder.h"
 
@@ -21,11 +22,12 @@ struct FrameVideoResult {
 
 // `video` gives the codec, CRF, preset and threads; its size and fps are taken from
 // `options`. Errors: odd frame size, a missing codec, an unwritable path, a frame that
-// fails to draw; then nothing is left at `path`.
+// fails to draw; then nothing is left at `path`. `digests` (may be null) gets each frame's
+// RGBA SHA-256 (render/frames/frame_manifest.h), computed on the workers.
 Status write_frame_video(const Timeline& timeline, const FontSet& fonts,
                          const FrameSequenceOptions& options, const FramePlan& plan, int workers,
                          VideoOptions video, const std::string& path,
                          const std::function<void(int encoded, int total)>& progress = {},
-                         FrameVideoResult* result = nullptr);
+                         FrameVideoResult* result = nullptr, FrameDigests* digests = nullptr);
 
 }  // namespace loopscope

@@ -78,6 +78,8 @@ Status SideBySideRenderer::create(const Timeline& left, const Timeline& right, c
   r->left_options_.frame.height = r->layout_.half_height;
   r->right_options_ = r->left_options_;
   r->right_options_.frame.width = r->layout_.right_width;
+  if (options.left_story) r->left_options_.frame.story = options.left_story;
+  if (options.right_story) r->right_options_.frame.story = options.right_story;
   if (Status s = FrameRenderer::create(half.backend, fonts, half.gl, &r->renderer_); !s.ok()) {
     return s;
   }
@@ -103,19 +105,32 @@ Status SideBySideRenderer::draw_captions(const FontSet& fonts, const SideBySideO
   return renderer_->render(c, &captions_);
 }
 
-Status SideBySideRenderer::render_at(double t, RgbaImage* out) {
+Status SideBySideRenderer::compose(
+    const std::function<void(FrameBuilder&, const FrameOptions&, FrameLayers*)>& build,
+    RgbaImage* out) {
   const int width = layout_.left_width + layout_.right_width;
   const int height = layout_.caption_height + layout_.half_height;
   if (out->width != width || out->height != height) *out = RgbaImage(width, height);
   blit(captions_, 0, 0, out);
-  // Both halves at the same t: the two runs stay in step frame by frame.
-  left_.build(t, left_options_.frame, &layers_);
+  build(left_, left_options_.frame, &layers_);
   if (Status s = renderer_->render(layers_, &half_); !s.ok()) return s;
   blit(half_, 0, layout_.caption_height, out);
-  right_.build(t, right_options_.frame, &layers_);
+  build(right_, right_options_.frame, &layers_);
   if (Status s = renderer_->render(layers_, &half_); !s.ok()) return s;
   blit(half_, layout_.left_width, layout_.caption_height, out);
   return Status::Ok();
+}
+
+Status SideBySideRenderer::render_at(double t, RgbaImage* out) {
+  // Both halves at the same t: the two runs stay in step frame by frame.
+  return compose([t](FrameBuilder& b, const FrameOptions& o, FrameLayers* l) { b.build(t, o, l); },
+                 out);
+}
+
+Status SideBySideRenderer::render_card(StoryCard card, RgbaImage* out) {
+  return compose(
+      [card](FrameBuilder& b, const FrameOptions& o, FrameLayers* l) { b.build_card(card, o, l); },
+      out);
 }
 
 }  // namespace loopscope

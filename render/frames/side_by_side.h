@@ -11,6 +11,7 @@
 //   | left frame at t    | right frame at t   |
 //   +--------------------+--------------------+
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -36,6 +37,9 @@ SideBySideLayout side_by_side_layout(int width, int height);
 struct SideBySideOptions {
   int width = 1920, height = 600;  // the whole frame
   std::string left_caption, right_caption;
+  // Each half's story layer (render/scene/story_overlay.h): its own run's captions, cards and
+  // arrival; null: the half's plain frame.
+  std::shared_ptr<const FrameStory> left_story, right_story;
 };
 
 // Draws the composed frames. Owns one frame renderer (a GL context or a Cairo canvas)
@@ -52,6 +56,8 @@ class SideBySideRenderer {
 
   // The frame at sim time t, both halves at t, into *out (reusing its buffer).
   Status render_at(double t, RgbaImage* out);
+  // Both halves' title or end cards under the caption band. REQUIRES: both stories.
+  Status render_card(StoryCard card, RgbaImage* out);
 
   const SideBySideLayout& layout() const { return layout_; }
   // What each half is drawn with (the left half's size): a SequenceFrameRenderer made
@@ -65,6 +71,9 @@ class SideBySideRenderer {
  private:
   SideBySideRenderer(const Timeline& left, const Timeline& right, const FontSet& fonts);
   Status draw_captions(const FontSet& fonts, const SideBySideOptions& options);
+  // Draws the band, then each half from `build` (the builder, its options, the layers).
+  Status compose(const std::function<void(FrameBuilder&, const FrameOptions&, FrameLayers*)>& build,
+                 RgbaImage* out);
 
   SideBySideLayout layout_;
   FrameSequenceOptions left_options_, right_options_;
