@@ -20,7 +20,8 @@ target_link_libraries(loopscope PRIVATE loopscope_cli_common loopscope_sim_io lo
 # of an installed prefix). The render libraries go in statically; only the entry point is
 # exported (render_module.map).
 add_library(loopscope-render MODULE render_module_main.cpp plot_command.cpp render_command.cpp
-                                    render_loop_command.cpp)
+                                    render_loop_command.cpp frame_job.cpp
+                                    render_check_command.cpp)
 set_target_properties(loopscope-render PROPERTIES PREFIX "" SUFFIX ".so"
                                                   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(loopscope-render PRIVATE loopscope_cli_common loopscope_charts

@@ -6,8 +6,11 @@
 #include <iostream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/assets.h"
 #include "cli/exit_code.h"
+#include "cli/frame_job.h"
 #include "cli/progress_line.h"
 #include "cli/render_module.h"
 #include "render/cairo/cairo_canvas.h"
@@ -16,9 +19,16 @@
 #include "render/frames/frame_limits.h"
 #include "render/frames/frame_pngs.h"
 #include "render/frames/frame_sequence.h"
+#include "render/frames/frame_source_video.h"
 #include "render/frames/frame_video.h"
+#include "render/frames/story_video.h"
 #include "render/scene/paper_figures.h"
+#include "render/scene/story_overlay.h"
 #include "replay/timeline.h"
+#include "replay/vehicle_story.h"
+#include "sim/base/file_io.h"
+#include "sim/base/json_text.h"
+#include "sim/base/sha256.h"
 
 namespace loopscope {
 
@@ -69,6 +79,10 @@ RenderCommand add_render_command(CLI::App& app, RenderFramesOptions* f, RenderFi
                                "slow", "slower", "veryslow"}));
     out.video->add_option("--codec", v->codec, "auto (libx264, else mpeg4), libx264 or mpeg4")
         ->check(CLI::IsMember({"auto", "libx264", "mpeg4"}));
+    out.video->add_flag("--plain", v->plain,
+                        "With --follow: no story (highlight, captions, cards, subtitles)");
+    out.video->add_flag("--colour-all", v->frames.colour_all,
+                        "With --follow: the other vehicles in their palette colours");
   }
 
   out.figure = cmd->add_subcommand("figure", "Write the paper's Figure 2 or Figure 4");
@@ -126,16 +140,19 @@ int fail(const Status& s) { return report_failure("render", s); }
 
 }  // namespace
 
+namespace {
+
 // Turns the shared options into a frame sequence for `output`, checked against its limits
-// (render/frames/frame_limits.h); 0, or the exit code after the message.
-static int frame_sequence_options(const RenderFramesOptions& o, FrameOutput output,
-                                  FrameSequenceOptions* out) {
+// (render/frames/frame_limits.h).
+Status frame_sequence_options(const RenderFramesOptions& o, FrameOutput output,
+                              FrameSequenceOptions* out) {
   FrameSequenceOptions options;
   if (!parse_frame_size(o.size, &options.frame.width, &options.frame.height)) {
-    return usage_error("--size '" + o.size + "': expected WIDTHxHEIGHT, e.g. 1920x1080");
+    return Status::InvalidArgument("--size '" + o.size +
+                                   "': expected WIDTHxHEIGHT, e.g. 1920x1080");
   }
   if (!parse_time_option(o.to, &options.to_s)) {
-    return usage_error("--to '" + o.to + "' is not a number");
+    return Status::InvalidArgument("--to '" + o.to + "' is not a number");
   }
   options.fps = o.fps;
   options.speed = o.speed;
@@ -148,81 +165,205 @@ static int frame_sequence_options(const RenderFramesOptions& o, FrameOutput outp
   options.frame.scene.focus = o.focus;
   options.frame.scene.node_labels = o.labels;
   options.frame.scene.vehicle_labels = o.labels;
-  if (Status s = check_frame_options(options, output); !s.ok()) return fail(s);
-  if (Status s = gl_context_kind_from_environment(&options.gl); !s.ok()) return fail(s);
+  if (Status s = check_frame_options(options, output); !s.ok()) return s;
+  if (Status s = gl_context_kind_from_environment(&options.gl); !s.ok()) return s;
   *out = options;
-  return 0;
+  return Status::Ok();
 }
 
-// What both commands draw from: the trace, its frame plan, the fonts and the worker count.
-struct SequenceInputs {
+// What the frames of `render frames` and `render video` draw from; the FrameJob keeps it.
+struct SequenceData {
   Timeline timeline;
   FramePlan plan;
   FontSet fonts;
-  int workers = 1;
+  FrameSequenceOptions options;
+  Sha256Digest trace_sha{};
+  bool story = false;  // `render video --follow V` tells V's story
+  VehicleStory vehicle_story;
+  StoryVideoPlan video;
+  std::vector<StoryCue> cues;
 };
 
-// 0, or the exit code after the message.
-static int load_sequence_inputs(const RenderFramesOptions& o, const FrameSequenceOptions& options,
-                                FrameOutput output, SequenceInputs* in) {
-  if (Status s = load_trace(o.trace, &in->timeline); !s.ok()) return fail(s);
-  if (Status s = plan_frame_sequence(in->timeline, options, &in->plan, output); !s.ok()) {
-    return fail(s);
+// The story of the followed vehicle over the plan, its cards and subtitles.
+Status make_sequence_story(const RenderFramesOptions& o, SequenceData* d) {
+  const int v = d->options.frame.follow;
+  if (Status s = read_vehicle_story(o.trace, v, &d->vehicle_story); !s.ok()) return s;
+  FrameStoryOptions so;
+  so.vehicle = v;
+  so.colour_all = o.colour_all;
+  so.window_from_s = d->plan.from_s;
+  so.window_to_s = d->plan.time(d->plan.count - 1);
+  so.flash_s = 0.6 * o.speed;  // 0.6 s of video
+  LoopEpisode episode;
+  if (loop_episode_during(d->timeline, v, so.window_from_s, so.window_to_s, &episode)) {
+    so.episode = &episode;
   }
-  if (Status s = load_fonts(&in->fonts); !s.ok()) return fail(s);
-  in->workers = o.threads > 0 ? o.threads
-                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return 0;
+  auto story =
+      std::make_shared<const FrameStory>(make_frame_story(d->timeline, d->vehicle_story, so));
+  d->options.frame.story = story;
+  d->video = plan_story_video(d->plan, o.fps);
+  d->cues = story_cues(d->video, story->captions);
+  return Status::Ok();
+}
+
+std::string sequence_options_json(const RenderFramesOptions& o, bool story) {
+  nlohmann::ordered_json j;
+  j["fps"] = o.fps;
+  j["speed"] = o.speed;
+  j["from_s"] = o.from_s;
+  j["to"] = o.to;
+  j["size"] = o.size;
+  j["backend"] = o.backend;
+  j["follow"] = o.follow;
+  j["zoom"] = o.zoom;
+  j["focus"] = o.focus;
+  j["trail_s"] = o.trail_s;
+  j["labels"] = o.labels;
+  j["no_hud"] = o.no_hud;
+  j["story"] = story;
+  j["colour_all"] = o.colour_all;
+  return json_text(j);
+}
+
+FrameSourceFactory story_sequence_sources(const SequenceData& d) {
+  return [&d](std::unique_ptr<FrameSource>* out) -> Status {
+    std::unique_ptr<SequenceFrameRenderer> r;
+    if (Status s = SequenceFrameRenderer::create(d.timeline, d.fonts, d.options, &r); !s.ok()) {
+      return s;
+    }
+    *out = std::make_unique<StoryVideoSource<SequenceFrameRenderer>>(std::move(r), d.video);
+    return Status::Ok();
+  };
+}
+
+void fill_sequence_job(const RenderFramesOptions& o, const SequenceData& d, const std::string& dir,
+                       FrameJob* job) {
+  job->width = d.options.frame.width;
+  job->height = d.options.frame.height;
+  job->fps = o.fps;
+  const int count = d.story ? d.video.count() : d.plan.count;
+  for (int i = 0; i < count; ++i) {
+    job->times.push_back(d.story ? d.video.time(i) : d.plan.time(i));
+    job->parts.push_back(d.story ? story_part_name(d.video.part(i)) : "frame");
+  }
+  job->make_source = d.story ? story_sequence_sources(d)
+                             : sequence_source_factory(d.timeline, d.fonts, d.options, d.plan);
+  nlohmann::ordered_json source;
+  source["trace"] = path_relative_to(o.trace, dir);
+  source["trace_sha256"] = sha256_hex(d.trace_sha);
+  job->source_json = json_text(source);
+  job->options_json = sequence_options_json(o, d.story);
+}
+
+int worker_count(int threads) {
+  return threads > 0 ? threads
+                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+}  // namespace
+
+Status render_frames_job(const RenderFramesOptions& o, const std::string& command, bool story,
+                         const std::string& manifest_dir, FrameJob* job) {
+  const FrameOutput output =
+      command == "render frames" ? FrameOutput::kImages : FrameOutput::kVideo;
+  auto d = std::make_shared<SequenceData>();
+  if (Status s = frame_sequence_options(o, output, &d->options); !s.ok()) return s;
+  if (Status s = load_trace(o.trace, &d->timeline); !s.ok()) return s;
+  if (Status s = plan_frame_sequence(d->timeline, d->options, &d->plan, output); !s.ok()) return s;
+  if (Status s = load_fonts(&d->fonts); !s.ok()) return s;
+  if (Status s = sha256_file(o.trace, &d->trace_sha); !s.ok()) return s;
+  d->story = story && o.follow >= 0;
+  if (d->story) {
+    if (Status s = make_sequence_story(o, d.get()); !s.ok()) return s;
+  }
+  job->command = command;
+  fill_sequence_job(o, *d, manifest_dir, job);
+  job->state = d;
+  return Status::Ok();
 }
 
 int render_frames_command(const RenderFramesOptions& o) {
-  FrameSequenceOptions options;
-  if (const int rc = frame_sequence_options(o, FrameOutput::kImages, &options); rc != 0) return rc;
-  SequenceInputs in;
-  if (const int rc = load_sequence_inputs(o, options, FrameOutput::kImages, &in); rc != 0) {
-    return rc;
+  FrameJob job;
+  if (Status s = render_frames_job(o, "render frames", false, folder_of(o.out), &job); !s.ok()) {
+    return fail(s);
   }
-  const Timeline& timeline = in.timeline;
-  const FramePlan& plan = in.plan;
-  const FontSet& fonts = in.fonts;
-  const int workers = in.workers;
+  const SequenceData& d = *static_cast<const SequenceData*>(job.state.get());
   ProgressLine progress(!o.quiet);
-  const Status s = write_frame_pngs(timeline, fonts, options, plan, workers, o.out,
-                                    [&](int done, int total) { progress.update(done, total); });
+  FrameDigests digests(job.count());
+  const Status s = write_frame_pngs(
+      d.timeline, d.fonts, d.options, d.plan, worker_count(o.threads), o.out,
+      [&](int done, int total) { progress.update(done, total); }, &digests);
   if (!s.ok()) return fail(s);
-  std::cout << "wrote " << plan.count << " frames (" << options.frame.width << "x"
-            << options.frame.height << ", " << frame_backend_name(options.backend) << ", t "
-            << plan.from_s << " to " << plan.time(plan.count - 1) << " s) to " << o.out << "\n";
+  if (Status m = write_job_manifest(job, digests.digests(), o.out); !m.ok()) return fail(m);
+  std::cout << "wrote " << d.plan.count << " frames (" << d.options.frame.width << "x"
+            << d.options.frame.height << ", " << frame_backend_name(d.options.backend) << ", t "
+            << d.plan.from_s << " to " << d.plan.time(d.plan.count - 1) << " s) to " << o.out
+            << "\n";
   return 0;
 }
 
 int render_video_command(const RenderVideoOptions& v) {
   const RenderFramesOptions& o = v.frames;
-  FrameSequenceOptions options;
-  if (const int rc = frame_sequence_options(o, FrameOutput::kVideo, &options); rc != 0) return rc;
-  SequenceInputs in;
-  if (const int rc = load_sequence_inputs(o, options, FrameOutput::kVideo, &in); rc != 0) {
-    return rc;
+  FrameJob job;
+  if (Status s = render_frames_job(o, "render video", !v.plain, folder_of(o.out), &job); !s.ok()) {
+    return fail(s);
   }
-  const Timeline& timeline = in.timeline;
-  const FramePlan& plan = in.plan;
-  const FontSet& fonts = in.fonts;
-  const int workers = in.workers;
+  const SequenceData& d = *static_cast<const SequenceData*>(job.state.get());
   VideoOptions video;
+  video.width = job.width;
+  video.height = job.height;
+  video.fps = static_cast<int>(o.fps);
   video.crf = v.crf;
   video.preset = v.preset;
   video.codec = v.codec;
   ProgressLine progress(!o.quiet);
   FrameVideoResult result;
-  const Status s = write_frame_video(
-      timeline, fonts, options, plan, workers, video, o.out,
-      [&](int done, int total) { progress.update(done, total); }, &result);
+  FrameDigests digests(job.count());
+  const Status s = write_source_video(
+      job.count(), worker_count(o.threads), job.make_source, video, o.out,
+      [&](int done, int total) { progress.update(done, total); }, &result, &digests);
   if (!s.ok()) return fail(s);
-  std::cout << "wrote " << o.out << ": " << result.frames << " frames, " << options.frame.width
-            << "x" << options.frame.height << " at " << options.fps << " fps, " << result.codec
-            << " (" << frame_backend_name(options.backend) << ", t " << plan.from_s << " to "
-            << plan.time(plan.count - 1) << " s)\n";
+  std::cout << "wrote " << o.out << ": " << result.frames << " frames, " << d.options.frame.width
+            << "x" << d.options.frame.height << " at " << d.options.fps << " fps, " << result.codec
+            << " (" << frame_backend_name(d.options.backend) << ", t " << d.plan.from_s << " to "
+            << d.plan.time(d.plan.count - 1) << " s)\n";
+  if (d.story) {
+    if (Status w = write_file(webvtt_path(o.out), webvtt_text(d.video, d.cues)); !w.ok()) {
+      return fail(w);
+    }
+    std::cout << "wrote " << webvtt_path(o.out) << ": " << d.cues.size() << " captions\n";
+  }
+  if (Status m = write_job_manifest(job, digests.digests(), o.out); !m.ok()) return fail(m);
+  std::cout << "wrote " << frame_manifest_path(o.out) << "\n";
   return 0;
+}
+
+Status render_frames_options_from_json(const std::string& json, const std::string& trace,
+                                       RenderFramesOptions* out, bool* story) {
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(json, nullptr, false);
+  RenderFramesOptions o;
+  try {
+    o.trace = trace;
+    o.fps = j.at("fps").get<double>();
+    o.speed = j.at("speed").get<double>();
+    o.from_s = j.at("from_s").get<double>();
+    o.to = j.at("to").get<std::string>();
+    o.size = j.at("size").get<std::string>();
+    o.backend = j.at("backend").get<std::string>();
+    o.follow = j.at("follow").get<int>();
+    o.zoom = j.at("zoom").get<double>();
+    o.focus = j.at("focus").get<std::vector<int>>();
+    o.trail_s = j.at("trail_s").get<double>();
+    o.labels = j.at("labels").get<bool>();
+    o.no_hud = j.at("no_hud").get<bool>();
+    o.colour_all = j.at("colour_all").get<bool>();
+    *story = j.at("story").get<bool>();
+  } catch (const nlohmann::json::exception& e) {
+    return Status::Corrupt(std::string("options: not those of render frames or video (") +
+                           e.what() + ")");
+  }
+  *out = std::move(o);
+  return Status::Ok();
 }
 
 int render_figure_command(const RenderFigureOptions& o) {

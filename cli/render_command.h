@@ -10,6 +10,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "sim/base/status.h"
+
 namespace loopscope {
 
 struct RenderFramesOptions {
@@ -29,6 +31,7 @@ struct RenderFramesOptions {
   bool no_hud = false;
   int threads = 0;  // 0: one per core
   bool quiet = false;
+  bool colour_all = false;  // render video --follow: the others in their palette colours
 };
 
 struct RenderFigureOptions {
@@ -47,6 +50,7 @@ struct RenderVideoOptions {
   int crf = 20;
   std::string preset = "veryfast";
   std::string codec = "auto";
+  bool plain = false;  // --follow without the story: no highlight, captions, cards, subtitles
 };
 
 struct RenderCommand {
@@ -62,6 +66,17 @@ RenderCommand add_render_command(CLI::App& app, RenderFramesOptions* frames,
 int render_frames_command(const RenderFramesOptions& options);
 int render_figure_command(const RenderFigureOptions& options);
 int render_video_command(const RenderVideoOptions& options);
+
+struct FrameJob;
+// The frames `render frames` (command "render frames") or `render video` ("render video")
+// draw for `options`, and what made them (cli/frame_job.h); `story`: a followed vehicle's
+// story video (render/frames/story_video.h). Paths in the manifest are relative to
+// `manifest_dir`. Errors as the commands'.
+Status render_frames_job(const RenderFramesOptions& options, const std::string& command, bool story,
+                         const std::string& manifest_dir, FrameJob* out);
+// The options of a manifest those commands wrote, for the trace at `trace`.
+Status render_frames_options_from_json(const std::string& json, const std::string& trace,
+                                       RenderFramesOptions* out, bool* story);
 
 // "1920x1080" -> 1920, 1080. False on anything else.
 bool parse_frame_size(const std::string& text, int* width, int* height);

@@ -8,6 +8,7 @@
 
 #include "cli/command_line.h"
 #include "cli/plot_command.h"
+#include "cli/render_check_command.h"
 #include "cli/render_command.h"
 #include "cli/render_loop_command.h"
 #include "cli/render_module.h"
@@ -27,6 +28,9 @@ int run_draw_command(int argc, char** argv) {
       add_render_command(app, &frames_options, &figure_options, &video_options);
   RenderLoopOptions loop_options;
   CLI::App* loop = add_render_loop_command(app.get_subcommand(kRenderCommand.name), &loop_options);
+  RenderCheckOptions check_options;
+  CLI::App* check =
+      add_render_check_command(app.get_subcommand(kRenderCommand.name), &check_options);
 
   if (const int code = parse_loopscope_args(app, argc, argv); code >= 0) return code;
   if (plot.boxplot->parsed()) return plot_boxplot_command(plot_options);
@@ -35,6 +39,7 @@ int run_draw_command(int argc, char** argv) {
   if (render.figure->parsed()) return render_figure_command(figure_options);
   if (render.video->parsed()) return render_video_command(video_options);
   if (loop->parsed()) return render_loop_command(loop_options);
+  if (check->parsed()) return render_check_command(check_options);
   return 2;
 }
 

@@ -10,11 +10,13 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libosmesa6-dev libcairo2-dev libfreetype-dev libpng-dev fonts-dejavu-core
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libx264-dev
-  ffmpeg poppler-utils
+  ffmpeg poppler-utils chromium
   clang libclang-rt-14-dev llvm
   slurm-wlm munge parallel
 )
-# ffmpeg/ffprobe and pdftoppm are used only by tests, as independent checks. clang with
+# ffmpeg/ffprobe and pdftoppm are used only by tests, as independent checks; so is chromium,
+# the real browser the report page and the loop videos' subtitles are opened in (headless,
+# driven by tests/cli/browser_check.py over its DevTools pipe: nothing is downloaded). clang with
 # its sanitizer and libFuzzer runtimes (libclang-rt-14-dev) builds the ASan/UBSan suite
 # and the fuzzers that CI runs (make test-sanitize, make fuzz-smoke); llvm brings
 # llvm-symbolizer so their reports name files and lines. slurm-wlm (slurmctld, slurmd and the

@@ -41,7 +41,9 @@ done
 # scenario under Config 4 in memory, films the clearest loop episode replay's loop finder
 # reports (the camera following the looping vehicle, its route and memory drawn, from 5 s
 # before its first encounter through two cycles), and then the same draw under Config 4 and
-# Config 6 side by side, captioned, in step.
+# Config 6 side by side, captioned, in step. Each tells its story (issue 17): title and end
+# cards, captions, and beside it its subtitles (.vtt), frame manifest (.frames.json) and
+# poster (.poster.png).
 "$bin" render loop --seed 1 -o "$out/loop_config4.mp4" --quiet
 "$bin" render loop --seed 1 --side-by-side -o "$out/loop_config4_vs_config6.mp4" --quiet
-echo "wrote $out/ (comparison, sweep tables, paper-comparison.md, figures/, loop_config4.mp4, loop_config4_vs_config6.mp4)" >&2
+echo "wrote $out/ (comparison, sweep tables, paper-comparison.md, figures/, loop_config4.mp4, loop_config4_vs_config6.mp4 with their .vtt)" >&2

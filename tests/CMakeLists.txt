@@ -48,5 +48,7 @@ loopscope_add_tests(frames_tests render/frames loopscope_frames render_test_supp
 # videos `render` writes (render/video/video_decoder.h).
 loopscope_add_tests(cli_tests cli loopscope_cli_common loopscope_sim_io loopscope_sweep
                     loopscope_video loopscope_png)
-target_compile_definitions(cli_tests PRIVATE LOOPSCOPE_BIN="$<TARGET_FILE:loopscope>")
+target_compile_definitions(cli_tests PRIVATE LOOPSCOPE_BIN="$<TARGET_FILE:loopscope>"
+                                            LOOPSCOPE_TEST_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests loopscope)

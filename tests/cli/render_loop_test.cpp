@@ -1,5 +1,6 @@
 // `loopscope render loop`: the Config 4 loop clip and the Config 4 | Config 6 video, decoded
-// back and compared with `render frames` of the same runs at the same times.
+// back and compared with `render frames` of the same runs at the same times (--plain: the
+// frames without their story layer and cards, which tests/cli/render_story_test.cpp checks).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -84,7 +85,7 @@ RgbaImage crop(const RgbaImage& image, int x, int y, int width, int height) {
 
 TEST(RenderLoopCommand, TheClipDecodesToTheFramesOfTheLoopingVehicle) {
   const fs::path out = scratch().fresh("loop.mp4");
-  const auto r = run_loopscope("render loop -o " + out.string() + kSharp);
+  const auto r = run_loopscope("render loop --plain -o " + out.string() + kSharp);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Clip clip = parse_clip(r.out);
   ASSERT_GE(clip.vehicle, 0) << r.out;
@@ -116,7 +117,7 @@ TEST(RenderLoopCommand, SideBySideIsConfig4BesideConfig6InStepAndFfprobeReadsIt)
   const fs::path out = scratch().fresh("c4_vs_c6.mp4");
   // 640x400: halves of 320x368 under a 32-pixel caption band (even, so no chroma sample
   // of the video mixes band and map); smaller halves of these thin roads cost PSNR.
-  const auto r = run_loopscope("render loop --side-by-side -o " + out.string() +
+  const auto r = run_loopscope("render loop --plain --side-by-side -o " + out.string() +
                                " --size 640x400 --fps 10 --crf 10" + kQuick);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("Config 4 | Config 6"), std::string::npos) << r.out;
@@ -182,6 +183,11 @@ TEST(RenderLoopCommand, AnExplicitWindowAndTheMpeg4Codec) {
   VideoInfo info;
   ASSERT_TRUE(decode_video(out.string(), &info).ok());
   EXPECT_EQ(info.codec, "mpeg4");
+  EXPECT_EQ(info.frames, 4 + 2 * 20);  // and the cards, 2 s each at 10 fps
+  const auto plain = run_loopscope("render loop --plain -o " + out.string() + kVideo +
+                                   " --from 10 --to 16 --codec mpeg4");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  ASSERT_TRUE(decode_video(out.string(), &info).ok());
   EXPECT_EQ(info.frames, 4);
 }
 
@@ -211,6 +217,12 @@ TEST(RenderLoopCommand, BadRequestsFailClearlyAndLeaveNoFile) {
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.args;
   }
+  // A trace has its own draw: the scenario flags are for a fresh run.
+  const auto both = run_loopscope("render loop " + std::string(LOOPSCOPE_TEST_DATA) +
+                                  "/traces/render_loop.jsonl --seed 3 -o " + out.string() + kVideo);
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_NE(both.err.find("a trace has its own draw"), std::string::npos) << both.err;
+  EXPECT_FALSE(fs::exists(out));
   // An unwritable output: the message names it; nothing there, nor a temporary beside it.
   const fs::path dir = scratch().fresh("no_such_dir");
   for (const std::string extra : {"", " --side-by-side"}) {
@@ -229,7 +241,7 @@ TEST(RenderLoopCommand, BadRequestsFailClearlyAndLeaveNoFile) {
                              " render loop -o " + (folder / "v.mp4").string() + kVideo + extra);
     EXPECT_EQ(r.exit_code, 1) << extra;
     EXPECT_NE(r.err.find("OpenGL is not available"), std::string::npos) << r.err;
-    EXPECT_TRUE(fs::is_empty(folder)) << extra;
+    EXPECT_TRUE(fs::is_empty(folder)) << extra << ": nor subtitles, manifest or poster";
   }
 }
 
