@@ -12,8 +12,11 @@
 #include "replay/loop_finder.h"
 #include "replay/state.h"
 #include "replay/timeline.h"
+#include "replay/trace_diff.h"
 #include "replay/trace_reader.h"
 #include "replay/verify.h"
+#include "sim/base/json_text.h"
+#include "sim/base/number_text.h"
 #include "sim/io/trace_format.h"
 #include "sim/vehicle_phase.h"
 
@@ -362,11 +365,157 @@ int clip(const ReplayCommandOptions& o) {
   return 0;
 }
 
+std::string config_label(const Config& c) {
+  return "Config " + std::to_string(c.id) + " \u00B7 " + c.name;
+}
+
+// "300 -> 64.21 (-235.79)"
+std::string change(double a, double b) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.2f -> %.2f (%+.2f)", a, b, b - a);
+  return buf;
+}
+
+ojson metrics_json(const VehicleMetrics& m) {
+  return {{"travel_s", m.travel_s},
+          {"wait_s", m.wait_s},
+          {"recalculations", m.recalculations},
+          {"encounters", m.encounters},
+          {"repeat_encounters", m.repeat_encounters},
+          {"finished", m.finished}};
+}
+
+ojson delta_json(const VehicleMetrics& a, const VehicleMetrics& b) {
+  return {{"travel_s", b.travel_s - a.travel_s},
+          {"wait_s", b.wait_s - a.wait_s},
+          {"recalculations", b.recalculations - a.recalculations},
+          {"encounters", b.encounters - a.encounters},
+          {"repeat_encounters", b.repeat_encounters - a.repeat_encounters}};
+}
+
+ojson totals_json(const RunMetrics& m) {
+  return {{"travel_s", m.mean_travel_s},
+          {"wait_s", m.mean_wait_s},
+          {"recalculations", m.mean_recalculations},
+          {"encounters", m.mean_encounters},
+          {"repeat_encounters", m.mean_repeat_encounters},
+          {"success_rate", m.success_rate},
+          {"messages", m.messages}};
+}
+
+ojson line_json(const TraceDiffLine& l) {
+  return {{"t", l.t}, {"ended", l.ended}, {"text", l.text}};
+}
+
+ojson loop_json(const LoopEpisode& l) {
+  return {{"vehicle", l.vehicle}, {"obstacles", l.obstacles}, {"start_s", l.start_s},
+          {"end_s", l.end_s},     {"cycles", l.cycles},       {"encounters", l.encounters}};
+}
+
+void print_diff_json(const TraceDiff& d) {
+  ojson j;
+  j["a"] = d.a_path;
+  j["b"] = d.b_path;
+  j["configs"] = {d.a_config.id, d.b_config.id};
+  j["identical"] = d.identical;
+  j["first_difference"] = d.events_differ ? ojson{{"line", d.a_first.line},
+                                                  {"a", line_json(d.a_first)},
+                                                  {"b", line_json(d.b_first)}}
+                                          : ojson(nullptr);
+  ojson vehicles = ojson::array();
+  for (const VehicleDelta& v : d.vehicles) {
+    vehicles.push_back({{"vehicle", v.vehicle},
+                        {"a", metrics_json(v.a)},
+                        {"b", metrics_json(v.b)},
+                        {"delta", delta_json(v.a, v.b)}});
+  }
+  j["vehicles"] = d.summaries ? vehicles : ojson(nullptr);
+  ojson only_a = ojson::array(), only_b = ojson::array();
+  for (const LoopOnlyIn& l : d.loops) (l.in_a ? only_a : only_b).push_back(loop_json(l.episode));
+  j["loops"] = {{"a", d.a_loops}, {"b", d.b_loops}, {"only_in_a", only_a}, {"only_in_b", only_b}};
+  j["totals"] = d.summaries ? ojson{{"a", totals_json(d.a_total)}, {"b", totals_json(d.b_total)}}
+                            : ojson(nullptr);
+  std::cout << json_text(j, 2) << "\n";
+}
+
+void print_vehicle_deltas(const TraceDiff& d) {
+  if (!d.summaries) {
+    std::printf("vehicles: not compared (a trace has no summary line: it was cut short)\n");
+    return;
+  }
+  std::printf("vehicles that differ: %zu\n", d.vehicles.size());
+  if (d.vehicles.empty()) return;
+  std::printf("  %7s  %-30s %-30s %-14s %-14s %s\n", "vehicle", "travel_s A -> B", "wait_s",
+              "recalculations", "encounters", "repeats");
+  for (const VehicleDelta& v : d.vehicles) {
+    std::printf("  %7d  %-30s %-30s %3d -> %-3d    %3d -> %-3d    %d -> %d\n", v.vehicle,
+                change(v.a.travel_s, v.b.travel_s).c_str(), change(v.a.wait_s, v.b.wait_s).c_str(),
+                v.a.recalculations, v.b.recalculations, v.a.encounters, v.b.encounters,
+                v.a.repeat_encounters, v.b.repeat_encounters);
+  }
+}
+
+void print_diff_text(const TraceDiff& d) {
+  std::printf("A  %s  (%s)\nB  %s  (%s)\n", d.a_path.c_str(), config_label(d.a_config).c_str(),
+              d.b_path.c_str(), config_label(d.b_config).c_str());
+  if (d.identical) {
+    std::printf("identical: the same header, events and summary\n");
+    return;
+  }
+  if (!d.events_differ) {
+    std::printf("events: the same; the headers or summaries differ\n");
+  } else {
+    std::printf("first difference at line %lld (t = %s s in A, %s s in B):\n",
+                static_cast<long long>(d.a_first.line), shortest_number(d.a_first.t).c_str(),
+                shortest_number(d.b_first.t).c_str());
+    std::printf("  A: %s\n  B: %s\n",
+                d.a_first.ended ? "(its events end here)" : d.a_first.text.c_str(),
+                d.b_first.ended ? "(its events end here)" : d.b_first.text.c_str());
+  }
+  print_vehicle_deltas(d);
+  std::printf("loops: %d episodes in A, %d in B\n", d.a_loops, d.b_loops);
+  for (const LoopOnlyIn& l : d.loops) {
+    const LoopEpisode& e = l.episode;
+    std::printf("  only in %s: vehicle %d %s %s (%d cycles, %d encounters, %.2f to %.2f s)\n",
+                l.in_a ? "A" : "B", e.vehicle,
+                e.oscillation() ? "between obstacles" : "again at obstacle",
+                nodes_text(e.obstacles).c_str(), e.cycles, e.encounters, e.start_s, e.end_s);
+  }
+  if (d.summaries) {
+    const RunMetrics& a = d.a_total;
+    const RunMetrics& b = d.b_total;
+    std::printf(
+        "totals (means a vehicle): travel %s, wait %s, recalculations %s, encounters %s, "
+        "repeats %s; success %.1f%% -> %.1f%%; messages %d -> %d\n",
+        change(a.mean_travel_s, b.mean_travel_s).c_str(),
+        change(a.mean_wait_s, b.mean_wait_s).c_str(),
+        change(a.mean_recalculations, b.mean_recalculations).c_str(),
+        change(a.mean_encounters, b.mean_encounters).c_str(),
+        change(a.mean_repeat_encounters, b.mean_repeat_encounters).c_str(), 100.0 * a.success_rate,
+        100.0 * b.success_rate, a.messages, b.messages);
+  }
+}
+
+int diff(const ReplayCommandOptions& o) {
+  TraceDiff d;
+  if (Status s = diff_traces(o.trace, o.other, &d); !s.ok()) {
+    // Two files that cannot be compared are a runtime error, as merge's shards are.
+    std::cerr << "loopscope replay diff: " << s.message() << "\n";
+    return kExitRuntime;
+  }
+  if (o.json) {
+    print_diff_json(d);
+  } else {
+    print_diff_text(d);
+  }
+  return 0;
+}
+
 }  // namespace
 
 CLI::App* add_replay_command(CLI::App& app, ReplayCommandOptions* o) {
   CLI::App* replay =
-      app.add_subcommand("replay", "Read a trace back: state at t, loops, verify, clip");
+      app.add_subcommand("replay", "Read a trace back: state at t, loops, verify, clip, diff");
   replay->require_subcommand(1);
   o->info = subcommand(replay, "info", "What the trace holds: header, event counts, summary", o);
   o->state = subcommand(replay, "state",
@@ -397,6 +546,11 @@ CLI::App* add_replay_command(CLI::App& app, ReplayCommandOptions* o) {
   o->clip->add_option("--to", o->to, "Window end (seconds): the clip's horizon");
   o->clip->add_option("--vehicles", o->vehicles, "Vehicle indices to keep, e.g. 0,3,7")
       ->delimiter(',');
+  o->diff = subcommand(replay, "diff",
+                       "Where two traces of one draw part: the first differing event line, "
+                       "per-vehicle deltas, loops in one only, totals",
+                       o);
+  o->diff->add_option("other", o->other, "The second trace (B)")->required();
   return replay;
 }
 
@@ -417,6 +571,7 @@ int replay_command(const ReplayCommandOptions& o) {
   if (o.loops->parsed()) return loops(o);
   if (o.verify->parsed()) return verify(o);
   if (o.clip->parsed()) return clip(o);
+  if (o.diff->parsed()) return diff(o);
   return 2;
 }
 

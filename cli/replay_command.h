@@ -1,6 +1,6 @@
 #pragma once
 // `loopscope replay ...`: read a trace back. info, state --at T, events, loops, verify,
-// clip; text by default, --json for machines.
+// clip, diff A B; text by default, --json for machines.
 
 #include <limits>
 #include <string>
@@ -20,6 +20,7 @@ struct ReplayCommandOptions {
   bool no_rerun = false;                                // verify
   std::string output;                                   // clip
   std::vector<int> vehicles;                            // clip
+  std::string other;                                    // diff: the second trace
   // The subcommands, to tell which one was given.
   CLI::App* info = nullptr;
   CLI::App* state = nullptr;
@@ -27,6 +28,7 @@ struct ReplayCommandOptions {
   CLI::App* loops = nullptr;
   CLI::App* verify = nullptr;
   CLI::App* clip = nullptr;
+  CLI::App* diff = nullptr;
 };
 
 // Registers `replay` and its subcommands; `options` must outlive the parse.
