@@ -11,7 +11,8 @@ target_link_libraries(loopscope_cli_common PUBLIC loopscope_sim_io CLI11::CLI11
 target_compile_definitions(loopscope_cli_common PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
 
 add_executable(loopscope main.cpp render_module_loader.cpp merge_command.cpp network_command.cpp
-                         replay_command.cpp run_command.cpp sweep_command.cpp)
+                         replay_command.cpp run_command.cpp sweep_command.cpp
+                         report_command.cpp report_page.cpp)
 target_link_libraries(loopscope PRIVATE loopscope_cli_common loopscope_sim_io loopscope_sweep
                                         loopscope_replay CLI11::CLI11 Threads::Threads
                                         ${CMAKE_DL_LIBS} loopscope_options)

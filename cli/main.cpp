@@ -14,6 +14,7 @@
 #include "cli/render_module.h"
 #include "cli/render_module_loader.h"
 #include "cli/replay_command.h"
+#include "cli/report_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
   CLI::App* sweep = loopscope::add_sweep_command(app, &sweep_options);
   loopscope::MergeCommandOptions merge_options;
   CLI::App* merge = loopscope::add_merge_command(app, &merge_options);
+  loopscope::ReportCommandOptions report_options;
+  CLI::App* report = loopscope::add_report_command(app, &report_options);
   // Listed here for --help; given, they went to the module above.
   for (const loopscope::DrawingCommand& c : loopscope::kDrawCommands) {
     app.add_subcommand(c.name, c.description)->allow_extras();
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
   if (replay->parsed()) return loopscope::replay_command(replay_options);
   if (sweep->parsed()) return loopscope::sweep_command(sweep_options);
   if (merge->parsed()) return loopscope::merge_command(merge_options);
+  if (report->parsed()) return loopscope::report_command(report_options);
   if (network.generate->parsed()) return loopscope::network_generate_command(network_options);
   if (network.info->parsed()) return loopscope::network_info_command(network_options);
   return 2;

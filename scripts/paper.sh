@@ -46,4 +46,6 @@ done
 # poster (.poster.png).
 "$bin" render loop --seed 1 -o "$out/loop_config4.mp4" --quiet
 "$bin" render loop --seed 1 --side-by-side -o "$out/loop_config4_vs_config6.mp4" --quiet
-echo "wrote $out/ (comparison, sweep tables, paper-comparison.md, figures/, loop_config4.mp4, loop_config4_vs_config6.mp4 with their .vtt)" >&2
+# The folder as one page (issue 15, docs/report.md): index.html.
+"$bin" report "$out" --quiet
+echo "wrote $out/ (comparison, sweep tables, paper-comparison.md, figures/, loop_config4.mp4, loop_config4_vs_config6.mp4 with their .vtt, index.html)" >&2
