@@ -27,7 +27,7 @@ void append_story_card(const StoryCardText& card, Color accent, double width, do
   for (const std::string& l : card.lines)
     line = std::min(line, fit(l, base * 0.85, FontWeight::kRegular));
   const double gap = 0.55 * line;
-  const double block = title + 0.9 * title + card.lines.size() * (line + gap);
+  const double block = title + 0.9 * title + static_cast<double>(card.lines.size()) * (line + gap);
   double y = 0.5 * (height - block);
   TextShape t;
   t.text = card.title;
