@@ -12,7 +12,8 @@ target_link_libraries(loopscope_cli_common PUBLIC loopscope_sim_io CLI11::CLI11
 target_compile_definitions(loopscope_cli_common PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
 
 add_executable(loopscope main.cpp render_module_loader.cpp merge_command.cpp network_command.cpp
-                         replay_command.cpp run_command.cpp study_command.cpp sweep_command.cpp)
+                         replay_command.cpp run_command.cpp study_command.cpp sweep_command.cpp
+                         report_command.cpp report_page.cpp)
 target_link_libraries(loopscope PRIVATE loopscope_cli_common loopscope_sim_io loopscope_sweep
                                         loopscope_replay CLI11::CLI11 Threads::Threads
                                         ${CMAKE_DL_LIBS} loopscope_options)
@@ -21,7 +22,8 @@ target_link_libraries(loopscope PRIVATE loopscope_cli_common loopscope_sim_io lo
 # of an installed prefix). The render libraries go in statically; only the entry point is
 # exported (render_module.map).
 add_library(loopscope-render MODULE render_module_main.cpp plot_command.cpp render_command.cpp
-                                    render_loop_command.cpp)
+                                    render_loop_command.cpp frame_job.cpp
+                                    render_check_command.cpp)
 set_target_properties(loopscope-render PROPERTIES PREFIX "" SUFFIX ".so"
                                                   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(loopscope-render PRIVATE loopscope_cli_common loopscope_charts

@@ -57,7 +57,8 @@ const BadArguments kBadArguments[] = {
     // The command line itself.
     {"no_subcommand", "", 2, "A subcommand is required"},
     {"unknown_subcommand", "frobnicate", 2,
-     "loopscope: unknown subcommand 'frobnicate' (one of: run, replay, sweep, merge, study, plot, "
+     "loopscope: unknown subcommand 'frobnicate' (one of: run, replay, sweep, merge, study, "
+     "report, plot, "
      "render, network) (see loopscope --help)"},
     {"unknown_flag", "run --vehicels 5", 2,
      "loopscope run: unknown option '--vehicels'; did you mean '--vehicles'? (see loopscope run "
@@ -67,9 +68,10 @@ const BadArguments kBadArguments[] = {
     {"typo_top_suggests", "rn", 2, "did you mean 'run'?"},
     {"typo_replay", "replay lops x.jsonl", 2,
      "loopscope replay: unknown subcommand 'lops' (one of: info, state, events, loops, verify, "
-     "clip); did you mean 'loops'? (see loopscope replay --help)"},
+     "clip, diff); did you mean 'loops'? (see loopscope replay --help)"},
     {"typo_render", "render frame x.jsonl -o {out}", 2,
-     "loopscope render: unknown subcommand 'frame' (one of: frames, video, figure, loop); did "
+     "loopscope render: unknown subcommand 'frame' (one of: frames, video, figure, loop, check); "
+     "did "
      "you mean 'frames'?"},
     {"typo_plot_prefix", "plot box --runs x -o {out}.png", 2, "did you mean 'boxplot'?"},
     {"typo_network", "network inf", 2, "did you mean 'info'?"},
@@ -85,8 +87,7 @@ const BadArguments kBadArguments[] = {
      "loopscope run: --vehicles: -3 is out of range (1 to 100000)"},
     {"run_vehicles_over_limit", "run --vehicles 100001", 2,
      "--vehicles: 100001 is out of range (1 to 100000)"},
-    {"run_vehicles_not_a_number", "run --vehicles many", 2,
-     "--vehicles: 'many' is not a number"},
+    {"run_vehicles_not_a_number", "run --vehicles many", 2, "--vehicles: 'many' is not a number"},
     {"run_obstacles_negative", "run --obstacles -1", 2,
      "--obstacles: -1 is out of range (0 to 1000000)"},
     {"run_config_9", "run --config 9", 2, "--config: 9 not in {1,2,3,4,5,6,all}"},
@@ -146,7 +147,7 @@ const BadArguments kBadArguments[] = {
      "/no/such/trace.jsonl: cannot open"},
     {"render_bad_trace", "render frames {data}/traces/bad/limit_header_too_deep.jsonl -o {out}", 1,
      "limit_header_too_deep.jsonl:1: header: JSON nesting deeper than 64 (limit 64)"},
-    {"render_video_odd_width", "render video x.jsonl --size 641x480 -o {out}", 2,
+    {"render_video_odd_width", "render video x.jsonl --size 641x480 -o {out}.mp4", 2,
      "--size 641x480: H.264 in yuv420p needs an even width and height"},
     {"render_video_avi", "render video x.jsonl -o {out}.avi", 2,
      ".avi: cannot write a video as '.avi': name it .mp4 (or .m4v), .mov or .mkv"},

@@ -99,8 +99,8 @@ TEST(PlotCommand, LinesCiStylesAndAnEmptyTitleDrawDifferentCharts) {
   const fs::path out = plot_scratch("lines_ci");
   const std::string base = "plot lines --runs " + tiny_sweep().string() + " --obstacles 3 ";
   std::map<std::string, std::string> pngs;
-  for (const std::string& opts : {"--ci bands", "--ci bars", "--ci none", "--ci auto",
-                                  "--ci bars --title ''", "--ci bars --title X"}) {
+  for (const char* opts : {"--ci bands", "--ci bars", "--ci none", "--ci auto",
+                           "--ci bars --title ''", "--ci bars --title X"}) {
     const std::string name = "c" + std::to_string(pngs.size()) + ".png";
     const auto r = run_loopscope(base + opts + " -o " + (out / name).string());
     ASSERT_EQ(r.exit_code, 0) << opts << ": " << r.err;
