@@ -49,7 +49,8 @@ find_package(CLI11 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(Threads REQUIRED)
 
-# Where the shipped assets live; the binary also looks beside itself (see cli/assets.cpp).
+# Where the shipped assets live, for tests and benchmarks only: the binary finds them
+# relative to itself (cli/assets.h).
 set(LOOPSCOPE_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 # The layers, each only using the ones before it (docs/architecture.md).

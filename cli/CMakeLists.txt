@@ -4,11 +4,10 @@
 
 # What both halves use: the assets, the scenario and seed options (run, render loop), how a
 # failure ends (exit_code.h).
-add_library(loopscope_cli_common STATIC assets.cpp exit_code.cpp scenario_options.cpp
-                                        seed_option.cpp)
+add_library(loopscope_cli_common STATIC assets.cpp executable_path.cpp exit_code.cpp
+                                        scenario_options.cpp seed_option.cpp)
 target_link_libraries(loopscope_cli_common PUBLIC loopscope_sim_io CLI11::CLI11
                                            PRIVATE loopscope_options)
-target_compile_definitions(loopscope_cli_common PRIVATE LOOPSCOPE_ASSET_DIR="${LOOPSCOPE_ASSET_DIR}")
 
 add_executable(loopscope main.cpp render_module_loader.cpp merge_command.cpp network_command.cpp
                          replay_command.cpp run_command.cpp sweep_command.cpp)
@@ -32,3 +31,9 @@ set_property(TARGET loopscope-render APPEND PROPERTY LINK_DEPENDS
              ${CMAKE_CURRENT_SOURCE_DIR}/render_module.map)
 # Building the binary builds the module it loads.
 add_dependencies(loopscope loopscope-render)
+
+# The binary finds its assets in share/loopscope/ of the folder above its own (cli/assets.h),
+# never through a path compiled in: in the build tree that is a link to the source's assets/.
+get_filename_component(loopscope_build_prefix ${CMAKE_CURRENT_BINARY_DIR} DIRECTORY)
+file(MAKE_DIRECTORY ${loopscope_build_prefix}/share)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/assets ${loopscope_build_prefix}/share/loopscope SYMBOLIC)

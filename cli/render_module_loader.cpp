@@ -3,30 +3,16 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdlib>
-#include <cstring>
 #include <iostream>
 #include <string_view>
 
+#include "cli/executable_path.h"
 #include "cli/render_module.h"
 
 namespace loopscope {
 
 namespace {
-
-// The folder of the running executable, symlinks resolved; "" if the system will not say.
-std::string executable_dir(std::string* why) {
-  std::string path(4096, '\0');
-  const ssize_t n = ::readlink("/proc/self/exe", path.data(), path.size());
-  if (n <= 0 || static_cast<size_t>(n) >= path.size()) {
-    *why =
-        std::string("cannot read /proc/self/exe: ") + std::strerror(n <= 0 ? errno : ENAMETOOLONG);
-    return "";
-  }
-  path.resize(static_cast<size_t>(n));
-  return path.substr(0, path.rfind('/'));
-}
 
 int module_error(const char* command, const std::string& message) {
   std::cerr << "loopscope " << command << ": " << message << "\n";
@@ -44,8 +30,8 @@ bool is_draw_command(const char* word) {
 
 std::vector<std::string> render_module_candidates(const std::string& exe_dir) {
   if (const char* env = std::getenv("LOOPSCOPE_RENDER_MODULE"); env && *env) return {env};
-  const std::string prefix = exe_dir.substr(0, exe_dir.rfind('/'));  // P of P/bin
-  return {exe_dir + "/" + kRenderModuleFile, prefix + "/lib/loopscope/" + kRenderModuleFile};
+  return {exe_dir + "/" + kRenderModuleFile,
+          parent_dir(exe_dir) + "/lib/loopscope/" + kRenderModuleFile};
 }
 
 int run_render_module(int argc, char** argv) {

@@ -114,12 +114,14 @@ TEST(RenderModule, ALibraryThatIsNotTheModuleIsRefused) {
                        " is not loopscope's drawing module (it has no loopscope_render_main)\n");
 }
 
-// An installed prefix, P/bin/loopscope and P/lib/loopscope/loopscope-render.so, and a
-// binary copied alone.
+// An installed prefix, P/bin/loopscope and P/lib/loopscope/loopscope-render.so (and the
+// assets in P/share/loopscope), and a binary copied alone.
 TEST(RenderModule, FoundInLibLoopscopeOfAPrefixAndNamedWhereLookedWhenAbsent) {
   const fs::path prefix = scratch().fresh("prefix");
   fs::create_directories(prefix / "bin");
   fs::create_directories(prefix / "lib/loopscope");
+  fs::create_directories(prefix / "share");
+  fs::create_directory_symlink(LOOPSCOPE_ASSET_DIR, prefix / "share/loopscope");
   const fs::path bin = prefix / "bin/loopscope";
   const fs::path built_module = fs::path(LOOPSCOPE_BIN).parent_path() / "loopscope-render.so";
   fs::copy_file(LOOPSCOPE_BIN, bin);
