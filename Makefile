@@ -24,8 +24,10 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-paper: build
-	bash scripts/paper.sh $(BUILD)/cli/loopscope outputs/paper
+# Only what the paper job runs: the binary and the drawing module it loads (not the tests).
+paper: configure
+	cmake --build $(BUILD) -j $(JOBS) --target loopscope
+	$(BUILD)/cli/loopscope paper --out outputs/paper
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -9,8 +9,9 @@ add_library(loopscope_cli_common STATIC assets.cpp executable_path.cpp exit_code
 target_link_libraries(loopscope_cli_common PUBLIC loopscope_sim_io CLI11::CLI11
                                            PRIVATE loopscope_options)
 
-add_executable(loopscope main.cpp render_module_loader.cpp merge_command.cpp network_command.cpp
-                         replay_command.cpp run_command.cpp sweep_command.cpp)
+add_executable(loopscope main.cpp render_module_loader.cpp child_process.cpp merge_command.cpp
+                         network_command.cpp paper_command.cpp replay_command.cpp run_command.cpp
+                         sweep_command.cpp)
 target_link_libraries(loopscope PRIVATE loopscope_cli_common loopscope_sim_io loopscope_sweep
                                         loopscope_replay CLI11::CLI11 Threads::Threads
                                         ${CMAKE_DL_LIBS} loopscope_options)

@@ -11,6 +11,7 @@
 #include "cli/command_line.h"
 #include "cli/merge_command.h"
 #include "cli/network_command.h"
+#include "cli/paper_command.h"
 #include "cli/render_module.h"
 #include "cli/render_module_loader.h"
 #include "cli/replay_command.h"
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
   CLI::App* sweep = loopscope::add_sweep_command(app, &sweep_options);
   loopscope::MergeCommandOptions merge_options;
   CLI::App* merge = loopscope::add_merge_command(app, &merge_options);
+  loopscope::PaperCommandOptions paper_options;
+  CLI::App* paper = loopscope::add_paper_command(app, &paper_options);
   // Listed here for --help; given, they went to the module above.
   for (const loopscope::DrawingCommand& c : loopscope::kDrawCommands) {
     app.add_subcommand(c.name, c.description)->allow_extras();
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
   if (replay->parsed()) return loopscope::replay_command(replay_options);
   if (sweep->parsed()) return loopscope::sweep_command(sweep_options);
   if (merge->parsed()) return loopscope::merge_command(merge_options);
+  if (paper->parsed()) return loopscope::paper_command(paper_options);
   if (network.generate->parsed()) return loopscope::network_generate_command(network_options);
   if (network.info->parsed()) return loopscope::network_info_command(network_options);
   return 2;

@@ -52,7 +52,7 @@ const BadArguments kBadArguments[] = {
     // The command line itself.
     {"no_subcommand", "", 2, "A subcommand is required"},
     {"unknown_subcommand", "frobnicate", 2,
-     "loopscope: unknown subcommand 'frobnicate' (one of: run replay sweep merge plot render "
+     "loopscope: unknown subcommand 'frobnicate' (one of: run replay sweep merge paper plot render "
      "network); see loopscope --help"},
     {"unknown_flag", "run --vehicels 5", 2,
      "The following arguments were not expected: 5 --vehicels"},
@@ -101,8 +101,7 @@ const BadArguments kBadArguments[] = {
      "cannot read /no/such/grid.json: No such file or directory"},
     {"sweep_bad_grid", "sweep --grid {data}/grids/bad/vehicles_twice.json --out {out}", 2,
      "vehicles_twice.json: vehicles: 15 is listed twice"},
-    {"sweep_grid_is_a_folder", "sweep --grid {data}/grids --out {out}", 1,
-     "grids: Is a directory"},
+    {"sweep_grid_is_a_folder", "sweep --grid {data}/grids --out {out}", 1, "grids: Is a directory"},
     // render
     {"render_no_subcommand", "render", 2, "A subcommand is required"},
     {"render_size_0x0", "render frames x.jsonl --size 0x0 -o {out}", 2,
