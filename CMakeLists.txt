@@ -50,8 +50,9 @@ find_package(pugixml REQUIRED)
 find_package(Threads REQUIRED)
 
 # Where the shipped assets live, for tests and benchmarks only: the binary finds them
-# relative to itself (cli/assets.h).
+# relative to itself (cli/assets.h), installed in P/share/loopscope/.
 set(LOOPSCOPE_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+install(DIRECTORY assets/ DESTINATION share/loopscope)
 
 # The layers, each only using the ones before it (docs/architecture.md).
 add_subdirectory(sim)
@@ -69,3 +70,6 @@ if(LOOPSCOPE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# `cpack` in the build folder: a .deb of what the rules above install (cmake/packaging.cmake).
+include(cmake/packaging.cmake)

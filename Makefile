@@ -1,7 +1,9 @@
 # Set-up is two commands on a fresh Debian 12 machine (see README.md):
 #   make paper   install what is missing, build, run the paper's job into outputs/paper/
 #   make test    install what is missing, build, run the whole test suite
+#   make package the .deb (cmake --install BUILD --prefix P installs by hand)
 # And what CI (.ci/run) adds:
+#   make test-install    the installed binary on its own, and the .deb
 #   make test-sanitize   the whole suite again, built by clang with ASan + UBSan
 #   make fuzz-smoke      a short bounded run of every libFuzzer target (FUZZ_SECONDS each)
 #   make test-slurm      the sharded sweep on a real one-node Slurm cluster and GNU parallel
@@ -11,7 +13,8 @@ CMAKE_FLAGS ?=
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps configure build paper test test-sanitize fuzz-smoke test-slurm bench clean format
+.PHONY: all deps configure build paper test test-install package test-sanitize fuzz-smoke test-slurm \
+        bench clean format
 
 all: build
 
@@ -31,6 +34,15 @@ paper: configure
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# cmake --install into a temporary prefix, moved; the paper job from it with the source and
+# build trees out of reach, the same bytes as the build tree's; the .deb and its Depends.
+test-install: build
+	bash tests/install/test-install.sh $(BUILD)
+
+# The .deb (build/loopscope_<version>_<arch>.deb; README.md "Use the .deb").
+package: build
+	cd $(BUILD) && cpack -G DEB
 
 # One clang build with ASan + UBSan serves both the sanitized suite and the fuzzers.
 $(SANITIZE_BUILD)/CMakeCache.txt: | deps

@@ -38,3 +38,27 @@ add_dependencies(loopscope loopscope-render)
 get_filename_component(loopscope_build_prefix ${CMAKE_CURRENT_BINARY_DIR} DIRECTORY)
 file(MAKE_DIRECTORY ${loopscope_build_prefix}/share)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/assets ${loopscope_build_prefix}/share/loopscope SYMBOLIC)
+
+# An installed prefix P: P/bin/loopscope, P/lib/loopscope/loopscope-render.so (where the loader
+# looks: cli/render_module_loader.h), P/share/loopscope/ (the assets, top-level CMakeLists.txt),
+# P/share/man/man1/loopscope.1. Fixed relative paths, not GNUInstallDirs': the binary finds
+# each of them relative to itself.
+install(TARGETS loopscope RUNTIME DESTINATION bin)
+install(TARGETS loopscope-render LIBRARY DESTINATION lib/loopscope)
+
+# The man page, from --help and --version (help2man) and loopscope.h2m's sections.
+find_program(LOOPSCOPE_HELP2MAN help2man)
+if(LOOPSCOPE_HELP2MAN)
+  add_custom_command(
+    OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/loopscope.1
+    COMMAND ${LOOPSCOPE_HELP2MAN} --no-info --section=1
+            "--name=routing loops in multi-agent vehicle rerouting"
+            --include=${CMAKE_CURRENT_SOURCE_DIR}/loopscope.h2m
+            --output=${CMAKE_CURRENT_BINARY_DIR}/loopscope.1 $<TARGET_FILE:loopscope>
+    DEPENDS loopscope ${CMAKE_CURRENT_SOURCE_DIR}/loopscope.h2m
+    COMMENT "Generating the man page loopscope.1 from loopscope --help")
+  add_custom_target(loopscope-man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/loopscope.1)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/loopscope.1 DESTINATION share/man/man1)
+else()
+  message(WARNING "help2man not found: no man page (scripts/install-deps.sh installs it)")
+endif()

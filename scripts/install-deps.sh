@@ -13,13 +13,16 @@ packages=(
   ffmpeg poppler-utils
   clang libclang-rt-14-dev llvm
   slurm-wlm munge parallel
+  help2man dpkg-dev file
 )
 # ffmpeg/ffprobe and pdftoppm are used only by tests, as independent checks. clang with
 # its sanitizer and libFuzzer runtimes (libclang-rt-14-dev) builds the ASan/UBSan suite
 # and the fuzzers that CI runs (make test-sanitize, make fuzz-smoke); llvm brings
 # llvm-symbolizer so their reports name files and lines. slurm-wlm (slurmctld, slurmd and the
 # client commands), munge and parallel run the cluster recipes in make test-slurm, which
-# starts its own daemons: the services the packages install are not used.
+# starts its own daemons: the services the packages install are not used. help2man writes the
+# man page from --help at build time; dpkg-dev's dpkg-shlibdeps (which needs file) computes
+# the .deb's Depends (cmake/packaging.cmake).
 
 missing=()
 for p in "${packages[@]}"; do
