@@ -8,6 +8,7 @@
 #include "cli/command_line.h"
 #include "cli/merge_command.h"
 #include "cli/network_command.h"
+#include "cli/paper_command.h"
 #include "cli/render_module.h"
 #include "cli/render_module_loader.h"
 #include "cli/replay_command.h"
@@ -35,6 +36,8 @@ int main(int argc, char** argv) {
   CLI::App* study = loopscope::add_study_command(app, &study_options);
   loopscope::ReportCommandOptions report_options;
   CLI::App* report = loopscope::add_report_command(app, &report_options);
+  loopscope::PaperCommandOptions paper_options;
+  CLI::App* paper = loopscope::add_paper_command(app, &paper_options);
   // Listed here for --help; given, they went to the module above.
   for (const loopscope::DrawingCommand& c : loopscope::kDrawCommands) {
     app.add_subcommand(c.name, c.description)->allow_extras();
@@ -49,6 +52,7 @@ int main(int argc, char** argv) {
   if (merge->parsed()) return loopscope::merge_command(merge_options);
   if (study->parsed()) return loopscope::study_command(study_options);
   if (report->parsed()) return loopscope::report_command(report_options);
+  if (paper->parsed()) return loopscope::paper_command(paper_options);
   if (network.generate->parsed()) return loopscope::network_generate_command(network_options);
   if (network.info->parsed()) return loopscope::network_info_command(network_options);
   if (network.import->parsed()) return loopscope::network_import_command(network_options);

@@ -14,6 +14,7 @@ packages=(
   clang libclang-rt-14-dev llvm
   slurm-wlm munge parallel
   libproj-dev libosmium2-dev libexpat1-dev libbz2-dev zlib1g-dev python3-osmnx
+  help2man dpkg-dev file
 )
 # ffmpeg/ffprobe and pdftoppm are used only by tests, as independent checks; so is chromium,
 # the real browser the report page and the loop videos' subtitles are opened in (headless,
@@ -26,7 +27,8 @@ packages=(
 # libproj-dev projects longitude/latitude networks to metres (sim/io/projection.h);
 # libosmium2-dev (with expat, bzip2, zlib) reads OpenStreetMap files for `network import`;
 # python3-osmnx is only the independent check its numbers were compared with
-# (tests/sim/io/osm_import_test.cpp).
+# (tests/sim/io/osm_import_test.cpp). help2man writes the man page from --help at build time; dpkg-dev's dpkg-shlibdeps (which needs file) computes
+# the .deb's Depends (cmake/packaging.cmake).
 
 missing=()
 for p in "${packages[@]}"; do

@@ -58,8 +58,7 @@ const BadArguments kBadArguments[] = {
     {"no_subcommand", "", 2, "A subcommand is required"},
     {"unknown_subcommand", "frobnicate", 2,
      "loopscope: unknown subcommand 'frobnicate' (one of: run, replay, sweep, merge, study, "
-     "report, plot, "
-     "render, network) (see loopscope --help)"},
+     "report, paper, plot, render, network) (see loopscope --help)"},
     {"unknown_flag", "run --vehicels 5", 2,
      "loopscope run: unknown option '--vehicels'; did you mean '--vehicles'? (see loopscope run "
      "--help)"},
