@@ -139,6 +139,17 @@ int info(const ReplayCommandOptions& o) {
                     {"nodes", h.network.node_count()},
                     {"arcs", h.network.arc_count()}};
     j["vehicles"] = h.vehicle_count();
+    // Each vehicle's trip, its nodes named as the network file names them.
+    const NodeNames names(h.network);
+    ojson trips = ojson::array();
+    for (size_t i = 0; i < h.scenario.vehicles.size(); ++i) {
+      const VehicleSpec& v = h.scenario.vehicles[i];
+      trips.push_back({{"vehicle", i},
+                       {"source", names(v.source)},
+                       {"destination", names(v.destination)},
+                       {"depart_s", v.depart_s}});
+    }
+    j["trips"] = std::move(trips);
     j["obstacles"] = h.scenario.obstacles.size();
     j["receive_events"] = h.receive_events;
     j["clip"] = header.contains("clip") ? header["clip"] : ojson(nullptr);

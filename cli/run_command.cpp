@@ -14,6 +14,8 @@
 #include "sim/engine.h"
 #include "sim/io/trace_format.h"
 #include "sim/io/trace_writer.h"
+#include "sim/node_names.h"
+#include "sim/sweep/records.h"
 
 namespace loopscope {
 
@@ -39,6 +41,8 @@ CLI::App* add_run_command(CLI::App& app, RunCommandOptions* o) {
       ->needs(trace);
   cmd->add_flag("--no-receive-events", o->no_receive_events, "Leave receive events out of traces");
   cmd->add_flag("--json", o->json, "Print a machine-readable summary");
+  cmd->add_option("--csv", o->csv,
+                  "Write every vehicle's results as CSV, the columns of a sweep's vehicles.csv");
   return cmd;
 }
 
@@ -59,10 +63,20 @@ std::string trace_path_for(const std::string& path, int config_id, bool several)
 }
 
 // The summary line's members (the trace's names), with the configuration first.
-nlohmann::ordered_json run_json(const Config& c, const RunMetrics& m) {
+nlohmann::ordered_json run_json(const Config& c, const RunMetrics& m, const NodeNames& names) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(trace_summary(m));
   j.erase("type");
   j.erase("t");
+  // Whose trip each row is: its source, destination and departure (node names as the
+  // network file gives them, sim/node_names.h).
+  if (j.contains("vehicles")) {
+    for (size_t i = 0; i < j["vehicles"].size() && i < m.vehicles.size(); ++i) {
+      const VehicleMetrics& v = m.vehicles[i];
+      j["vehicles"][i]["source"] = names(v.source);
+      j["vehicles"][i]["destination"] = names(v.destination);
+      j["vehicles"][i]["depart_s"] = v.depart_s;
+    }
+  }
   nlohmann::ordered_json out;
   out["config"] = c.id;
   out["name"] = c.name;
@@ -81,6 +95,25 @@ void print_table(const std::vector<Config>& configs, const std::vector<RunMetric
                 m.mean_encounters, m.mean_repeat_encounters, m.mean_backtracks,
                 100.0 * m.success_rate, m.messages);
   }
+}
+
+// Every vehicle of every run as rows of the sweep's vehicles.csv (sim/sweep/records.h):
+// `run` counts the configurations in the order they ran.
+Status write_vehicle_rows(const std::string& path, const DrawnScenario& draw,
+                          const std::vector<Config>& configs, const std::vector<RunMetrics>& runs) {
+  std::string text = vehicles_csv_header();
+  const NodeNames names(draw.network);
+  for (size_t k = 0; k < configs.size(); ++k) {
+    RunRecord r;
+    r.run = static_cast<int64_t>(k);
+    r.vehicles = draw.spec.vehicles;
+    r.obstacles = draw.spec.obstacles;
+    r.pattern = draw.spec.pattern;
+    r.trial = draw.settings.trial;
+    r.config = configs[k].id;
+    append_vehicles_csv_rows(r, runs[k].vehicles, &text, &names);
+  }
+  return write_file(path, text);
 }
 
 // One traced run into `path`. With --trace-vehicles the whole trace goes to a temporary file
@@ -157,6 +190,11 @@ int run_command(const RunCommandOptions& o) {
     runs.push_back(metrics);
   }
 
+  if (!o.csv.empty()) {
+    if (Status s = write_vehicle_rows(o.csv, draw, configs, runs); !s.ok()) {
+      return report_failure("run", s);
+    }
+  }
   if (o.json) {
     nlohmann::ordered_json out;
     out["network"] = {{"path", draw.network_path},
@@ -166,8 +204,9 @@ int run_command(const RunCommandOptions& o) {
     out["seed"] = draw.settings.seed;
     out["scenario"] = nlohmann::ordered_json::parse(trace_scenario(draw.draw()));
     out["runs"] = nlohmann::ordered_json::array();
+    const NodeNames names(network);
     for (size_t k = 0; k < configs.size(); ++k)
-      out["runs"].push_back(run_json(configs[k], runs[k]));
+      out["runs"].push_back(run_json(configs[k], runs[k], names));
     std::cout << json_text(out, 2) << "\n";
   } else {
     std::printf(

@@ -19,6 +19,7 @@ struct RunCommandOptions {
   std::vector<int> trace_vehicles;  // empty: every vehicle's events
   bool no_receive_events = false;
   bool json = false;
+  std::string csv;              // empty: none; else every vehicle's row (vehicles.csv columns)
   bool print_scenario = false;  // print the resolved scenario file and run nothing
 };
 

@@ -332,6 +332,9 @@ RunMetrics Engine::Impl::results() {
   result.vehicles.reserve(vehicles.size());
   for (Vehicle& v : vehicles) {
     v.metrics.detour_s = v.metrics.travel_s - free_flow_s(v.source, v.destination);
+    v.metrics.source = v.source;
+    v.metrics.destination = v.destination;
+    v.metrics.depart_s = v.depart_s;
     result.vehicles.push_back(v.metrics);
   }
   result.messages = messages;

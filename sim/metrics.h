@@ -17,6 +17,10 @@ struct VehicleMetrics {
   // The harm of false reports (docs/model.md, "False reports and trust"):
   double detour_s = 0.0;     // travel_s - the free-flow time of its trip
   int false_avoidances = 0;  // false reports it believed (so avoided an open node)
+  // Its trip, as drawn (sim/scenario.h's VehicleSpec), so a row of results says whose it is.
+  int source = 0;
+  int destination = 0;
+  double depart_s = 0.0;
 };
 
 struct RunMetrics {

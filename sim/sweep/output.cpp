@@ -103,12 +103,13 @@ Status open_checkpoint(const std::string& dir, const SweepManifest& manifest, bo
 
 // Formatting the rows is most of the writing work: it happens on the worker threads, and
 // the per-vehicle values are dropped before a cell waits for its turn.
-void prepare_rows(const SweepGrid& grid, CellResult& cell) {
+void prepare_rows(const SweepGrid& grid, uint64_t master_seed, const NodeNames& names,
+                  CellResult& cell) {
   std::string runs_text, vehicles_text;
-  const std::vector<RunRecord> cell_runs = cell_records(grid, cell);
+  const std::vector<RunRecord> cell_runs = cell_records(grid, cell, master_seed);
   for (size_t k = 0; k < cell_runs.size(); ++k) {
     append_runs_csv_row(grid, cell_runs[k], &runs_text);
-    append_vehicles_csv_rows(cell_runs[k], cell.runs[k].vehicles, &vehicles_text);
+    append_vehicles_csv_rows(cell_runs[k], cell.runs[k].vehicles, &vehicles_text, &names);
     std::vector<VehicleMetrics>().swap(cell.runs[k].vehicles);
   }
   cell.prepared = {std::move(runs_text), std::move(vehicles_text)};
@@ -164,7 +165,10 @@ Status write_sweep(const Network& network, const SweepGrid& grid, const SweepRun
   if (options.runs_done) options.runs_done->fetch_add(checkpoint->runs_done());
 
   SweepRunOptions run_options = options;
-  run_options.prepare = [&grid](CellResult& cell) { prepare_rows(grid, cell); };
+  const NodeNames names(network);
+  run_options.prepare = [&grid, &names, seed = options.seed](CellResult& cell) {
+    prepare_rows(grid, seed, names, cell);
+  };
   run_options.skip_cell = [&checkpoint](int64_t cell) { return checkpoint->has_cell(cell); };
   // The checkpoint records each row's cell, so cells go there as they finish: a stop loses
   // none. The final files are written in grid order from it.

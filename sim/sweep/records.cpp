@@ -1,7 +1,16 @@
 #include "sim/sweep/records.h"
 
-#include "sim/config.h"
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
 #include "sim/base/csv.h"
+#include "sim/base/json_text.h"
+#include "sim/config.h"
+#include "sim/scenario_file.h"
 
 namespace loopscope {
 
@@ -25,11 +34,47 @@ constexpr const char* kRunsColumns[] = {"run",
                                         "mean_distance_m",
                                         "success_rate",
                                         "messages",
-                                        "message_bytes"};
+                                        "message_bytes",
+                                        "master_seed",
+                                        "command"};
 constexpr const char* kVehicleColumns[] = {
-    "run",        "vehicles",          "obstacles",  "pattern",    "trial",
-    "config",     "vehicle",           "travel_s",   "wait_s",     "recalculations",
-    "encounters", "repeat_encounters", "backtracks", "distance_m", "finished"};
+    "run",        "vehicles",   "obstacles", "pattern",        "trial",       "config",
+    "vehicle",    "travel_s",   "wait_s",    "recalculations", "encounters",  "repeat_encounters",
+    "backtracks", "distance_m", "finished",  "source",         "destination", "depart_s"};
+
+// The scenario's keys as dotted names ("memory.policy") and their JSON values.
+void flatten(const nlohmann::json& j, const std::string& prefix,
+             std::map<std::string, std::string>* out) {
+  for (const auto& [key, value] : j.items()) {
+    const std::string name = prefix.empty() ? key : prefix + "." + key;
+    if (value.is_object()) {
+      flatten(value, name, out);
+    } else {
+      (*out)[name] = json_text(value);
+    }
+  }
+}
+
+std::map<std::string, std::string> scenario_keys(const ScenarioSettings& settings) {
+  std::map<std::string, std::string> keys;
+  flatten(nlohmann::json::parse(scenario_json(settings, -1)), "", &keys);
+  return keys;
+}
+
+// A --set VALUE as a shell word: a JSON string bare when it reads back as that string.
+std::string shell_word(const std::string& json_value) {
+  std::string word = json_value;
+  if (word.size() >= 2 && word.front() == '"')
+    word = nlohmann::json::parse(word).get<std::string>();
+  for (char c : word) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && !std::strchr("._-/+:,=", c)) {
+      std::string quoted = "'";
+      for (char d : word) quoted += d == '\'' ? std::string("'\\''") : std::string(1, d);
+      return quoted + "'";
+    }
+  }
+  return word;
+}
 
 template <size_t N>
 std::string header_of(const char* const (&columns)[N]) {
@@ -39,7 +84,8 @@ std::string header_of(const char* const (&columns)[N]) {
 }
 }  // namespace
 
-std::vector<RunRecord> cell_records(const SweepGrid& grid, const CellResult& result) {
+std::vector<RunRecord> cell_records(const SweepGrid& grid, const CellResult& result,
+                                    uint64_t master_seed) {
   std::vector<RunRecord> records;
   const auto configs = static_cast<int64_t>(grid.configs.size());
   for (size_t k = 0; k < result.runs.size(); ++k) {
@@ -53,6 +99,7 @@ std::vector<RunRecord> cell_records(const SweepGrid& grid, const CellResult& res
     r.trial = result.cell.trial;
     r.config = grid.configs[k];
     r.seed = result.seed;
+    r.master_seed = master_seed;
     r.metrics = result.runs[k];
     // Release the per-vehicle values (clear() would keep their storage): a 100,000-run sweep
     // keeps its records for the tables, and only vehicles.csv needs the vehicles.
@@ -92,6 +139,34 @@ void append_runs_csv_row(const RunRecord& r, std::string* out) {
   append_runs_csv_row(SweepGrid{}, r, out);
 }
 
+std::string run_command_line(const SweepGrid& grid, const RunRecord& r) {
+  std::string line = "loopscope run --seed " + std::to_string(r.master_seed) + " --vehicles " +
+                     std::to_string(r.vehicles) + " --obstacles " + std::to_string(r.obstacles) +
+                     " --pattern " + pattern_name(r.pattern) + " --trial " +
+                     std::to_string(r.trial) + " --config " + std::to_string(r.config);
+  // Every other key the cell's scenario gives a value the paper's does not: the grid's base
+  // scenario, its departure window, and the values of its varied keys for this row.
+  ScenarioSettings cell = grid.scenario;
+  cell.spec.max_depart_s = grid.max_depart_s;
+  const std::vector<std::string> values = grid.variant_values(r.variant);
+  for (size_t k = 0; k < values.size(); ++k) {
+    if (!set_scenario_key(&cell, grid.vary[k].key, values[k]).ok()) continue;
+  }
+  static const std::map<std::string, std::string> paper = scenario_keys(ScenarioSettings{});
+  // The flags above say these; a run's network is its --network.
+  static const char* const kOwnFlags[] = {"format",   "version",   "seed",    "trial",
+                                          "vehicles", "obstacles", "pattern", "network"};
+  if (!cell.network.empty())
+    line += " --network " + shell_word(nlohmann::json(cell.network).dump());
+  for (const auto& [key, value] : scenario_keys(cell)) {
+    if (std::find(std::begin(kOwnFlags), std::end(kOwnFlags), key) != std::end(kOwnFlags)) continue;
+    const auto it = paper.find(key);
+    if (it != paper.end() && it->second == value) continue;
+    line += " --set " + key + "=" + shell_word(value);
+  }
+  return line;
+}
+
 void append_runs_csv_row(const SweepGrid& grid, const RunRecord& r, std::string* out) {
   const RunMetrics& m = r.metrics;
   CsvLine line;
@@ -104,11 +179,12 @@ void append_runs_csv_row(const SweepGrid& grid, const RunRecord& r, std::string*
   line.add(m.end_s).add(m.mean_travel_s).add(m.mean_wait_s).add(m.mean_recalculations);
   line.add(m.mean_encounters).add(m.mean_repeat_encounters).add(m.mean_backtracks);
   line.add(m.mean_distance_m).add(m.success_rate).add(m.messages).add(m.message_bytes);
+  line.add(r.master_seed).add(run_command_line(grid, r));
   out->append(line.str());
 }
 
 void append_vehicles_csv_rows(const RunRecord& r, std::span<const VehicleMetrics> vehicles,
-                              std::string* out) {
+                              std::string* out, const NodeNames* names) {
   for (size_t i = 0; i < vehicles.size(); ++i) {
     const VehicleMetrics& v = vehicles[i];
     CsvLine line;
@@ -116,6 +192,8 @@ void append_vehicles_csv_rows(const RunRecord& r, std::span<const VehicleMetrics
     line.add(r.config).add(static_cast<int64_t>(i)).add(v.travel_s).add(v.wait_s);
     line.add(v.recalculations).add(v.encounters).add(v.repeat_encounters).add(v.backtracks);
     line.add(v.distance_m).add(v.finished ? 1 : 0);
+    line.add(names ? (*names)(v.source) : std::to_string(v.source));
+    line.add(names ? (*names)(v.destination) : std::to_string(v.destination)).add(v.depart_s);
     out->append(line.str());
   }
 }
@@ -165,13 +243,13 @@ Status parse_runs_table(const CsvTable& table, const std::string& name,
       split_csv_line(std::string_view(header).substr(0, header.size() - 1));
   if (table.header.size() != expected.size()) {
     return Status::Corrupt(name + ":1: not a runs.csv header (" +
-                         std::to_string(table.header.size()) + " columns, expected " +
-                         std::to_string(expected.size()) + ")");
+                           std::to_string(table.header.size()) + " columns, expected " +
+                           std::to_string(expected.size()) + ")");
   }
   for (size_t c = 0; c < expected.size(); ++c) {
     if (table.header[c] != expected[c]) {
       return Status::Corrupt(name + ":1: column " + std::to_string(c + 1) + " is '" +
-                           table.header[c] + "', expected '" + std::string(expected[c]) + "'");
+                             table.header[c] + "', expected '" + std::string(expected[c]) + "'");
     }
   }
   std::vector<RunRecord> records;
@@ -187,7 +265,7 @@ Status parse_runs_table(const CsvTable& table, const std::string& name,
       if (s.ok()) {
         if (v < INT32_MIN || v > INT32_MAX) {
           return Status::Corrupt(name + ":" + std::to_string(line) + ": field '" +
-                               std::string(expected[col]) + "': out of range");
+                                 std::string(expected[col]) + "': out of range");
         }
         *target = static_cast<std::remove_pointer_t<decltype(target)>>(v);
       }
@@ -203,13 +281,13 @@ Status parse_runs_table(const CsvTable& table, const std::string& name,
     if (s = int_field(3, &r.obstacles); !s.ok()) return s;
     if (!parse_pattern(f[4], &r.pattern)) {
       return Status::Corrupt(name + ":" + std::to_string(line) + ": field 'pattern': '" + f[4] +
-                           "' is not left-right or random");
+                             "' is not left-right or random");
     }
     if (s = int_field(5, &r.trial); !s.ok()) return s;
     if (s = int_field(6, &r.config); !s.ok()) return s;
     if (r.config < 1 || r.config > kConfigCount || f[7] != config_by_id(r.config).name) {
       return Status::Corrupt(name + ":" + std::to_string(line) + ": field 'config_name': '" + f[7] +
-                           "' does not name configuration '" + f[6] + "'");
+                             "' does not name configuration '" + f[6] + "'");
     }
     if (s = csv_uint(f[8], name, line, expected[8], &r.seed); !s.ok()) return s;
     double* doubles[] = {
@@ -221,6 +299,7 @@ Status parse_runs_table(const CsvTable& table, const std::string& name,
     }
     if (s = int_field(18, &m.messages); !s.ok()) return s;
     if (s = int_field(19, &m.message_bytes); !s.ok()) return s;
+    if (s = csv_uint(f[20], name, line, expected[20], &r.master_seed); !s.ok()) return s;
     records.push_back(std::move(r));
   }
   *out = std::move(records);

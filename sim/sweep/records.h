@@ -10,9 +10,10 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/metrics.h"
-#include "sim/scenario.h"
 #include "sim/base/status.h"
+#include "sim/metrics.h"
+#include "sim/node_names.h"
+#include "sim/scenario.h"
 #include "sim/sweep/grid.h"
 #include "sim/sweep/runner.h"
 
@@ -29,12 +30,18 @@ struct RunRecord {
   int64_t variant = 0;  // of a grid that varies scenario keys (its columns follow trial)
   int trial = 0;
   int config = 0;
-  uint64_t seed = 0;
+  uint64_t seed = 0;         // the cell's seed, derived from the master seed (docs/sweep.md)
+  uint64_t master_seed = 0;  // the sweep's --seed: with the row's fields, what `run` needs
   RunMetrics metrics;
 };
 
 // The records of one finished cell, in configuration order (metrics without vehicles).
-std::vector<RunRecord> cell_records(const SweepGrid& grid, const CellResult& result);
+std::vector<RunRecord> cell_records(const SweepGrid& grid, const CellResult& result,
+                                    uint64_t master_seed);
+
+// The `loopscope run ...` command line that re-runs the row exactly: its master seed, cell,
+// trial and configuration, and --set for every scenario key whose value is not the paper's.
+std::string run_command_line(const SweepGrid& grid, const RunRecord& record);
 
 // The paper's grid (no varied keys); with `grid`, a column per varied key after `trial`.
 std::string runs_csv_header();
@@ -42,8 +49,9 @@ std::string runs_csv_header(const SweepGrid& grid);
 void append_runs_csv_row(const RunRecord& record, std::string* out);
 void append_runs_csv_row(const SweepGrid& grid, const RunRecord& record, std::string* out);
 std::string vehicles_csv_header();
+// Sources and destinations by `names` (sim/node_names.h), else by index.
 void append_vehicles_csv_rows(const RunRecord& record, std::span<const VehicleMetrics> vehicles,
-                              std::string* out);
+                              std::string* out, const NodeNames* names = nullptr);
 
 // Parses runs.csv; the header must be runs_csv_header(). Messages name the file, line and
 // field.

@@ -38,6 +38,11 @@ TEST(ReplayCommand, InfoDescribesTheTrace) {
   EXPECT_EQ(j["event_types"]["receive"], 2);
   EXPECT_EQ(j["config"]["id"], 6);
   EXPECT_EQ(j["end_s"], 41.0);
+  // Each vehicle's trip, as the header draws it.
+  ASSERT_EQ(j["trips"].size(), 2u);
+  EXPECT_EQ(j["trips"][1]["vehicle"], 1);
+  EXPECT_EQ(j["trips"][0]["source"], "0");
+  EXPECT_EQ(j["trips"][1]["depart_s"], 1.0);
   const auto text = run_loopscope("replay info " + trace("two_c6.jsonl"));
   ASSERT_EQ(text.exit_code, 0);
   EXPECT_NE(text.out.find("reroute-memory"), std::string::npos) << text.out;

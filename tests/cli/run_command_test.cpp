@@ -2,6 +2,10 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -56,6 +60,40 @@ TEST(RunCommand, WritesTraceAndOneFilePerConfigurationWithAll) {
   for (int id = 1; id <= 6; ++id) {
     EXPECT_TRUE(fs::exists(scratch("all.c" + std::to_string(id) + ".jsonl"))) << id;
   }
+}
+
+TEST(RunCommand, CsvHasEveryVehicleOfEveryRunAsTheSweepsVehiclesCsvDoes) {
+  const fs::path csv = scratch("run.csv");
+  fs::remove(csv);
+  const auto r = run_loopscope("run --config all --seed 3 --vehicles 7 --obstacles 4 --csv " +
+                               csv.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line,
+            "run,vehicles,obstacles,pattern,trial,config,vehicle,travel_s,wait_s,recalculations,"
+            "encounters,repeat_encounters,backtracks,distance_m,finished,source,destination,"
+            "depart_s");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 18u) << line;
+    const int run = std::stoi(f[0]), vehicle = std::stoi(f[6]);
+    const auto& v = j["runs"][run]["vehicles"][vehicle];
+    EXPECT_EQ(std::stoi(f[5]), j["runs"][run]["config"].get<int>());
+    EXPECT_EQ(std::stod(f[7]), v["travel_s"].get<double>()) << line;
+    // The same trip in both: the table and --json name its ends and its departure alike.
+    EXPECT_EQ(f[15], v["source"].get<std::string>()) << line;
+    EXPECT_EQ(f[16], v["destination"].get<std::string>()) << line;
+    EXPECT_EQ(std::stod(f[17]), v["depart_s"].get<double>()) << line;
+    EXPECT_LE(v["depart_s"].get<double>(), 10.0);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 6 * 7);
 }
 
 TEST(RunCommand, BadArgumentsAreUsageErrorsWithExitTwo) {

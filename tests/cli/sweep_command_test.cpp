@@ -1,8 +1,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "tests/cli/cli_support.h"
 
@@ -91,6 +98,64 @@ TEST(SweepCommand, AGridVariesScenarioKeysInNamedColumnsOnAnyThreadCount) {
     EXPECT_EQ(slurp(e.path().string()), slurp((dir / "b" / e.path().filename()).string()))
         << e.path().filename();
   }
+}
+
+// The fields of a CSV line without quoted fields.
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
+  return out;
+}
+
+TEST(SweepCommand, EveryRowsCommandRerunsItExactly) {
+  // A grid with a base scenario and varied keys, under a master seed other than 1: the row's
+  // cell seed alone (its `seed`) would give another run.
+  const fs::path dir = scratch("rerun");
+  fs::create_directories(dir);
+  std::ofstream(dir / "grid.json")
+      << R"({"vehicles":[9],"obstacles":[5],"patterns":["random"],"trials":2,"configs":[4,6],
+            "scenario":{"horizon_s":120},"vary":{"memory.capacity":[1,null]}})";
+  ASSERT_EQ(run_loopscope("sweep --seed 7 --grid " + (dir / "grid.json").string() + " --out " +
+                          (dir / "out").string())
+                .exit_code,
+            0);
+  std::ifstream in(dir / "out" / "runs.csv");
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = fields_of(line);
+  const auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  ASSERT_EQ(header.back(), "command");
+  ASSERT_LT(column("master_seed"), header.size());
+  int rows = 0;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = fields_of(line);
+    ASSERT_EQ(f.size(), header.size()) << line;
+    EXPECT_EQ(f[column("master_seed")], "7");
+    const std::string command = f.back();
+    ASSERT_EQ(command.rfind("loopscope run ", 0), 0u) << command;
+    const auto r = run_loopscope(command.substr(std::string("loopscope ").size()) + " --json");
+    ASSERT_EQ(r.exit_code, 0) << command << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out)["runs"][0];
+    EXPECT_EQ(j["mean"]["travel_s"].get<double>(), std::stod(f[column("mean_travel_s")]))
+        << command;
+    EXPECT_EQ(j["mean"]["wait_s"].get<double>(), std::stod(f[column("mean_wait_s")])) << command;
+    EXPECT_EQ(j["end_s"].get<double>(), std::stod(f[column("end_s")])) << command;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2 * 2 * 2);  // 2 variants x 2 trials x 2 configs
+  // The paper's grid says nothing but the flags: no --set of a paper default.
+  ASSERT_EQ(run_loopscope("sweep --vehicles 5 --obstacles 2 --trials 1 --configs 1 --out " +
+                          (dir / "plain").string())
+                .exit_code,
+            0);
+  const std::string plain = slurp((dir / "plain" / "runs.csv").string());
+  EXPECT_NE(plain.find(",loopscope run --seed 1 --vehicles 5 --obstacles 2 --pattern left-right "
+                       "--trial 0 --config 1\n"),
+            std::string::npos)
+      << plain;
 }
 
 TEST(SweepCommand, BadFlagsAreUsageErrors) {

@@ -252,8 +252,8 @@ TEST(SweepCsv, AnotherFileIsNotTakenForTheSweeps) {
 TEST(SweepCsv, BadFieldNamesFileLineAndColumn) {
   const fs::path dir = testing::scratch_dir("csv_bad");
   std::string text = vehicles_csv_header();
-  text += "0,3,2,left-right,0,1,0,23.5,0,0,0,0,0,400,1\n";
-  text += "0,3,2,left-right,0,1,1,fast,0,0,0,0,0,400,1\n";
+  text += "0,3,2,left-right,0,1,0,23.5,0,0,0,0,0,400,1,0,1,0\n";
+  text += "0,3,2,left-right,0,1,1,fast,0,0,0,0,0,400,1,0,1,0\n";
   const std::string path = write_file(dir, "vehicles.csv", text);
   std::vector<SweepSample> samples;
   const Status s = read_vehicle_samples(path, ChartMetric::kTravel, &samples);
@@ -261,7 +261,8 @@ TEST(SweepCsv, BadFieldNamesFileLineAndColumn) {
   EXPECT_NE(s.message().find(path + ":3:"), std::string::npos) << s.message();
   EXPECT_NE(s.message().find("travel_s"), std::string::npos) << s.message();
 
-  std::string bad_config = vehicles_csv_header() + "0,3,2,left-right,0,9,0,23.5,0,0,0,0,0,400,1\n";
+  std::string bad_config =
+      vehicles_csv_header() + "0,3,2,left-right,0,9,0,23.5,0,0,0,0,0,400,1,0,1,0\n";
   const std::string path2 = write_file(dir, "config.csv", bad_config);
   const Status c = read_vehicle_samples(path2, ChartMetric::kTravel, &samples);
   ASSERT_FALSE(c.ok());

@@ -6,8 +6,8 @@
 
 #include "sim/base/csv.h"
 #include "sim/sweep/checkpoint.h"
-#include "sim/sweep/records.h"
 #include "sim/sweep/output.h"
+#include "sim/sweep/records.h"
 #include "tests/sim/sweep/sweep_test_support.h"
 
 namespace loopscope {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "sim/sweep/findings.h"
 #include "sim/sweep/comparison.h"
+#include "sim/sweep/findings.h"
 #include "tests/sim/sweep/sweep_test_support.h"
 
 namespace loopscope {

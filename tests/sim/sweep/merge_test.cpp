@@ -127,9 +127,11 @@ TEST_F(SweepMergeErrors, TruncatedVehiclesNamesFileAndLine) {
 TEST_F(SweepMergeErrors, CorruptNumberNamesFileLineAndField) {
   const fs::path runs = fs::path(dirs_[0]) / "runs.csv";
   std::string text = read_file(runs);
+  // message_bytes is the 20th field; the row's command line (the last) has no commas here.
   const size_t line2 = text.find('\n') + 1;
-  const size_t last_comma = text.rfind(',', text.find('\n', line2));
-  text.replace(last_comma + 1, text.find('\n', line2) - last_comma - 1, "x");
+  size_t at = line2;
+  for (int field = 0; field < 19; ++field) at = text.find(',', at) + 1;
+  text.replace(at, text.find(',', at) - at, "x");
   write_file(runs, text);
   expect_refused(dirs_, runs.string() + ":2: field 'message_bytes': 'x' is not an integer");
 }

@@ -120,8 +120,21 @@ TEST(SweepCsv, VehicleRowsOnePerVehicle) {
   EXPECT_EQ(t.rows[1][kVehiclesCsvRunColumn], "17");
   EXPECT_EQ(t.rows[1][kVehiclesCsvVehicleColumn], "1");
   EXPECT_EQ(t.rows[1][7], "300");
-  EXPECT_EQ(t.rows[2].back(), "1");
-  EXPECT_EQ(t.rows[1].back(), "0");
+  EXPECT_EQ(t.rows[2][14], "1");
+  EXPECT_EQ(t.rows[1][14], "0");
+  // Whose trip: source, destination (by index without names) and departure.
+  ASSERT_EQ(t.header.size(), 18u);
+  EXPECT_EQ(t.header[15], "source");
+  EXPECT_EQ(t.header[17], "depart_s");
+  v[2].source = 4;
+  v[2].destination = 9;
+  v[2].depart_s = 2.5;
+  std::string named;
+  append_vehicles_csv_rows(r, v, &named);
+  ASSERT_TRUE(parse_csv(vehicles_csv_header() + named, "v.csv", &t).ok());
+  EXPECT_EQ(t.rows[2][15], "4");
+  EXPECT_EQ(t.rows[2][16], "9");
+  EXPECT_EQ(t.rows[2][17], "2.5");
 }
 
 }  // namespace

@@ -86,8 +86,9 @@ TEST(SweepTables, TablesUseThePapersColumnOrder) {
   EXPECT_LT(md.find("Obs (2)"), md.find("Self (4)"));
   EXPECT_LT(md.find("Self (4)"), md.find("Self+OMM (6)"));
   EXPECT_NE(
-      md.find("| 15 | 6 | Rand | 120.5 | 0% | 0.0 | 0.0 | 140.5 | 25% | 1.0 | 4.0 | 160.5 | 0% | 1.0 "
-              "| 6.0 |"),
+      md.find(
+          "| 15 | 6 | Rand | 120.5 | 0% | 0.0 | 0.0 | 140.5 | 25% | 1.0 | 4.0 | 160.5 | 0% | 1.0 "
+          "| 6.0 |"),
       std::string::npos)
       << md;
   const std::string tex = table1_tex(t);
@@ -98,8 +99,7 @@ TEST(SweepTables, TablesUseThePapersColumnOrder) {
   const std::string summary = summary_md(t);
   EXPECT_NE(summary.find("| Configuration | Travel time (s) | Unfinished |"), std::string::npos)
       << summary;
-  EXPECT_NE(summary.find("| 4. reroute-no-memory | 90.50 | 25.0% |"), std::string::npos)
-      << summary;
+  EXPECT_NE(summary.find("| 4. reroute-no-memory | 90.50 | 25.0% |"), std::string::npos) << summary;
 }
 
 TEST(SweepTables, RefusesAnIncompleteSetOfRuns) {
