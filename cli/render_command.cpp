@@ -69,6 +69,9 @@ RenderCommand add_render_command(CLI::App& app, RenderFramesOptions* f, RenderFi
   out.frames = cmd->add_subcommand("frames", "Write frame_00000.png ... of a stretch of a trace");
   add_frame_sequence_options(out.frames, f);
   out.frames->add_option("-o,--out", f->out, "Output directory")->required();
+  out.frames->add_flag("--overwrite", f->overwrite,
+                       "Write into a folder that is not empty: its frame_*.png files are removed "
+                       "first, anything else stays");
 
   if (v) {
     out.video = cmd->add_subcommand("video", "Encode a stretch of a trace as an MP4 (H.264)");
@@ -286,6 +289,10 @@ Status render_frames_job(const RenderFramesOptions& o, const std::string& comman
 }
 
 int render_frames_command(const RenderFramesOptions& o) {
+  if (Status s = prepare_frame_folder(o.out, o.overwrite); !s.ok()) {
+    return fail(
+        s.suffixed(" (--overwrite removes the frame_*.png files there and keeps the rest)"));
+  }
   FrameJob job;
   if (Status s = render_frames_job(o, "render frames", false, folder_of(o.out), &job); !s.ok()) {
     return fail(s);

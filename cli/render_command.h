@@ -17,6 +17,7 @@ namespace loopscope {
 struct RenderFramesOptions {
   std::string trace;
   std::string out;
+  bool overwrite = false;  // frames: replace an earlier run's frame files in `out`
   double fps = 30.0;
   double speed = 10.0;  // sim seconds a video second
   double from_s = 0.0;

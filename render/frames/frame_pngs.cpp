@@ -1,8 +1,10 @@
 #include "render/frames/frame_pngs.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
+#include <vector>
 
 #include "render/png/png_io.h"
 #include "sim/base/file_io.h"
@@ -15,6 +17,30 @@ std::string frame_file_name(int index, int count) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "frame_%0*d.png", digits, index);
   return buf;
+}
+
+bool is_frame_file_name(std::string_view name) {
+  constexpr std::string_view kPrefix = "frame_", kSuffix = ".png";
+  if (name.size() <= kPrefix.size() + kSuffix.size() || !name.starts_with(kPrefix) ||
+      !name.ends_with(kSuffix)) {
+    return false;
+  }
+  const std::string_view digits = name.substr(kPrefix.size(), name.size() - 10);
+  return std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+Status prepare_frame_folder(const std::string& dir, bool overwrite) {
+  const std::vector<std::string> held =
+      entries_matching(dir, [](std::string_view) { return true; });
+  if (held.empty()) return Status::Ok();
+  if (!overwrite) {
+    std::string list;
+    for (size_t k = 0; k < held.size() && k < 3; ++k) list += (k ? ", " : "") + held[k];
+    if (held.size() > 3) list += ", ... (" + std::to_string(held.size()) + " in all)";
+    return Status::InvalidArgument(dir + " is not empty (" + list +
+                                   "): an earlier run's frames would mix with these");
+  }
+  return remove_entries(dir, entries_matching(dir, is_frame_file_name));
 }
 
 Status write_frame_pngs(const Timeline& timeline, const FontSet& fonts,

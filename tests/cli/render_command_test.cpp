@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "tests/cli/cli_support.h"
 
@@ -58,6 +59,30 @@ TEST(RenderFrames, WritesNumberedPngsWithoutADisplay) {
   }
   EXPECT_FALSE(fs::exists(out / "frame_00005.png"));
   EXPECT_EQ(r.err.find("frames 5/5"), std::string::npos) << "no progress line when not a terminal";
+}
+
+TEST(RenderFrames, AFolderWithFilesIsRefusedUnlessOverwriteWhichClearsOnlyFrames) {
+  const fs::path out = scratch("refill");
+  const std::string render = "render frames " + trace("render_loop") + " --fps 4 --speed 1 " +
+                             "--size 97x55 --from 10 -o " + out.string();
+  // An earlier run of 9 frames, and a file of the user's.
+  ASSERT_EQ(run_loopscope(render + " --to 12").exit_code, 0);
+  ASSERT_TRUE(fs::exists(out / "frame_00008.png"));
+  std::ofstream(out / "notes.txt") << "mine";
+  auto r = run_loopscope(render + " --to 11");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(out.string() + " is not empty (frame_00000.png, frame_00001.png, "
+                                      "frame_00002.png, ... (10 in all)): an earlier run's frames "
+                                      "would mix with these (--overwrite removes"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::exists(out / "frame_00008.png")) << "nothing touched";
+  r = run_loopscope(render + " --to 11 --overwrite");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote 5 frames"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "frame_00004.png"));
+  EXPECT_FALSE(fs::exists(out / "frame_00005.png")) << "the earlier run's frames are gone";
+  EXPECT_EQ(slurp((out / "notes.txt").string()), "mine");
 }
 
 TEST(RenderFrames, TheSameBytesOnAnyThreadCountBackendAside) {

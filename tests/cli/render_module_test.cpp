@@ -64,7 +64,10 @@ TEST(RenderModule, OnlyTheGlBackendLoadsOsMesa) {
   EXPECT_TRUE(has(cairo, "libcairo"));
   EXPECT_FALSE(has(cairo, "libOSMesa")) << "Cairo frames need no GL";
   EXPECT_FALSE(has(cairo, "libLLVM"));
-  const std::string gl = loaded_libraries("", frames + " --backend gl");
+  // Into a folder of its own: a frames folder that holds a run's frames is refused.
+  const std::string gl_frames =
+      "render frames " + trace() + kSmall + "-o " + scratch().fresh("lazy_gl").string();
+  const std::string gl = loaded_libraries("", gl_frames + " --backend gl");
   EXPECT_TRUE(has(gl, "libOSMesa"));
 }
 
