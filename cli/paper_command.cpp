@@ -118,7 +118,8 @@ PaperPart studies_part(const std::string& out) {
   for (const std::string& file : entries_matching(dir, is_study)) {
     const std::string name = file.substr(0, file.size() - 5);
     part.steps.push_back(
-        {{"study", dir + "/" + file, "--out", out + "/studies/" + name, "--quiet"}, ""});
+        {{"study", dir + "/" + file, "--out", out + "/studies/" + name, "--quiet", "--overwrite"},
+         ""});
   }
   return part;
 }

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli/assets.h"
@@ -61,6 +63,33 @@ Status load_study_network(const StudySpec& spec, Network* network) {
   return load_network(path, network);
 }
 
+// The files a study writes in its folder: study.csv, summary.md and its charts.
+bool is_study_file(std::string_view name) {
+  if (name == "study.csv" || name == "summary.md") return true;
+  for (const StudyChart& chart : kCharts) {
+    for (const char* ext : {".png", ".pdf"}) {
+      if (name == std::string(chart.file) + ext) return true;
+    }
+  }
+  return false;
+}
+
+// A folder that holds files would mix them with this study's (another study's harm charts
+// beside this one's results): refused unless `overwrite`, which removes a study's files only.
+Status prepare_study_folder(const std::string& dir, bool overwrite) {
+  const std::vector<std::string> held =
+      entries_matching(dir, [](std::string_view) { return true; });
+  if (held.empty()) return Status::Ok();
+  if (overwrite) return remove_entries(dir, entries_matching(dir, is_study_file));
+  std::string list;
+  for (size_t k = 0; k < held.size() && k < 3; ++k) list += (k ? ", " : "") + held[k];
+  if (held.size() > 3) list += ", ... (" + std::to_string(held.size()) + " in all)";
+  return Status::InvalidArgument(dir + " is not empty (" + list +
+                                 "): an earlier run's files would mix with this study's "
+                                 "(--overwrite removes study.csv, summary.md and the charts "
+                                 "there and keeps the rest)");
+}
+
 }  // namespace
 
 CLI::App* add_study_command(CLI::App& app, StudyCommandOptions* o) {
@@ -72,6 +101,8 @@ CLI::App* add_study_command(CLI::App& app, StudyCommandOptions* o) {
       ->check(CLI::Range(0, 4096));
   cmd->add_flag("--no-charts", o->no_charts, "Write study.csv and summary.md only");
   cmd->add_flag("--quiet", o->quiet, "Print nothing on success");
+  cmd->add_flag("--overwrite", o->overwrite,
+                "Write into a folder that is not empty: a study's files there are removed first");
   return cmd;
 }
 
@@ -82,6 +113,9 @@ int study_command(const StudyCommandOptions& o) {
   if (Status s = load_study_network(spec, &network); !s.ok()) return report_failure("study", s);
   const std::string out =
       o.out.empty() ? "outputs/studies/" + std::filesystem::path(o.study).stem().string() : o.out;
+  if (Status s = prepare_study_folder(out, o.overwrite); !s.ok()) {
+    return report_failure("study", s);
+  }
   const auto start = std::chrono::steady_clock::now();
   std::vector<StudyPoint> points;
   StudyRunOptions run;

@@ -16,6 +16,7 @@ struct StudyCommandOptions {
   int threads = 0;
   bool no_charts = false;
   bool quiet = false;
+  bool overwrite = false;  // replace an earlier run's study files in `out`
 };
 
 CLI::App* add_study_command(CLI::App& app, StudyCommandOptions* options);

@@ -143,6 +143,17 @@ TEST(StudyCommand, WritesCsvAndSummaryAndRefusesABadStudy) {
             0u);
   EXPECT_NE(csv.find("\nmemory.capacity,1,1,"), std::string::npos) << csv;
   EXPECT_TRUE(fs::exists(out / "summary.md"));
+  // Again into the same folder: refused, unless --overwrite (which keeps a user's files).
+  std::ofstream(out / "notes.txt") << "mine";
+  const std::string again = "study " + study + " --out " + out.string() + " --no-charts --quiet";
+  const auto refused = run_loopscope(again);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find(out.string() + " is not empty (notes.txt, study.csv, summary.md)"),
+            std::string::npos)
+      << refused.err;
+  ASSERT_EQ(run_loopscope(again + " --overwrite").exit_code, 0);
+  EXPECT_EQ(slurp((out / "study.csv").string()), csv);
+  EXPECT_EQ(slurp((out / "notes.txt").string()), "mine");
 
   const std::string bad = write("bad.json", R"({"format":"loopscope-study","version":1,
     "parameter":"memory.capcity","values":[1]})");
