@@ -11,15 +11,7 @@ namespace {
 
 TextShape text(std::string s, Point at, double size, HAlign h, VAlign v, Color color,
                FontWeight weight = FontWeight::kRegular) {
-  TextShape t;
-  t.text = std::move(s);
-  t.position = at;
-  t.size = size;
-  t.halign = h;
-  t.valign = v;
-  t.color = color;
-  t.weight = weight;
-  return t;
+  return text_shape(std::move(s), at, size, color, h, v, weight);
 }
 
 double line_size(const ChartStyle& style, size_t k) {

@@ -145,8 +145,8 @@ int legend_overlap(const Rect& r, const LineChartSpec& spec, const CategoryAxes&
       for (size_t i = 0; i < run.size(); ++i) {
         if (inside(r, run[i], kMarkerRadius)) ++hits;
         if (i + 1 == run.size()) break;
-        for (int k = 1; k < 16; ++k) {
-          const double t = k / 16.0;
+        for (int step = 1; step < 16; ++step) {
+          const double t = step / 16.0;
           const Point q{run[i].x + t * (run[i + 1].x - run[i].x),
                         run[i].y + t * (run[i + 1].y - run[i].y)};
           if (inside(r, q, 0.5 * kLineWidth)) ++hits;

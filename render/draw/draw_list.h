@@ -96,6 +96,21 @@ struct TextShape {
   bool operator==(const TextShape&) const = default;
 };
 
+// A TextShape in one expression: what, where, how big, in which colour, anchored how.
+inline TextShape text_shape(std::string text, Point at, double size, Color color,
+                            HAlign h = HAlign::kLeft, VAlign v = VAlign::kBaseline,
+                            FontWeight weight = FontWeight::kRegular) {
+  TextShape t;
+  t.text = std::move(text);
+  t.position = at;
+  t.size = size;
+  t.weight = weight;
+  t.color = color;
+  t.halign = h;
+  t.valign = v;
+  return t;
+}
+
 // Clips what follows to `rect` (intersected with any enclosing clip) until the matching
 // PopClip.
 struct PushClip {

@@ -32,15 +32,8 @@ void add_caption(const std::string& text, double x, double width, double band, c
   const double w = font.text_width(text, size);
   if (w > room) size = std::max(0.55 * full, size * room / w);
   out->add(PushClip{Rect{x, 0.0, width, band}});
-  TextShape t;
-  t.text = text;
-  t.position = Point{x + 0.5 * width, 0.5 * band};
-  t.size = size;
-  t.weight = FontWeight::kBold;
-  t.color = kCaption;
-  t.halign = HAlign::kCenter;
-  t.valign = VAlign::kMiddle;
-  out->add(std::move(t));
+  out->add(text_shape(text, Point{x + 0.5 * width, 0.5 * band}, size, kCaption, HAlign::kCenter,
+                      VAlign::kMiddle, FontWeight::kBold));
   out->add(PopClip{});
 }
 

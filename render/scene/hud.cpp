@@ -16,15 +16,7 @@ constexpr double kPad = 8.0;
 
 TextShape hud_text(std::string s, Point at, double size, Color color, HAlign h,
                    FontWeight weight = FontWeight::kRegular) {
-  TextShape t;
-  t.text = std::move(s);
-  t.position = at;
-  t.size = size;
-  t.color = color;
-  t.halign = h;
-  t.valign = VAlign::kMiddle;
-  t.weight = weight;
-  return t;
+  return text_shape(std::move(s), at, size, color, h, VAlign::kMiddle, weight);
 }
 
 double width_of(const FontSet& fonts, const TextShape& t) { return measure_text(fonts, t).width(); }

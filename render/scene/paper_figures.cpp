@@ -48,15 +48,7 @@ Color trajectory_color(size_t k) {
 
 TextShape text_at(std::string s, Point p, double size, Color color, HAlign h = HAlign::kLeft,
                   VAlign v = VAlign::kMiddle, FontWeight w = FontWeight::kRegular) {
-  TextShape t;
-  t.text = std::move(s);
-  t.position = p;
-  t.size = size;
-  t.color = color;
-  t.halign = h;
-  t.valign = v;
-  t.weight = w;
-  return t;
+  return text_shape(std::move(s), p, size, color, h, v, w);
 }
 
 std::string fmt_seconds(double t) {

@@ -29,15 +29,8 @@ void append_story_card(const StoryCardText& card, Color accent, double width, do
   const double gap = 0.55 * line;
   const double block = title + 0.9 * title + static_cast<double>(card.lines.size()) * (line + gap);
   double y = 0.5 * (height - block);
-  TextShape t;
-  t.text = card.title;
-  t.position = {0.5 * width, y};
-  t.size = title;
-  t.weight = FontWeight::kBold;
-  t.color = kTitle;
-  t.halign = HAlign::kCenter;
-  t.valign = VAlign::kTop;
-  text->add(t);
+  text->add(text_shape(card.title, {0.5 * width, y}, title, kTitle, HAlign::kCenter, VAlign::kTop,
+                       FontWeight::kBold));
   y += title + 0.35 * title;
   const double rule = std::min(0.3 * width, 6.0 * title);
   RectShape accent_rule;

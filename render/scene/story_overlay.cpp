@@ -19,19 +19,6 @@ constexpr Color kPanelText = Color::rgb(0xFFFFFF);
 constexpr Color kStripBar = Color::rgb(0xDDE1E6);
 constexpr Color kPlayhead = Color::rgb(0x1F2933);
 
-TextShape text_at(std::string s, Point at, double size, Color color, HAlign h, VAlign v,
-                  FontWeight weight = FontWeight::kRegular) {
-  TextShape t;
-  t.text = std::move(s);
-  t.position = at;
-  t.size = size;
-  t.color = color;
-  t.halign = h;
-  t.valign = v;
-  t.weight = weight;
-  return t;
-}
-
 RectShape filled(Rect r, Color fill) {
   RectShape s;
   s.rect = r;
@@ -119,8 +106,8 @@ void append_vehicle_mark(const FrameStory& story, const Scene& scene, const Came
   shapes->add(
       filled({at.x - 0.5 * w - style.u(2.5), at.y - size * 1.05, w + style.u(5.0), size * 1.25},
              Color{255, 255, 255, 220}));
-  text->add(text_at(label, at, size, deepen(story.color), HAlign::kCenter, VAlign::kBottom,
-                    FontWeight::kBold));
+  text->add(text_shape(label, at, size, deepen(story.color), HAlign::kCenter, VAlign::kBottom,
+                       FontWeight::kBold));
 }
 
 void append_obstacle_labels(const FrameStory& story, const Scene& scene, const Camera& camera,
@@ -132,8 +119,8 @@ void append_obstacle_labels(const FrameStory& story, const Scene& scene, const C
                     [node = node](const SceneObstacle& o) { return o.node == node; });
     if (!drawn) continue;
     const Point p = node_on_page(scene, camera, node);
-    text->add(text_at(label, {p.x + r + style.u(1.5), p.y - r}, style.u(style.label_size + 1.0),
-                      style.obstacle_edge, HAlign::kLeft, VAlign::kBottom, FontWeight::kBold));
+    text->add(text_shape(label, {p.x + r + style.u(1.5), p.y - r}, style.u(style.label_size + 1.0),
+                         style.obstacle_edge, HAlign::kLeft, VAlign::kBottom, FontWeight::kBold));
   }
 }
 
@@ -151,8 +138,8 @@ void append_cycle_counter(const FrameStory& story, const Scene& scene, const Rec
   edge.rect = box;
   edge.stroke = solid_stroke(style.obstacle, style.u(1.2));
   shapes->add(edge);
-  text->add(text_at(s, {box.x + style.u(6.0), box.y + 0.5 * box.height}, size, style.obstacle_edge,
-                    HAlign::kLeft, VAlign::kMiddle, FontWeight::kBold));
+  text->add(text_shape(s, {box.x + style.u(6.0), box.y + 0.5 * box.height}, size,
+                       style.obstacle_edge, HAlign::kLeft, VAlign::kMiddle, FontWeight::kBold));
 }
 
 void append_caption(const FrameStory& story, const Scene& scene, const Rect& map,
@@ -167,8 +154,8 @@ void append_caption(const FrameStory& story, const Scene& scene, const Rect& map
   shapes->add(filled({box.x, box.y, style.u(3.0), box.height}, story.color));
   const double size =
       fitted(fonts, c->text, style.u(style.hud_size + 1.0), box.width - 2.0 * inner - style.u(3.0));
-  text->add(text_at(c->text, {box.x + style.u(3.0) + inner, box.y + 0.5 * box.height}, size,
-                    kPanelText, HAlign::kLeft, VAlign::kMiddle));
+  text->add(text_shape(c->text, {box.x + style.u(3.0) + inner, box.y + 0.5 * box.height}, size,
+                       kPanelText, HAlign::kLeft, VAlign::kMiddle));
 }
 
 // Once the followed vehicle has arrived its map would be empty: say so instead.
@@ -184,12 +171,12 @@ void append_arrival(const FrameStory& story, const TraceState& state, const Rect
   const double room = 0.9 * map.width;
   const double big =
       fitted(fonts, title, std::min(style.u(20.0), 0.12 * map.height), room, FontWeight::kBold);
-  text->add(text_at(title, {cx, cy - 0.3 * big}, big, deepen(story.color), HAlign::kCenter,
-                    VAlign::kBaseline, FontWeight::kBold));
+  text->add(text_shape(title, {cx, cy - 0.3 * big}, big, deepen(story.color), HAlign::kCenter,
+                       VAlign::kBaseline, FontWeight::kBold));
   if (!story.arrival_note.empty()) {
     const double small = fitted(fonts, story.arrival_note, 0.62 * big, room);
-    text->add(text_at(story.arrival_note, {cx, cy + 0.5 * big}, small, style.hud_text,
-                      HAlign::kCenter, VAlign::kTop));
+    text->add(text_shape(story.arrival_note, {cx, cy + 0.5 * big}, small, style.hud_text,
+                         HAlign::kCenter, VAlign::kTop));
   }
 }
 
@@ -206,9 +193,9 @@ void append_strip(const FrameStory& story, const Scene& scene, const Rect& strip
   const double x0 = strip.x + pad + lw + style.u(6.0), x1 = strip.right() - pad - rw - style.u(6.0);
   const double cy = strip.y + 0.5 * strip.height;
   text->add(
-      text_at(left, {strip.x + pad, cy}, size, style.hud_muted, HAlign::kLeft, VAlign::kMiddle));
-  text->add(text_at(right, {strip.right() - pad, cy}, size, style.hud_muted, HAlign::kRight,
-                    VAlign::kMiddle));
+      text_shape(left, {strip.x + pad, cy}, size, style.hud_muted, HAlign::kLeft, VAlign::kMiddle));
+  text->add(text_shape(right, {strip.right() - pad, cy}, size, style.hud_muted, HAlign::kRight,
+                       VAlign::kMiddle));
   if (x1 <= x0) return;
   const double span = story.window_to_s - story.window_from_s;
   const auto x_of = [&](double t) {
@@ -309,7 +296,7 @@ void append_legend(const FrameStory& story, const Scene& scene, const Rect& bar,
     items[k].symbol({x, cy - 0.5 * symbol_h, symbol_w, symbol_h}, shapes);
     x += symbol_w + gap;
     text->add(
-        text_at(items[k].label, {x, cy}, size, style.hud_text, HAlign::kLeft, VAlign::kMiddle));
+        text_shape(items[k].label, {x, cy}, size, style.hud_text, HAlign::kLeft, VAlign::kMiddle));
     x += widths[k] * fit + spacing;
   }
 }

@@ -239,9 +239,17 @@ TEST(RenderStory, TheClipsFramesMatchTheGoldenManifest) {
   }
   const nlohmann::json want = nlohmann::json::parse(testing::slurp(golden), nullptr, false);
   ASSERT_TRUE(want.is_object()) << "missing " << golden << ": UPDATE_GOLDEN=1 makes it";
-  for (const char* key : {"command", "options", "width", "height", "fps", "count"}) {
+  for (const char* key : {"command", "width", "height", "fps", "count"}) {
     EXPECT_EQ(c.manifest[key], want[key]) << key;
   }
+  // The options, but the trace's path: it is written relative to the manifest, so it depends
+  // on where the checkout and the build folder are. Its checksum (below) is what pins it.
+  nlohmann::json got_options = c.manifest["options"], want_options = want["options"];
+  EXPECT_EQ(fs::path(got_options["trace"].get<std::string>()).filename(),
+            fs::path(want_options["trace"].get<std::string>()).filename());
+  got_options.erase("trace");
+  want_options.erase("trace");
+  EXPECT_EQ(got_options, want_options);
   EXPECT_EQ(c.manifest["source"]["trace_sha256"], want["source"]["trace_sha256"]);
   ASSERT_EQ(c.manifest["frames"].size(), want["frames"].size());
   for (size_t k = 0; k < want["frames"].size(); ++k) {
