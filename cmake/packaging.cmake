@@ -5,7 +5,8 @@
 # names the Debian packages of the libraries they link (pugixml; Cairo, FreeType, libpng and
 # FFmpeg's libraries for the module). OSMesa is opened with dlopen when a GL context is first
 # made (render/gl/osmesa_context.h), which dpkg-shlibdeps cannot see; `render` and the paper's
-# videos draw with it by default (--backend gl), so libosmesa6 is named by hand.
+# videos draw with it by default (--backend gl), so libosmesa6 is named by hand, and so is
+# PROJ's package (below).
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME loopscope)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
@@ -19,7 +20,17 @@ draws its figures and videos: loopscope paper --out DIR.")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS libosmesa6)
+# PROJ is opened the same way when a network needs projecting (sim/io/projection.h): its
+# package is the one that owns the library the build found.
+set(loopscope_dlopened_depends libosmesa6)
+get_filename_component(loopscope_proj_file "${LOOPSCOPE_PROJ_LIBRARY}" REALPATH)
+execute_process(COMMAND dpkg -S "${loopscope_proj_file}" OUTPUT_VARIABLE loopscope_proj_owner
+                ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+string(REGEX MATCH "^[^:]+" loopscope_proj_package "${loopscope_proj_owner}")
+if(loopscope_proj_package)
+  list(APPEND loopscope_dlopened_depends ${loopscope_proj_package})
+endif()
+string(REPLACE ";" ", " CPACK_DEBIAN_PACKAGE_DEPENDS "${loopscope_dlopened_depends}")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 include(CPack)

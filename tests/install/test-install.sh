@@ -57,6 +57,16 @@ fi
 (cd "$work/elsewhere" && env -u LOOPSCOPE_ASSETS -u LOOPSCOPE_RENDER_MODULE \
   "$build/cli/loopscope" paper --out "$work/built") > /dev/null
 sed -i "s|\"$P/share/loopscope/|\"$(realpath "$source_dir/assets")/|" "$work/installed/comparison.json"
+# index.html's provenance names the folder each job wrote to and the checksum of each file it
+# shows, comparison.json's (with its network path) among them: the same page once those are
+# set aside.
+for side in installed built; do
+  sed "s|$work/$side|OUT|g" "$work/$side/index.html" | grep -v 'comparison\.json' \
+    > "$work/$side.index.html"
+  rm "$work/$side/index.html"
+done
+diff "$work/built.index.html" "$work/installed.index.html" ||
+  fail "the installed binary's report page differs from the build tree's (above)"
 (cd "$work/installed" && find . -type f | sort | xargs sha256sum) > "$work/installed.sha256"
 (cd "$work/built" && find . -type f | sort | xargs sha256sum) > "$work/built.sha256"
 diff "$work/built.sha256" "$work/installed.sha256" ||
@@ -68,7 +78,7 @@ say "the installed paper job wrote the same $(wc -l < "$work/built.sha256") file
 deb=$(ls "$build"/loopscope_*.deb)
 depends=$(dpkg-deb --field "$deb" Depends)
 say "$(basename "$deb"): Depends: $depends"
-for needed in libosmesa6 libpugixml libcairo2 libavcodec libstdc++6 libc6; do
+for needed in libosmesa6 libproj libpugixml libcairo2 libavcodec libstdc++6 libc6; do
   case "$depends" in *"$needed"*) ;; *) fail "Depends lacks $needed" ;; esac
 done
 dpkg-deb --contents "$deb" > "$work/contents"  # whole: grep -q would cut tar's pipe
