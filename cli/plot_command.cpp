@@ -30,7 +30,7 @@ void add_common_options(CLI::App* cmd, PlotCommandOptions* o) {
       ->check(number_range(0, 100000000))
       ->capture_default_str();
   cmd->add_option("--pattern", o->pattern, "Trip pattern")
-      ->check(CLI::IsMember({"left-right", "random"}))
+      ->check(CLI::IsMember({"left-right", "random", "od"}))
       ->capture_default_str();
   cmd->add_option("--configs", o->configs, "Configurations to show: all or a list of 1..6");
   cmd->add_flag("--paper-order", o->paper_order,

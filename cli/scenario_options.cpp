@@ -30,9 +30,11 @@ void add_scenario_options(CLI::App* cmd, ScenarioOptions* o) {
   noted(cmd->add_option("--obstacles", o->obstacles, "Number of obstacle nodes (default 20)")
             ->check(number_range(0, limits::kMaxObstacles)),
         o, "obstacles");
-  noted(cmd->add_option("--pattern", o->pattern, "Trip pattern (default left-right)")
-            ->check(CLI::IsMember({"left-right", "random"})),
-        o, "pattern");
+  noted(
+      cmd->add_option("--pattern", o->pattern,
+                      "Trip pattern: left-right (default), random, or od (a TNTP set's trip table)")
+          ->check(CLI::IsMember({"left-right", "random", "od"})),
+      o, "pattern");
   noted(cmd->add_option("--seed", o->seed, "Master seed (default 1)")->check(seed_validator()), o,
         "seed");
   noted(cmd->add_option("--trial", o->trial, "Trial index of the cell (default 0)")
@@ -63,7 +65,7 @@ Status resolve_scenario(const ScenarioOptions& o, ScenarioSettings* out) {
   if (given("vehicles")) s.spec.vehicles = o.vehicles;
   if (given("obstacles")) s.spec.obstacles = o.obstacles;
   if (given("pattern") && !parse_pattern(o.pattern, &s.spec.pattern)) {
-    return Status::InvalidArgument("--pattern must be left-right or random");
+    return Status::InvalidArgument("--pattern must be left-right, random or od");
   }
   if (given("seed")) s.seed = o.seed;
   if (given("trial")) s.trial = o.trial;

@@ -99,4 +99,36 @@ std::vector<int> largest_component_nodes(const Network& network) {
   return nodes;
 }
 
+std::vector<char> trip_endpoint_flags(const Network& network) {
+  const int n = network.node_count();
+  std::vector<char> inside(static_cast<size_t>(n), 0);
+  if (!network.has_no_through()) {
+    for (int v : largest_component_nodes(network)) inside[static_cast<size_t>(v)] = 1;
+    return inside;
+  }
+  // The through nodes' graph: every node kept (indices stay), arcs between through nodes only;
+  // each no-through node is then a component of its own and never the largest but in a network
+  // of no-through nodes only.
+  std::vector<Arc> through_arcs;
+  for (const Arc& a : network.arcs()) {
+    if (!network.no_through(a.from) && !network.no_through(a.to)) through_arcs.push_back(a);
+  }
+  const Components c = strongly_connected_components(
+      Network(network.name(), network.nodes(), std::move(through_arcs)));
+  if (c.largest < 0 || c.sizes[static_cast<size_t>(c.largest)] < 1) return inside;
+  const auto in_core = [&](int v) {
+    return !network.no_through(v) && c.of_node[static_cast<size_t>(v)] == c.largest;
+  };
+  std::vector<char> into(static_cast<size_t>(n), 0), from(static_cast<size_t>(n), 0);
+  for (const Arc& a : network.arcs()) {
+    if (in_core(a.to)) into[static_cast<size_t>(a.from)] = 1;
+    if (in_core(a.from)) from[static_cast<size_t>(a.to)] = 1;
+  }
+  for (int v = 0; v < n; ++v) {
+    const auto k = static_cast<size_t>(v);
+    inside[k] = in_core(v) || (network.no_through(v) && into[k] && from[k]);
+  }
+  return inside;
+}
+
 }  // namespace loopscope

@@ -24,4 +24,12 @@ Components strongly_connected_components(const Network& network);
 // The nodes of the largest strongly connected component, ascending.
 std::vector<int> largest_component_nodes(const Network& network);
 
+// Which nodes trips are drawn between (1 by node): any one reaches any other by a route that
+// passes no no-through node (sim/network.h). Without no-through nodes these are the largest
+// strongly connected component's. With them, the largest component of the through nodes
+// (arcs between two of them only), and each no-through node with an arc into that component
+// and an arc from it: the rule is sufficient, so a zone joined only by other zones is left
+// out (docs/model.md, "Network").
+std::vector<char> trip_endpoint_flags(const Network& network);
+
 }  // namespace loopscope

@@ -17,14 +17,17 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <vector>
 
 #include "sim/cost_router.h"
 #include "sim/delivery.h"
 #include "sim/hold_down.h"
+#include "sim/landmarks.h"
 #include "sim/report_filter.h"
 #include "sim/route_cache.h"
+#include "sim/route_crossings.h"
 #include "sim/route_query.h"
 #include "sim/router.h"
 #include "sim/vehicle_memory.h"
@@ -112,12 +115,28 @@ struct Vehicle {
   VehicleMetrics metrics;
 };
 
+// Landmarks (sim/landmarks.h) cost 2 x 16 searches over the whole network and save only where
+// a query settles thousands of nodes: city networks, not the paper's 86 nodes. The paths are
+// the same either way (sim/router.h).
+constexpr int kLandmarkMinNodes = 2000;
+
+std::unique_ptr<const Landmarks> landmarks_for(const Network& g) {
+  if (g.node_count() < kLandmarkMinNodes) return nullptr;
+  return std::make_unique<const Landmarks>(g);
+}
+
 }  // namespace
 
 struct Engine::Impl {
-  explicit Impl(const Network& g) : network(g), router(g), routes(&router), cost_router(g) {}
+  explicit Impl(const Network& g)
+      : network(g),
+        landmarks(landmarks_for(g)),
+        router(g, landmarks.get()),
+        routes(&router),
+        cost_router(g) {}
 
   const Network& network;
+  std::unique_ptr<const Landmarks> landmarks;  // null: plain Dijkstra
   Router router;
   RouteCache routes;  // exact: same answers as `router`, sooner
   CostRouter cost_router;
@@ -143,6 +162,17 @@ struct Engine::Impl {
   std::vector<const VehicleMemory::Entry*> plan_entries;
   std::vector<int> held_nodes;
   std::vector<int> costed_nodes;  // the costed nodes of a recalculation, for its trace line
+  // Whose route passes a reported node: flagged (crossing_stamp == delivery_stamp) for the
+  // delivery under way, so that a receiver whose route does not pass it costs no route scan.
+  RouteCrossings crossings;
+  std::vector<int> crossing;
+  std::vector<uint32_t> crossing_stamp;
+  uint32_t delivery_stamp = 0;
+
+  void set_route(int i, const std::vector<int>& route) {
+    vehicles[i].route = route;
+    crossings.set_route(i, route);
+  }
 
   void schedule(double t, Kind kind, int index, uint32_t spell = 0, int node = -1) {
     queue.push({t, seq++, kind, index, spell, node});
@@ -215,6 +245,13 @@ void Engine::Impl::reset(const Scenario& s, const Config& c, EventSink* out) {
   relaying.clear();
   vehicles.resize(s.vehicles.size());
   for (size_t i = 0; i < s.vehicles.size(); ++i) reset_vehicle(vehicles[i], s.vehicles[i]);
+  // Reports name obstacle nodes, or false reports' nodes.
+  std::vector<char> reported(static_cast<size_t>(n), 0);
+  for (const ObstacleSpec& o : s.obstacles) reported[static_cast<size_t>(o.node)] = 1;
+  for (const FalseReport& f : s.false_reports) reported[static_cast<size_t>(f.node)] = 1;
+  crossings.reset(static_cast<int>(s.vehicles.size()), std::move(reported));
+  crossing_stamp.assign(s.vehicles.size(), 0);
+  delivery_stamp = 0;
 }
 
 void Engine::Impl::reset_vehicle(Vehicle& v, const VehicleSpec& spec) {
@@ -419,7 +456,7 @@ void Engine::Impl::depart(int i, double t) {
     found = plan(v.source, v.destination);
   }
   assert(found && "a vehicle's destination must be reachable from its source");
-  v.route = path;
+  set_route(i, path);
   v.next = 0;
   Event e = event(EventType::kDepart, t, i, v.source);
   e.route = v.route;
@@ -560,6 +597,12 @@ void Engine::Impl::send(Message m, double t) {
 
 void Engine::Impl::deliver(int message, std::span<const int> receivers, double t) {
   const bool outer = relaying.empty();
+  const int node = sent[static_cast<size_t>(message)].node;
+  if (crossings.watched(node)) {
+    ++delivery_stamp;
+    crossings.vehicles_on(node, &crossing);
+    for (int j : crossing) crossing_stamp[static_cast<size_t>(j)] = delivery_stamp;
+  }
   for (int j : receivers) {
     if (vehicles[j].status == VehiclePhase::kFinished) continue;  // finished while under way
     receive(j, message, t);
@@ -615,11 +658,14 @@ void Engine::Impl::believe(int j, int message, double t) {
   if (v.remembers) learn(j, m.node, t, m.severity, m.origin);
   if (rules->comm.relay && m.first == message) relaying.emplace_back(j, message);
   if (v.status == VehiclePhase::kNotDeparted) return;  // only stores it
+  if (crossings.watched(m.node) && crossing_stamp[static_cast<size_t>(j)] != delivery_stamp) {
+    return;  // its route does not pass the node at all
+  }
   const auto beyond = v.route.begin() + static_cast<std::ptrdiff_t>(v.next) + 1;
   if (std::find(beyond, v.route.end(), m.node) == v.route.end()) return;
   const int decision = v.route[v.next];
   if (recalculate(j, decision, m.node, RerouteReason::kMessage, t)) {
-    v.route = path;
+    set_route(j, path);
     v.next = 0;
   }
 }
@@ -694,7 +740,7 @@ void Engine::Impl::self_trigger(int i, double t) {
   const int back_to = v.prev_node;
   const int node = v.blocked_node;
   if (!recalculate(i, back_to, node, RerouteReason::kSelf, t)) return;
-  v.route = path;
+  set_route(i, path);
   v.next = 0;  // heading back to route[0] == p_prev
   end_spell(i, t, UnblockReason::kRerouted);
   const double travel = v.last_move_s;  // the movement that brought it here, even one-way

@@ -180,6 +180,15 @@ Status check_network_extras(const NetworkExtras& extras, size_t node_count, size
                            "no-through flags: " + std::to_string(extras.no_through.size()) +
                            " for " + std::to_string(node_count) + " nodes");
   }
+  for (size_t i = 0; i < extras.demand.size(); ++i) {
+    const OdWeight& w = extras.demand[i];
+    const auto out_of_range = [&](int v) { return v < 0 || static_cast<size_t>(v) >= node_count; };
+    if (out_of_range(w.source) || out_of_range(w.destination) || !std::isfinite(w.flow) ||
+        !(w.flow > 0)) {
+      return Status::Corrupt(prefix + "demand pair " + std::to_string(i) +
+                             ": nodes must index into the network and the flow be finite, > 0");
+    }
+  }
   for (size_t i = 0; i < extras.arc_via.size(); ++i) {
     for (const ShapePoint& p : extras.arc_via[i]) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::fabs(p.x) > limits::kMaxCoordinate ||

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/base/status.h"
@@ -35,6 +36,15 @@ struct ShapePoint {
   bool operator==(const ShapePoint&) const = default;
 };
 
+// One origin-destination pair of a demand table by node index, and its weight (a TNTP trip
+// table's flow): what the od pattern draws trips from (sim/od_demand.h).
+struct OdWeight {
+  int source = 0;
+  int destination = 0;
+  double flow = 0.0;  // > 0
+  bool operator==(const OdWeight&) const = default;
+};
+
 // How geographic coordinates were projected to metres (both empty: they were given in metres).
 struct NetworkProjection {
   std::string from;  // the file's crs, as written ("epsg:4326")
@@ -55,6 +65,9 @@ struct NetworkExtras {
   // there, never pass it).
   std::vector<char> no_through;
   NetworkProjection projection;
+  // The demand read with the network (a TNTP set's X_trips.tntp), in file order; empty when
+  // there is none.
+  std::vector<OdWeight> demand;
 };
 
 class Network {
@@ -100,6 +113,11 @@ class Network {
   // The flags by node, for the router: empty when every node may be passed.
   const std::vector<char>& no_through_flags() const { return extras_.no_through; }
   const NetworkProjection& projection() const { return extras_.projection; }
+  // The origin-destination flows read with the network (NetworkExtras::demand).
+  const std::vector<OdWeight>& demand() const { return extras_.demand; }
+  // Attaches a demand table read after the network (its pairs index into this network:
+  // check_network_extras says what is refused).
+  void set_demand(std::vector<OdWeight> demand) { extras_.demand = std::move(demand); }
   const NetworkExtras& extras() const { return extras_; }
   // Number of two-way segments: unordered pairs {u,v} with arcs both ways.
   int two_way_segment_count() const;

@@ -9,7 +9,7 @@
 namespace loopscope {
 
 Status OdDemand::create(const Network& network, std::vector<OdWeight> pairs, OdDemand* out) {
-  const Components components = strongly_connected_components(network);
+  const std::vector<char> endpoint = trip_endpoint_flags(network);
   const int n = network.node_count();
   OdDemand demand;
   for (size_t i = 0; i < pairs.size(); ++i) {
@@ -23,8 +23,7 @@ Status OdDemand::create(const Network& network, std::vector<OdWeight> pairs, OdD
                                      ": flow must be a finite number > 0");
     }
     if (p.source == p.destination) continue;
-    if (components.of_node[p.source] != components.largest ||
-        components.of_node[p.destination] != components.largest) {
+    if (!endpoint[static_cast<size_t>(p.source)] || !endpoint[static_cast<size_t>(p.destination)]) {
       continue;
     }
     demand.pairs_.push_back(p);
@@ -49,11 +48,16 @@ const OdWeight& OdDemand::pick(double u) const {
 std::vector<VehicleSpec> draw_od_vehicles(const OdDemand& demand, int count, double max_depart_s,
                                           uint64_t seed) {
   Rng rng(seed);
+  return draw_od_vehicles(demand, count, max_depart_s, &rng);
+}
+
+std::vector<VehicleSpec> draw_od_vehicles(const OdDemand& demand, int count, double max_depart_s,
+                                          Rng* rng) {
   std::vector<VehicleSpec> vehicles;
   vehicles.reserve(static_cast<size_t>(std::max(count, 0)));
   for (int i = 0; i < count; ++i) {
-    const OdWeight& pair = demand.pick(rng.uniform01());
-    const double depart = rng.uniform(0.0, max_depart_s);
+    const OdWeight& pair = demand.pick(rng->uniform01());
+    const double depart = rng->uniform(0.0, max_depart_s);
     vehicles.push_back({pair.source, pair.destination, depart});
   }
   return vehicles;

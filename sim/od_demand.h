@@ -1,9 +1,10 @@
 #pragma once
 // Trips drawn from an origin-destination demand table in proportion to its flows (the
 // `--pattern od` of docs/model.md): what a TNTP trip table (sim/io/tntp.h) says about where a
-// city's vehicles go. Zones are nodes; a flow between two zones of which either is outside
-// the network's largest strongly connected component, or from a zone to itself, is left
-// out, so every trip drawn can be completed (docs/model.md, "Network").
+// city's vehicles go. Zones are nodes; a flow between two zones of which either is no trip
+// endpoint (sim/components.h trip_endpoint_flags: outside the largest strongly connected
+// component, or a zone not joined to it), or from a zone to itself, is left out, so every
+// trip drawn can be completed (docs/model.md, "Network").
 
 #include <cstdint>
 #include <string>
@@ -11,22 +12,16 @@
 
 #include "sim/base/status.h"
 #include "sim/network.h"
+#include "sim/rng.h"
 #include "sim/scenario.h"
 
 namespace loopscope {
 
-// One origin-destination pair by node index and its weight.
-struct OdWeight {
-  int source = 0;
-  int destination = 0;
-  double flow = 0.0;  // > 0
-};
-
 // The pairs trips are drawn from, with their cumulative flows.
 class OdDemand {
  public:
-  // `pairs` by node index (zone z of a TNTP table is the node with id "z"). Pairs outside the
-  // largest strongly connected component, or with source == destination, are dropped.
+  // `pairs` by node index (zone z of a TNTP table is the node with id "z"). Pairs with an end
+  // that is no trip endpoint, or with source == destination, are dropped.
   // Errors: an index out of range, a flow not finite and > 0 (InvalidArgument), no pair left.
   static Status create(const Network& network, std::vector<OdWeight> pairs, OdDemand* out);
 
@@ -46,5 +41,8 @@ class OdDemand {
 // order. Same seed, same trips, on any machine.
 std::vector<VehicleSpec> draw_od_vehicles(const OdDemand& demand, int count, double max_depart_s,
                                           uint64_t seed);
+// The same draws from a stream the caller holds (generate_scenario's), which they advance.
+std::vector<VehicleSpec> draw_od_vehicles(const OdDemand& demand, int count, double max_depart_s,
+                                          Rng* rng);
 
 }  // namespace loopscope

@@ -24,6 +24,12 @@ class RouteCache {
   // Same contract as Router::shortest_path. REQUIRES: `excluded` is ascending.
   bool shortest_path(int s, int d, std::span<const int> excluded, std::vector<int>* path);
 
+  // Queries with nothing excluded (every vehicle's first plan, when it knows of no obstacle)
+  // are answered from the source's shortest-path tree (Router::shortest_path_tree) once a
+  // source has been asked twice: a city's vehicles start from few zones, and one search from
+  // a zone answers every destination. Trees are kept up to `max_tree_nodes` entries in all.
+  static constexpr size_t kMaxTreeNodes = size_t{1} << 25;
+
   size_t hits() const { return hits_; }
   size_t misses() const { return misses_; }
 
@@ -36,7 +42,12 @@ class RouteCache {
     std::vector<int> path;
   };
 
+  bool path_from_tree(int s, int d, std::vector<int>* path);
+
   Router* router_;
+  std::unordered_map<int, std::vector<int>> trees_;  // by source: predecessors
+  std::unordered_map<int, int> free_queries_;        // by source: queries with nothing excluded
+  size_t tree_nodes_ = 0;
   size_t max_entries_;
   std::unordered_map<std::vector<int>, Entry, KeyHash> entries_;
   std::vector<int> key_;  // reused lookup key: s, d, excluded...

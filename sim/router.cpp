@@ -99,6 +99,15 @@ bool Router::shortest_path(int s, int d, std::span<const int> excluded, std::vec
   return true;
 }
 
+void Router::shortest_path_tree(int s, std::vector<int>* pred) {
+  begin_query(s, -1, {});
+  dijkstra(s, -1);
+  pred->assign(static_cast<size_t>(network_.node_count()), kUnreached);
+  for (int v = 0; v < network_.node_count(); ++v) {
+    if (settled_stamp_[v] == stamp_) (*pred)[static_cast<size_t>(v)] = pred_[v];
+  }
+}
+
 void Router::write_path(int d, std::vector<int>* path) const {
   for (int v = d; v != -1; v = pred_[v]) path->push_back(v);
   std::reverse(path->begin(), path->end());
@@ -162,9 +171,12 @@ bool Router::passable(int v) const { return no_through_.empty() || !no_through_[
 double Router::bound_to_d(int v) const {
   const double* from_v = landmarks_->from_row(v);
   const double* to_v = landmarks_->to_row(v);
+  // d(L,d) <= d(L,v) + d(v,d) holds only where a route may pass v: at a no-through source
+  // (a zone) L's way to d may need to pass it, and the bound would be too large.
+  const bool join_at_v = passable(v);
   double best = 0.0;
   for (int k : active_) {
-    if (from_v[k] != kInf) best = std::max(best, from_to_d_[k] - from_v[k]);
+    if (join_at_v && from_v[k] != kInf) best = std::max(best, from_to_d_[k] - from_v[k]);
     if (use_to_bounds_ && d_to_[k] != kInf) best = std::max(best, to_v[k] - d_to_[k]);
   }
   return best;

@@ -15,6 +15,7 @@
 // Nodes the network marks "no through traffic" (sim/network.h) are never passed: a route
 // may start or end at one, and both searches treat them alike.
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -40,12 +41,21 @@ class Router {
   // could be such a u has been settled.
   bool shortest_path(int s, int d, std::span<const int> excluded, std::vector<int>* path);
 
+  // Plain Dijkstra from s to every node with no exclusions: (*pred)[v] is v's predecessor on
+  // its shortest path from s, -1 for s itself and kUnreached for nodes s cannot reach. The path
+  // it gives to any d is shortest_path(s, d, {})'s, tie for tie: that search is this one
+  // stopped when d is settled, and a settled node's predecessor never changes. Leaves
+  // last_distance() and the settled count of this search.
+  static constexpr int kUnreached = -2;
+  void shortest_path_tree(int s, std::vector<int>* pred);
+
   // Free-flow time of the last path found (seconds).
   double last_distance() const { return last_distance_; }
   // Nodes settled by the last query (a node settled again after a shorter distance was
   // found counts again): what the landmarks save.
   int64_t last_settled() const { return last_settled_; }
   bool uses_landmarks() const { return landmarks_ != nullptr; }
+  size_t node_count() const { return static_cast<size_t>(network_.node_count()); }
 
  private:
   struct HeapItem {

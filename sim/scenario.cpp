@@ -2,22 +2,34 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
+#include "sim/components.h"
+#include "sim/od_demand.h"
 #include "sim/rng.h"
 
 namespace loopscope {
 
-const char* pattern_name(Pattern p) { return p == Pattern::kLeftRight ? "left-right" : "random"; }
+const char* pattern_name(Pattern p) {
+  switch (p) {
+    case Pattern::kLeftRight:
+      return "left-right";
+    case Pattern::kRandom:
+      return "random";
+    case Pattern::kOd:
+      return "od";
+  }
+  return "?";
+}
 
 bool parse_pattern(const std::string& text, Pattern* out) {
-  if (text == "left-right") {
-    *out = Pattern::kLeftRight;
-  } else if (text == "random") {
-    *out = Pattern::kRandom;
-  } else {
-    return false;
+  for (Pattern p : {Pattern::kLeftRight, Pattern::kRandom, Pattern::kOd}) {
+    if (text == pattern_name(p)) {
+      *out = p;
+      return true;
+    }
   }
-  return true;
+  return false;
 }
 
 uint64_t cell_seed(uint64_t master_seed, const ScenarioSpec& spec, int trial) {
@@ -104,10 +116,12 @@ std::vector<int> east_nodes(const Network& network, double fraction) {
 
 namespace {
 
-// The trip pattern's source and destination candidates.
+// The trip pattern's source and destination candidates (the od pattern draws pairs instead:
+// draw_trips).
 Status endpoint_candidates(const Network& network, const ScenarioSpec& spec,
                            std::vector<int>* sources, std::vector<int>* destinations) {
   const int n = network.node_count();
+  if (spec.pattern == Pattern::kOd) return Status::Ok();
   if (spec.pattern == Pattern::kLeftRight) {
     *sources = west_nodes(network, spec.boundary_fraction);
     *destinations = east_nodes(network, spec.boundary_fraction);
@@ -215,6 +229,73 @@ void draw_beyond_the_paper(const Network& network, const ScenarioSpec& spec, uin
   s->channel_seed = derive_seed(seed, {kChannelStream});
 }
 
+// The vehicles' trips: sources and destinations drawn from the candidates until a route joins
+// them (the paper's patterns), or pairs drawn from the network's demand (od).
+class TripDraw {
+ public:
+  TripDraw(const Network& network, const ScenarioSpec& spec, std::vector<int> sources,
+           std::vector<int> destinations)
+      : network_(network),
+        spec_(spec),
+        sources_(std::move(sources)),
+        destinations_(std::move(destinations)),
+        reach_(network) {}
+
+  Status prepare() {
+    if (spec_.pattern != Pattern::kOd) return Status::Ok();
+    if (network_.demand().empty()) {
+      return Status::InvalidArgument("network '" + network_.name() +
+                                     "' has no demand table for the od pattern (a TNTP set's "
+                                     "X_trips.tntp beside its X_net.tntp)");
+    }
+    return OdDemand::create(network_, network_.demand(), &demand_);
+  }
+
+  Status draw(Rng* rng, std::vector<VehicleSpec>* out) {
+    if (spec_.pattern == Pattern::kOd) {
+      *out = draw_od_vehicles(demand_, spec_.vehicles, spec_.max_depart_s, rng);
+      return Status::Ok();
+    }
+    auto pick = [&](const std::vector<int>& from) {
+      return from[static_cast<size_t>(rng->uniform_int(0, static_cast<int>(from.size()) - 1))];
+    };
+    out->assign(static_cast<size_t>(spec_.vehicles), VehicleSpec{});
+    for (VehicleSpec& v : *out) {
+      int tries = 0;
+      do {
+        if (++tries > kMaxTripAttempts) {
+          return Status::InvalidArgument(
+              "no source/destination pair with a route between them in '" + network_.name() + "'");
+        }
+        v.source = pick(sources_);
+        v.destination = pick(destinations_);
+      } while (v.source == v.destination || !reach_.reaches(v.source, v.destination));
+      v.depart_s = rng->uniform(0.0, spec_.max_depart_s);
+    }
+    return Status::Ok();
+  }
+
+ private:
+  const Network& network_;
+  const ScenarioSpec& spec_;
+  std::vector<int> sources_, destinations_;
+  ReachCache reach_;
+  OdDemand demand_;
+};
+
+// Where obstacles may stand (before the trips' endpoints are taken out): any node a route can
+// pass. With the od pattern only the trips' own component, the rest of a city being out of
+// every route's way.
+std::vector<char> obstacle_sites(const Network& network, const ScenarioSpec& spec) {
+  std::vector<char> site = spec.pattern == Pattern::kOd
+                               ? trip_endpoint_flags(network)
+                               : std::vector<char>(static_cast<size_t>(network.node_count()), 1);
+  for (int v = 0; v < network.node_count(); ++v) {
+    if (network.no_through(v)) site[static_cast<size_t>(v)] = 0;
+  }
+  return site;
+}
+
 }  // namespace
 
 Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint64_t seed,
@@ -234,32 +315,19 @@ Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint6
   }
 
   Rng rng(seed);
-  ReachCache reach(network);
-  auto pick = [&](const std::vector<int>& from) {
-    return from[static_cast<size_t>(rng.uniform_int(0, static_cast<int>(from.size()) - 1))];
-  };
+  TripDraw trips(network, spec, std::move(sources), std::move(destinations));
+  if (Status s = trips.prepare(); !s.ok()) return s;
+  const std::vector<char> obstacle_site = obstacle_sites(network, spec);
   // If the vehicles happen to use so many nodes that too few stay free for the
   // obstacles, the whole cell is drawn again from the same stream (deterministic).
   for (int attempt = 0; attempt < kMaxDrawAttempts; ++attempt) {
     Scenario s;
-    s.vehicles.resize(spec.vehicles);
+    if (Status st = trips.draw(&rng, &s.vehicles); !st.ok()) return st;
     std::vector<char> used(n, 0);
-    for (VehicleSpec& v : s.vehicles) {
-      int tries = 0;
-      do {
-        if (++tries > kMaxTripAttempts) {
-          return Status::InvalidArgument(
-              "no source/destination pair with a route between them in '" + network.name() + "'");
-        }
-        v.source = pick(sources);
-        v.destination = pick(destinations);
-      } while (v.source == v.destination || !reach.reaches(v.source, v.destination));
-      v.depart_s = rng.uniform(0.0, spec.max_depart_s);
-      used[v.source] = used[v.destination] = 1;
-    }
+    for (const VehicleSpec& v : s.vehicles) used[v.source] = used[v.destination] = 1;
     std::vector<int> free_nodes;
     for (int v = 0; v < n; ++v) {
-      if (!used[v]) free_nodes.push_back(v);
+      if (!used[v] && obstacle_site[v]) free_nodes.push_back(v);
     }
     if (static_cast<int>(free_nodes.size()) < spec.obstacles) continue;
     // Partial Fisher-Yates: the first k entries are a uniform k-subset in draw order.

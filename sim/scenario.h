@@ -47,9 +47,11 @@ struct Scenario {
   uint64_t channel_seed = 0;               // which messages a lossy channel drops
 };
 
-enum class Pattern { kLeftRight, kRandom };
+// left-right: the paper's west-to-east trips; random: any two nodes with a route between them;
+// od: pairs drawn from the network's demand table in proportion to its flows (sim/od_demand.h).
+enum class Pattern { kLeftRight, kRandom, kOd };
 
-const char* pattern_name(Pattern p);  // "left-right" / "random"
+const char* pattern_name(Pattern p);  // "left-right" / "random" / "od"
 bool parse_pattern(const std::string& text, Pattern* out);
 
 // When obstacle windows open and how long they last. The default is the paper's: open

@@ -100,7 +100,7 @@ const std::vector<Key>& keys() {
        0,
        false,
        nullptr,
-       {"left-right", "random"},
+       {"left-right", "random", "od"},
        [](const S& s) { return json(pattern_name(s.spec.pattern)); },
        [](S& s, const json& v) { parse_pattern(v.get<std::string>(), &s.spec.pattern); }},
       {"horizon_s",

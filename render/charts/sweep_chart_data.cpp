@@ -139,7 +139,7 @@ Status read_samples(const std::string& path, const std::string& kind, std::strin
     }
     if (!parse_pattern(f[col[2]], &s.pattern)) {
       return Status::Corrupt(at_line(path, line) + "field 'pattern': '" + f[col[2]] +
-                             "' is not left-right or random");
+                             "' is not left-right, random or od");
     }
     if (st = int_in_range(f[col[3]], path, line, needed[3], 0, 1000000000, &s.trial); !st.ok()) {
       return st;

@@ -340,7 +340,25 @@ Status load_tntp_network(const std::string& net_path, const TntpUnits& units, Ne
   if (!node_path.empty() && file_exists(node_path)) {
     if (Status s = network_text::read_network_file(node_path, &node_text); !s.ok()) return s;
   }
-  return parse_tntp_network(net_text, net_path, node_text, node_path, units, out);
+  Network network;
+  if (Status s = parse_tntp_network(net_text, net_path, node_text, node_path, units, &network);
+      !s.ok()) {
+    return s;
+  }
+  // The set's demand, for the od pattern: read with the network so that every command that
+  // loads it (run, sweep, study, render loop) can draw from it.
+  const std::string trips_path = tntp_trips_path(net_path);
+  if (!trips_path.empty() && file_exists(trips_path)) {
+    TripTable trips;
+    std::vector<OdWeight> demand;
+    if (Status s = load_tntp_trips(trips_path, &trips); !s.ok()) return s;
+    if (Status s = od_weights_from_trips(network, trips, &demand); !s.ok()) {
+      return s.prefixed(trips_path + ": ");
+    }
+    network.set_demand(std::move(demand));
+  }
+  *out = std::move(network);
+  return Status::Ok();
 }
 
 Status parse_tntp_trips(std::string_view text, const std::string& name, TripTable* out) {

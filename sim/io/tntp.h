@@ -36,7 +36,8 @@ bool is_tntp_network_path(const std::string& path);
 std::string tntp_node_path(const std::string& net_path);
 std::string tntp_trips_path(const std::string& net_path);
 
-// Reads X_net.tntp and, when it exists, X_node.tntp beside it.
+// Reads X_net.tntp and, when they exist, X_node.tntp and X_trips.tntp beside it (the trip
+// table becomes the network's demand, Network::demand).
 Status load_tntp_network(const std::string& net_path, const TntpUnits& units, Network* out);
 // The same from memory; empty `node_text` means no node file. Names stand for the paths.
 Status parse_tntp_network(std::string_view net_text, const std::string& net_name,

@@ -385,7 +385,7 @@ Status parse_pattern_list(std::string_view text, std::vector<Pattern>* out) {
     Pattern p;
     if (!parse_pattern(std::string(part), &p)) {
       return Status::InvalidArgument("patterns: '" + std::string(part) +
-                                     "' is not a pattern (left-right, random)");
+                                     "' is not a pattern (left-right, random, od)");
     }
     list.push_back(p);
   }

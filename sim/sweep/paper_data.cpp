@@ -38,7 +38,7 @@ Status read_config(const std::string& field, const std::string& name, int line, 
   if (Status s = csv_int(field, name, line, "config", &v); !s.ok()) return s;
   if (v < 1 || v > 6) {
     return Status::Corrupt(name + ":" + std::to_string(line) + ": field 'config': " + field +
-                         " is not 1..6");
+                           " is not 1..6");
   }
   *id = static_cast<int>(v);
   return Status::Ok();
@@ -76,7 +76,7 @@ Status parse_paper_table1(std::string_view text, const std::string& name, PaperD
     if (Status s = csv_int(f[1], name, line, "obstacles", &obstacles); !s.ok()) return s;
     if (!parse_pattern(f[2], &pattern)) {
       return Status::Corrupt(name + ":" + std::to_string(line) + ": field 'pattern': '" + f[2] +
-                           "' is not left-right or random");
+                             "' is not left-right, random or od");
     }
     if (Status s = read_config(f[3], name, line, &id); !s.ok()) return s;
     size_t r = 0;
@@ -89,8 +89,8 @@ Status parse_paper_table1(std::string_view text, const std::string& name, PaperD
       seen.push_back({});
     }
     if (seen[r][static_cast<size_t>(id - 1)]) {
-      return Status::Corrupt(name + ":" + std::to_string(line) + ": field 'config': config " + f[3] +
-                           " of this row is listed twice");
+      return Status::Corrupt(name + ":" + std::to_string(line) + ": field 'config': config " +
+                             f[3] + " of this row is listed twice");
     }
     seen[r][static_cast<size_t>(id - 1)] = true;
     if (Status s = read_values(f, 4, name, line, &rows[r].configs[static_cast<size_t>(id - 1)]);
@@ -102,8 +102,9 @@ Status parse_paper_table1(std::string_view text, const std::string& name, PaperD
     for (int id = 1; id <= 6; ++id) {
       if (!seen[r][static_cast<size_t>(id - 1)]) {
         return Status::Corrupt(name + ": row " + std::to_string(rows[r].vehicles) + "," +
-                             std::to_string(rows[r].obstacles) + "," +
-                             pattern_name(rows[r].pattern) + " lacks config " + std::to_string(id));
+                               std::to_string(rows[r].obstacles) + "," +
+                               pattern_name(rows[r].pattern) + " lacks config " +
+                               std::to_string(id));
       }
     }
   }
@@ -125,7 +126,7 @@ Status parse_paper_table2(std::string_view text, const std::string& name, PaperD
     if (Status s = read_config(t.rows[i][0], name, t.row_lines[i], &id); !s.ok()) return s;
     if (seen[static_cast<size_t>(id - 1)]) {
       return Status::Corrupt(name + ":" + std::to_string(t.row_lines[i]) +
-                           ": field 'config': listed twice");
+                             ": field 'config': listed twice");
     }
     seen[static_cast<size_t>(id - 1)] = true;
     if (Status s =

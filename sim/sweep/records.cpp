@@ -281,7 +281,7 @@ Status parse_runs_table(const CsvTable& table, const std::string& name,
     if (s = int_field(3, &r.obstacles); !s.ok()) return s;
     if (!parse_pattern(f[4], &r.pattern)) {
       return Status::Corrupt(name + ":" + std::to_string(line) + ": field 'pattern': '" + f[4] +
-                             "' is not left-right or random");
+                             "' is not left-right, random or od");
     }
     if (s = int_field(5, &r.trial); !s.ok()) return s;
     if (s = int_field(6, &r.config); !s.ok()) return s;

@@ -91,7 +91,7 @@ const BadArguments kBadArguments[] = {
      "--obstacles: -1 is out of range (0 to 1000000)"},
     {"run_config_9", "run --config 9", 2, "--config: 9 not in {1,2,3,4,5,6,all}"},
     {"run_pattern_unknown", "run --pattern zigzag", 2,
-     "--pattern: zigzag not in {left-right,random}"},
+     "--pattern: zigzag not in {left-right,random,od}"},
     {"run_seed_abc", "run --seed abc", 2, "--seed: abc is not a seed"},
     {"run_seed_negative", "run --seed -1 --trace {out}", 2,
      "--seed: -1 is not a seed (an integer from 0 to 18446744073709551615)"},

@@ -47,5 +47,26 @@ TEST(Components, ALongPathNeedsNoRecursion) {
   EXPECT_EQ(strongly_connected_components(ring).count(), 1);
 }
 
+TEST(Components, TripEndpointsWithoutNoThroughNodesAreTheLargestComponent) {
+  const Network g("parts", {{"a", 0, 0}, {"b", 1, 0}, {"c", 2, 0}, {"d", 3, 0}},
+                  {{0, 1, 1}, {1, 0, 1}, {1, 2, 1}, {2, 1, 1}, {3, 0, 1}});
+  EXPECT_EQ(trip_endpoint_flags(g), (std::vector<char>{1, 1, 1, 0}));
+}
+
+TEST(Components, AZoneJoinedOnlyThroughAnotherZoneIsNoTripEndpoint) {
+  // Through nodes 0 <-> 1; zone 2 has arcs to and from 0; zone 3 only to and from zone 2, so a
+  // trip from 3 would have to pass zone 2, which traffic may not. Node 4 is a through node with
+  // arcs out of the core only.
+  std::vector<Node> nodes(5);
+  NetworkExtras extras;
+  extras.no_through = {0, 0, 1, 1, 0};
+  const Network g("zones", nodes,
+                  {{0, 1, 1}, {1, 0, 1}, {2, 0, 1}, {0, 2, 1}, {3, 2, 1}, {2, 3, 1}, {1, 4, 1}},
+                  extras);
+  // The plain components would put 0..3 together: the rule is the zones' own.
+  EXPECT_EQ(largest_component_nodes(g), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(trip_endpoint_flags(g), (std::vector<char>{1, 1, 1, 0, 0}));
+}
+
 }  // namespace
 }  // namespace loopscope

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -239,6 +241,34 @@ TEST(Router, NoThroughNodesAreEndsButNeverPassed) {
   EXPECT_EQ(path, (std::vector<int>{0, 1, 2}));
 }
 
+// The shortest-path tree from s gives shortest_path(s, d, {})'s path to every d, tie for tie.
+void expect_tree_paths(const Network& g, int sources) {
+  Router router(g);
+  std::vector<int> pred, expected, from_tree;
+  for (int s = 0; s < std::min(sources, g.node_count()); ++s) {
+    router.shortest_path_tree(s, &pred);
+    for (int d = 0; d < g.node_count(); ++d) {
+      const bool found = router.shortest_path(s, d, {}, &expected);
+      ASSERT_EQ(found, pred[d] != Router::kUnreached) << s << " -> " << d;
+      if (!found) continue;
+      from_tree.clear();
+      for (int v = d; v != -1; v = pred[v]) from_tree.push_back(v);
+      std::reverse(from_tree.begin(), from_tree.end());
+      ASSERT_EQ(from_tree, expected) << s << " -> " << d;
+    }
+  }
+}
+
+TEST(Router, TreesGiveThePathsOfSingleQueries) {
+  expect_tree_paths(random_network(41, 200, false), 20);
+  expect_tree_paths(random_network(42, 200, true), 20);  // many ties
+  Network base = random_network(43, 200, false);
+  NetworkExtras extras;
+  extras.no_through.assign(200, 0);
+  for (int v = 0; v < 20; ++v) extras.no_through[v] = 1;
+  expect_tree_paths(Network("zones", base.nodes(), base.arcs(), extras), 30);
+}
+
 TEST(Router, LandmarksGiveDijkstrasAnswersWithNoThroughNodes) {
   Network base = random_network(21, 300, false);
   NetworkExtras extras;
@@ -248,9 +278,9 @@ TEST(Router, LandmarksGiveDijkstrasAnswersWithNoThroughNodes) {
   expect_same_answers(g, 5, 400, 20);
 }
 
-TEST(Router, LandmarksGiveDijkstrasAnswersWithCentroidConnectors) {
-  // As TNTP sets are made: zone centroids (no through traffic) tied to a few road nodes by
-  // near-free connectors, which would be shortcuts if they could be passed.
+// As TNTP sets are made: zone centroids 0..39 (no through traffic) tied to a few road nodes by
+// near-free connectors, which would be shortcuts if they could be passed.
+Network zones_with_connectors() {
   Network base = random_network(31, 300, false);
   std::vector<Node> nodes;
   std::vector<Arc> arcs;
@@ -269,7 +299,58 @@ TEST(Router, LandmarksGiveDijkstrasAnswersWithCentroidConnectors) {
   NetworkExtras extras;
   extras.no_through.assign(nodes.size(), 0);
   for (int z = 0; z < zones; ++z) extras.no_through[z] = 1;
-  expect_same_answers(Network("zones", nodes, arcs, extras), 8, 600, 25);
+  return Network("zones", nodes, arcs, extras);
+}
+
+TEST(Router, LandmarksGiveDijkstrasAnswersWithCentroidConnectors) {
+  expect_same_answers(zones_with_connectors(), 8, 600, 25);
+}
+
+TEST(Router, LandmarksAtZonesGiveDijkstrasAnswersFromZoneToZone) {
+  // Every node a landmark, so zones are among them: a landmark's way to a zone d may need to
+  // pass the zone s, so d(L,d) - d(L,s) is no bound on s's time to d (the bug this pins).
+  const Network g = zones_with_connectors();
+  const Landmarks landmarks(g, g.node_count());
+  Router plain(g), alt(g, &landmarks);
+  std::vector<int> a, b;
+  for (int s = 0; s < 40; ++s) {
+    for (int d = 0; d < 40; ++d) {
+      ASSERT_EQ(plain.shortest_path(s, d, {}, &a), alt.shortest_path(s, d, {}, &b))
+          << s << " -> " << d;
+      ASSERT_EQ(a, b) << s << " -> " << d;
+    }
+  }
+}
+
+TEST(Router, ALandmarkAtAZoneBoundsNoTripFromAnotherZone) {
+  // Zones L (0), s (1) and d (4); road nodes X (2) and Y (3). L ties to X, s to X and Y, d to Y.
+  // L reaches s (a route may end at a zone) but never d (it would have to pass s), while s
+  // reaches d by s-Y-d: d(L,d) - d(L,s) is no bound on s's time to d, it is +infinity.
+  std::vector<Node> nodes(5);
+  std::vector<Arc> arcs;
+  const auto both = [&](int a, int b, double t) {
+    arcs.push_back({a, b, t});
+    arcs.push_back({b, a, t});
+  };
+  both(0, 2, 1);
+  both(1, 2, 1);
+  both(1, 3, 1);
+  both(4, 3, 1);
+  NetworkExtras extras;
+  extras.no_through = {1, 1, 0, 0, 1};
+  const Network g("zones", nodes, arcs, extras);
+  const Landmarks landmarks(g, g.node_count());
+  Router plain(g), alt(g, &landmarks);
+  std::vector<int> a, b;
+  for (int s = 0; s < g.node_count(); ++s) {
+    for (int d = 0; d < g.node_count(); ++d) {
+      ASSERT_EQ(plain.shortest_path(s, d, {}, &a), alt.shortest_path(s, d, {}, &b))
+          << s << " -> " << d;
+      ASSERT_EQ(a, b) << s << " -> " << d;
+    }
+  }
+  ASSERT_TRUE(alt.shortest_path(1, 4, {}, &b));
+  EXPECT_EQ(b, (std::vector<int>{1, 3, 4}));
 }
 
 }  // namespace

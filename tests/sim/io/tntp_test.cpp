@@ -106,6 +106,18 @@ TEST(Tntp, NodeFileWithoutHeaderAndMissingMetadata) {
   EXPECT_EQ(s.message(), "b_net.tntp:1: NUMBER OF NODES: missing (the metadata must give it)");
 }
 
+TEST(Tntp, TheTripTableBesideTheNetworkIsItsDemand) {
+  Network g;
+  ASSERT_TRUE(load_network(data_path("tntp/tiny_net.tntp"), &g).ok());
+  // Zone 1 -> 2: 30, zone 2 -> 1: 10 (zero flows left out); zones are nodes 0 and 1.
+  EXPECT_EQ(g.demand(), (std::vector<OdWeight>{{0, 1, 30.0}, {1, 0, 10.0}}));
+  Network plain;
+  ASSERT_TRUE(parse_tntp_network("<NUMBER OF NODES> 2\n<END OF METADATA>\n1 2 9 10 1 ;\n",
+                                 "a_net.tntp", "", "", {}, &plain)
+                  .ok());
+  EXPECT_TRUE(plain.demand().empty());
+}
+
 TEST(Tntp, ReadsTripTables) {
   TripTable trips;
   ASSERT_TRUE(load_tntp_trips(data_path("tntp/tiny_trips.tntp"), &trips).ok());

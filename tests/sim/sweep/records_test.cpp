@@ -95,7 +95,8 @@ TEST(SweepCsv, BadRunsRowNamesLineAndField) {
   bad.replace(bad.find(",random,"), 8, ",diagonal,");
   std::vector<RunRecord> back;
   Status s = parse_runs_csv(bad, "d/runs.csv", &back);
-  EXPECT_EQ(s.message(), "d/runs.csv:2: field 'pattern': 'diagonal' is not left-right or random");
+  EXPECT_EQ(s.message(),
+            "d/runs.csv:2: field 'pattern': 'diagonal' is not left-right, random or od");
   bad = text;
   bad.replace(bad.find("memory-only"), 11, "reroute-memory");
   s = parse_runs_csv(bad, "d/runs.csv", &back);
