@@ -7,10 +7,13 @@
 //  - the router: settled nodes and time a query, plain Dijkstra against bidirectional A*
 //    with landmarks (exact: the paths are compared), 500 excluded nodes per query;
 //  - first plan: N vehicles' first routes (no exclusions), over the threads, landmarks
-//    shared, as the engine's first step will at city scale.
+//    shared;
+//  - whole runs: Configs 4 and 6 with R vehicles (--run-vehicles; od trips from the trip
+//    table where the network has one, else random) and 500 obstacles, horizon 10^6 s:
+//    the time, the share of trips finished and the peak RSS.
 // A plain program, not Google Benchmark: each step runs once or a fixed number of times.
 //
-//   build/bench/city_bench [--vehicles N] [--queries Q] [--threads T]
+//   build/bench/city_bench [--vehicles N] [--queries Q] [--threads T] [--run-vehicles R]
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -27,6 +30,8 @@
 
 #include "sim/boundary_trips.h"
 #include "sim/components.h"
+#include "sim/config.h"
+#include "sim/engine.h"
 #include "sim/io/grid_generator.h"
 #include "sim/io/network_files.h"
 #include "sim/io/network_json.h"
@@ -54,6 +59,7 @@ struct Args {
   int vehicles = 100000;
   int queries = 200;
   int threads = 2;
+  int run_vehicles = 10000;
 };
 
 void info_step(const std::string& name, const Network& g, int threads) {
@@ -146,6 +152,33 @@ void first_plan_step(const std::string& name, const Network& g, const Landmarks&
       static_cast<double>(nodes.load()) / vehicles, peak_rss_mib());
 }
 
+void run_step(const std::string& name, const Network& g, int vehicles) {
+  ScenarioSpec spec;
+  spec.vehicles = vehicles;
+  spec.obstacles = 500;
+  spec.pattern = g.demand().empty() ? Pattern::kRandom : Pattern::kOd;
+  Scenario scenario;
+  auto start = Clock::now();
+  if (Status s = generate_scenario(g, spec, cell_seed(1, spec, 0), &scenario); !s.ok()) {
+    std::printf("%-14s run skipped: %s\n", name.c_str(), s.message().c_str());
+    return;
+  }
+  std::printf("%-14s draw (%s)        %8.3f s  (%d vehicles, 500 obstacles)\n", name.c_str(),
+              pattern_name(spec.pattern), seconds_since(start), vehicles);
+  Engine engine(g);
+  for (int id : {4, 6}) {
+    Config config = config_by_id(id);
+    config.horizon_s = 1e6;
+    start = Clock::now();
+    const RunMetrics m = engine.run(scenario, config);
+    std::printf(
+        "%-14s run Config %d     %8.3f s  (%.1f%% finished, %.2f recalculations a vehicle)  "
+        "peak RSS %.0f MiB\n",
+        name.c_str(), id, seconds_since(start), 100.0 * m.success_rate, m.mean_recalculations,
+        peak_rss_mib());
+  }
+}
+
 void city(const std::string& name, const std::string& path, const Args& args) {
   Network g;
   auto start = Clock::now();
@@ -162,6 +195,7 @@ void city(const std::string& name, const std::string& path, const Args& args) {
               seconds_since(start), landmarks.count(), peak_rss_mib());
   router_step(name, g, landmarks, args.queries);
   first_plan_step(name, g, landmarks, args.vehicles, args.threads);
+  if (args.run_vehicles > 0) run_step(name, g, args.run_vehicles);
 }
 
 Args parse(int argc, char** argv) {
@@ -172,6 +206,7 @@ Args parse(int argc, char** argv) {
     if (flag == "--vehicles") a.vehicles = value;
     if (flag == "--queries") a.queries = value;
     if (flag == "--threads") a.threads = value;
+    if (flag == "--run-vehicles") a.run_vehicles = value;
   }
   return a;
 }

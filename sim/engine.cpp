@@ -83,6 +83,7 @@ struct Message {
   int sender = -1;  // who sent this copy
   int node = -1;
   double severity = 1.0;
+  double t = 0.0;  // when it was sent
   int first = -1;  // a relay: the message it passes on; else its own index
   uint64_t key = 0;
   std::vector<int> receivers;  // with latency: who will hear it
@@ -106,7 +107,11 @@ struct Vehicle {
   double blocked_since = 0.0;
   double blocked_severity = 1.0;
   uint32_t spell = 0;
-  VehicleMemory memory;         // O_i (only filled with memory on)
+  VehicleMemory memory;  // O_i (only filled with memory on)
+  // Deferred learning (Impl::catch_up): the messages before `heard_upto` are in `memory`;
+  // those from `heard_upto` up to `heard_until` (all so far while it travels) it has heard.
+  size_t heard_upto = 0;
+  size_t heard_until = SIZE_MAX;
   std::vector<int> blocked_at;  // nodes blocked at on this trip (repeat encounters)
   HoldDown held;
   ReportFilter trust;
@@ -168,6 +173,26 @@ struct Engine::Impl {
   std::vector<int> crossing;
   std::vector<uint32_t> crossing_stamp;
   uint32_t delivery_stamp = 0;
+  // With the paper's channel and memory rules, every vehicle that talks and remembers learns
+  // every report sent while it travels, so it learns them in one batch when it next needs
+  // its memory (catch_up) rather than 100,000 sorted inserts per report: the same entries.
+  bool deferred_learning = false;
+  std::vector<VehicleMemory::Learned> batch;
+
+  bool defers(const Vehicle& v) const { return deferred_learning && v.comm && v.remembers; }
+  void catch_up(int i) {
+    Vehicle& v = vehicles[i];
+    if (!defers(v)) return;
+    const size_t until = std::min(v.heard_until, sent.size());
+    if (v.heard_upto >= until) return;
+    batch.clear();
+    for (size_t k = v.heard_upto; k < until; ++k) {
+      const Message& m = sent[k];
+      if (m.sender != i) batch.push_back({m.node, m.t, m.severity, m.origin});
+    }
+    v.heard_upto = until;
+    v.memory.learn_all(batch);
+  }
 
   void set_route(int i, const std::vector<int>& route) {
     vehicles[i].route = route;
@@ -252,6 +277,10 @@ void Engine::Impl::reset(const Scenario& s, const Config& c, EventSink* out) {
   crossings.reset(static_cast<int>(s.vehicles.size()), std::move(reported));
   crossing_stamp.assign(s.vehicles.size(), 0);
   delivery_stamp = 0;
+  const MemoryRules& memory = rules->memory;
+  deferred_learning = memory.policy == MemoryPolicy::kPersistent && !memory.bounded() &&
+                      rules->comm.instant_global() &&
+                      rules->trust.defence == TrustDefence::kAcceptAll && s.false_reports.empty();
 }
 
 void Engine::Impl::reset_vehicle(Vehicle& v, const VehicleSpec& spec) {
@@ -421,10 +450,11 @@ void Engine::Impl::position(const Vehicle& v, double t, double* x, double* y) co
 void Engine::Impl::sample(double t, const StateSampler& sampler) {
   snapshots.resize(vehicles.size());
   for (size_t i = 0; i < vehicles.size(); ++i) {
-    const Vehicle& v = vehicles[i];
+    Vehicle& v = vehicles[i];
     VehicleSnapshot& out = snapshots[i];
     out = VehicleSnapshot{};
     out.status = v.status;
+    catch_up(static_cast<int>(i));
     v.memory.nodes(&out.memory);
     position(v, t, &out.x, &out.y);
     if (is_moving(v.status)) {
@@ -495,6 +525,7 @@ void Engine::Impl::arrive(int i, double t) {
   emit(e);
   if (node == v.destination) {  // finishes, obstacle there or not
     v.status = VehiclePhase::kFinished;
+    v.heard_until = sent.size();  // hears nothing more
     v.metrics.finished = true;
     v.metrics.travel_s = t - v.depart_s;
     ++finished;
@@ -557,6 +588,7 @@ void Engine::Impl::send(Message m, double t) {
       DeliveryModel::message_key(static_cast<int>(m.kind), m.origin, m.node, m.sender, from.sent++);
   const int id = static_cast<int>(sent.size());
   if (m.first < 0) m.first = id;
+  m.t = t;
   ++messages;
   static constexpr EventType kLine[] = {EventType::kBroadcast, EventType::kFalseReport,
                                         EventType::kRefute};
@@ -634,7 +666,9 @@ void Engine::Impl::receive(int j, int message, double t) {
     }
     v.heard.push_back(m.first);
   }
-  const auto verdict = v.trust.judge(rules->trust, m.node, m.origin, v.memory.contains(m.node));
+  // Whether it knows the node matters only where one report is not enough (consensus).
+  const bool known = rules->trust.reporters_per_window() > 1 && v.memory.contains(m.node);
+  const auto verdict = v.trust.judge(rules->trust, m.node, m.origin, known);
   if (verdict != ReportFilter::Verdict::kAccept) {
     Event r = event(EventType::kReject, t, j, m.node);
     r.sender = m.sender;
@@ -655,7 +689,7 @@ void Engine::Impl::believe(int j, int message, double t) {
   r.sender = m.sender;
   emit(r);
   if (m.kind == MessageKind::kFalseReport) ++v.metrics.false_avoidances;
-  if (v.remembers) learn(j, m.node, t, m.severity, m.origin);
+  if (v.remembers && !defers(v)) learn(j, m.node, t, m.severity, m.origin);
   if (rules->comm.relay && m.first == message) relaying.emplace_back(j, message);
   if (v.status == VehiclePhase::kNotDeparted) return;  // only stores it
   if (crossings.watched(m.node) && crossing_stamp[static_cast<size_t>(j)] != delivery_stamp) {
@@ -715,6 +749,7 @@ void Engine::Impl::false_report(int k, double t) {
 }
 
 void Engine::Impl::learn(int i, int node, double t, double severity, int source) {
+  catch_up(i);
   Vehicle& v = vehicles[i];
   v.memory.learn(node, t, severity, source);
   if (rules->memory.decays()) {
@@ -774,6 +809,7 @@ void Engine::Impl::end_spell(int i, double t, UnblockReason reason) {
 // memory-less vehicle forgets every earlier obstacle. Beyond the paper: held-down nodes are
 // excluded too, and nodes known as costs (soft memory, partial obstacles) cost instead.
 void Engine::Impl::gather(int i, int start, int cause, double t) {
+  catch_up(i);
   const Vehicle& v = vehicles[i];
   const MemoryRules& memory = rules->memory;
   query.begin(start, v.destination);

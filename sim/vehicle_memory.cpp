@@ -35,6 +35,42 @@ int VehicleMemory::learn(int node, double t, double severity, int source, bool* 
   return evicted;
 }
 
+void VehicleMemory::learn_all(std::span<const Learned> batch) {
+  if (capacity_ > 0) {
+    for (const Learned& l : batch) learn(l.node, l.t, l.severity, l.source);
+    return;
+  }
+  // The batch by node, each node's learns in batch order.
+  order_scratch_.clear();
+  for (size_t k = 0; k < batch.size(); ++k) {
+    order_scratch_.emplace_back(batch[k].node, static_cast<uint32_t>(k));
+  }
+  std::sort(order_scratch_.begin(), order_scratch_.end());
+  merged_.clear();
+  merged_.reserve(entries_.size() + order_scratch_.size());
+  auto old = entries_.begin();
+  for (size_t a = 0; a < order_scratch_.size();) {
+    const int node = order_scratch_[a].first;
+    size_t b = a;
+    while (b < order_scratch_.size() && order_scratch_[b].first == node) ++b;
+    while (old != entries_.end() && old->node < node) merged_.push_back(*old++);
+    const Learned& first = batch[order_scratch_[a].second];
+    const Learned& last = batch[order_scratch_[b - 1].second];
+    Entry e = old != entries_.end() && old->node == node
+                  ? *old++
+                  : Entry{node, first.t, first.severity, first.source, 0};
+    e.learned_s = last.t;
+    e.severity = last.severity;
+    // learn() numbers each call; the entry keeps its last one's.
+    e.order = next_order_ + 1 + order_scratch_[b - 1].second;
+    merged_.push_back(e);
+    a = b;
+  }
+  merged_.insert(merged_.end(), old, entries_.end());
+  next_order_ += batch.size();
+  entries_.swap(merged_);
+}
+
 bool VehicleMemory::forget(int node) {
   auto it = std::lower_bound(entries_.begin(), entries_.end(), node, by_node);
   if (it == entries_.end() || it->node != node) return false;

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "sim/mechanisms.h"
@@ -31,6 +32,18 @@ class VehicleMemory {
   // least recently learned entry makes room: its node is returned, else -1. *added says
   // whether the node is new.
   int learn(int node, double t, double severity, int source, bool* added = nullptr);
+  // What one learn() call is given.
+  struct Learned {
+    int node = -1;
+    double t = 0.0;
+    double severity = 1.0;
+    int source = -1;
+  };
+  // The same entries as learn() for each of `batch` in order (a refreshed entry keeps its
+  // source and takes the last time and severity), sorting the batch and merging it once
+  // instead of inserting one by one. With a capacity it is those learn() calls.
+  void learn_all(std::span<const Learned> batch);
+
   // Drops `node`; false when it was not there.
   bool forget(int node);
 
@@ -49,6 +62,8 @@ class VehicleMemory {
 
  private:
   std::vector<Entry> entries_;  // ascending by node
+  std::vector<Entry> merged_;   // learn_all's buffers
+  std::vector<std::pair<int, uint32_t>> order_scratch_;
   int capacity_ = 0;
   uint64_t next_order_ = 0;
 };
