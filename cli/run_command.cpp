@@ -1,10 +1,13 @@
 #include "cli/run_command.h"
 
+#include "cli/command_line.h"
 #include "cli/exit_code.h"
 #include "sim/base/json_text.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -43,6 +46,10 @@ CLI::App* add_run_command(CLI::App& app, RunCommandOptions* o) {
   cmd->add_flag("--json", o->json, "Print a machine-readable summary");
   cmd->add_option("--csv", o->csv,
                   "Write every vehicle's results as CSV, the columns of a sweep's vehicles.csv");
+  cmd->add_option("--threads", o->threads,
+                  "Threads that plan the recalculations one report causes (results are the same "
+                  "on any number); 0: one per core")
+      ->check(number_range(0, 256));
   return cmd;
 }
 
@@ -175,7 +182,10 @@ int run_command(const RunCommandOptions& o) {
     configs.push_back(draw.config(std::stoi(o.config)));
   }
 
-  Engine engine(network);
+  const int threads = o.threads > 0
+                          ? o.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  Engine engine(network, threads);
   std::vector<RunMetrics> runs;
   for (const Config& c : configs) {
     if (o.trace.empty()) {

@@ -21,6 +21,7 @@ struct RunCommandOptions {
   bool json = false;
   std::string csv;              // empty: none; else every vehicle's row (vehicles.csv columns)
   bool print_scenario = false;  // print the resolved scenario file and run nothing
+  int threads = 0;              // route threads (sim/engine.h); 0: one per core
 };
 
 // Registers the subcommand; `options` must outlive the parse.

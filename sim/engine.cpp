@@ -133,13 +133,15 @@ std::unique_ptr<const Landmarks> landmarks_for(const Network& g) {
 }  // namespace
 
 struct Engine::Impl {
-  explicit Impl(const Network& g)
-      : network(g),
+  Impl(const Network& g, int threads)
+      : route_threads(threads),
+        network(g),
         landmarks(landmarks_for(g)),
         router(g, landmarks.get()),
         routes(&router),
         cost_router(g) {}
 
+  int route_threads = 1;
   const Network& network;
   std::unique_ptr<const Landmarks> landmarks;  // null: plain Dijkstra
   Router router;
@@ -178,6 +180,9 @@ struct Engine::Impl {
   // its memory (catch_up) rather than 100,000 sorted inserts per report: the same entries.
   bool deferred_learning = false;
   std::vector<VehicleMemory::Learned> batch;
+  std::vector<RouteCache::Query> prefetched;
+
+  void prefetch_recalculations(int message, double t);
 
   bool defers(const Vehicle& v) const { return deferred_learning && v.comm && v.remembers; }
   void catch_up(int i) {
@@ -634,6 +639,7 @@ void Engine::Impl::deliver(int message, std::span<const int> receivers, double t
     ++delivery_stamp;
     crossings.vehicles_on(node, &crossing);
     for (int j : crossing) crossing_stamp[static_cast<size_t>(j)] = delivery_stamp;
+    prefetch_recalculations(message, t);
   }
   for (int j : receivers) {
     if (vehicles[j].status == VehiclePhase::kFinished) continue;  // finished while under way
@@ -643,6 +649,30 @@ void Engine::Impl::deliver(int message, std::span<const int> receivers, double t
   if (!outer) return;
   for (size_t k = 0; k < relaying.size(); ++k) relay(relaying[k].first, relaying[k].second, t);
   relaying.clear();
+}
+
+// The plans the receivers whose route crosses the reported node will ask for, found on the
+// route threads before the delivery asks for them one by one (RouteCache::prefetch). Only
+// with deferred learning: then a receiver's memory is already what it will plan with.
+void Engine::Impl::prefetch_recalculations(int message, double t) {
+  if (route_threads < 2 || !deferred_learning || crossing.size() < 2) return;
+  const Message& m = sent[static_cast<size_t>(message)];
+  prefetched.clear();
+  for (int j : crossing) {
+    const Vehicle& v = vehicles[j];
+    if (j == m.sender || !v.comm || v.status == VehiclePhase::kFinished ||
+        v.status == VehiclePhase::kNotDeparted) {
+      continue;
+    }
+    const auto beyond = v.route.begin() + static_cast<std::ptrdiff_t>(v.next) + 1;
+    if (std::find(beyond, v.route.end(), m.node) == v.route.end()) continue;
+    const int decision = v.route[v.next];
+    gather(j, decision, m.node, t);
+    if (query.has_costs()) continue;
+    prefetched.push_back({decision, v.destination,
+                          std::vector<int>(query.excluded().begin(), query.excluded().end())});
+  }
+  routes.prefetch(prefetched, route_threads);
 }
 
 void Engine::Impl::receive(int j, int message, double t) {
@@ -881,7 +911,8 @@ void Engine::Impl::finish_at_horizon(double horizon) {
   }
 }
 
-Engine::Engine(const Network& network) : impl_(std::make_unique<Impl>(network)) {}
+Engine::Engine(const Network& network, int route_threads)
+    : impl_(std::make_unique<Impl>(network, route_threads)) {}
 Engine::~Engine() = default;
 
 RunMetrics Engine::run(const Scenario& scenario, const Config& config, EventSink* sink) {

@@ -23,8 +23,10 @@ using StateSampler = std::function<void(double t, std::span<const VehicleSnapsho
 
 class Engine {
  public:
-  // "network" must outlive the Engine.
-  explicit Engine(const Network& network);
+  // "network" must outlive the Engine. `route_threads`: how many threads the recalculations
+  // one report causes are planned on (they are independent; the events and results are the
+  // same on any number). Sweeps run one Engine per thread and keep 1.
+  explicit Engine(const Network& network, int route_threads = 1);
   ~Engine();
   Engine(const Engine&) = delete;
   Engine& operator=(const Engine&) = delete;

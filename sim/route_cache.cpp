@@ -1,6 +1,9 @@
 #include "sim/route_cache.h"
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
+#include <unordered_set>
 
 namespace loopscope {
 
@@ -18,12 +21,7 @@ size_t RouteCache::KeyHash::operator()(const std::vector<int>& key) const {
 
 bool RouteCache::shortest_path(int s, int d, std::span<const int> excluded,
                                std::vector<int>* path) {
-  key_.clear();
-  key_.push_back(s);
-  key_.push_back(d);
-  for (int v : excluded) {
-    if (v != s && v != d) key_.push_back(v);  // O' = O \ {s, d}: same query, same key
-  }
+  make_key(s, d, excluded, &key_);
   if (key_.size() == 2 && path_from_tree(s, d, path)) {
     ++hits_;
     return !path->empty();
@@ -38,6 +36,54 @@ bool RouteCache::shortest_path(int s, int d, std::span<const int> excluded,
   if (entries_.size() >= max_entries_) entries_.clear();
   entries_.emplace(key_, Entry{found, *path});
   return found;
+}
+
+void RouteCache::make_key(int s, int d, std::span<const int> excluded,
+                          std::vector<int>* key) const {
+  key->clear();
+  key->push_back(s);
+  key->push_back(d);
+  for (int v : excluded) {
+    if (v != s && v != d) key->push_back(v);  // O' = O \ {s, d}: same query, same key
+  }
+}
+
+void RouteCache::prefetch(std::span<const Query> queries, int threads) {
+  if (threads < 2) return;
+  // The queries not held yet, each once.
+  std::vector<std::vector<int>> keys;
+  std::vector<size_t> todo;
+  std::unordered_set<std::vector<int>, KeyHash> seen;
+  for (size_t k = 0; k < queries.size(); ++k) {
+    std::vector<int> key;
+    make_key(queries[k].s, queries[k].d, queries[k].excluded, &key);
+    if (key.size() == 2 || entries_.count(key) > 0) continue;  // trees answer free queries
+    if (!seen.insert(key).second) continue;
+    keys.push_back(std::move(key));
+    todo.push_back(k);
+  }
+  if (todo.size() < 2) return;
+  if (entries_.size() + todo.size() > max_entries_) entries_.clear();
+  while (static_cast<int>(helpers_.size()) < threads - 1) {
+    helpers_.push_back(std::make_unique<Router>(router_->network(), router_->landmarks()));
+  }
+  std::vector<Entry> answers(todo.size());
+  std::atomic<size_t> next{0};
+  const auto work = [&](Router* router) {
+    for (size_t k = next++; k < todo.size(); k = next++) {
+      const Query& q = queries[todo[k]];
+      answers[k].found = router->shortest_path(q.s, q.d, q.excluded, &answers[k].path);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t + 1 < threads; ++t) {
+    pool.emplace_back(work, helpers_[static_cast<size_t>(t)].get());
+  }
+  work(router_);
+  for (std::thread& t : pool) t.join();
+  for (size_t k = 0; k < todo.size(); ++k) {
+    entries_.emplace(std::move(keys[k]), std::move(answers[k]));
+  }
 }
 
 // Answers from s's tree, building it on the second query from s; false: ask the router.

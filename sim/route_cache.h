@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -30,6 +31,17 @@ class RouteCache {
   // a zone answers every destination. Trees are kept up to `max_tree_nodes` entries in all.
   static constexpr size_t kMaxTreeNodes = size_t{1} << 25;
 
+  // One query, for prefetch.
+  struct Query {
+    int s = 0, d = 0;
+    std::vector<int> excluded;  // ascending
+  };
+  // Answers the queries it does not hold yet on `threads` threads (a Router each, built like
+  // this cache's), and keeps the answers, so that the same shortest_path calls made one by
+  // one afterwards find them. The answers are what one router would give, on any number of
+  // threads. Does nothing with one thread.
+  void prefetch(std::span<const Query> queries, int threads);
+
   size_t hits() const { return hits_; }
   size_t misses() const { return misses_; }
 
@@ -43,11 +55,13 @@ class RouteCache {
   };
 
   bool path_from_tree(int s, int d, std::vector<int>* path);
+  void make_key(int s, int d, std::span<const int> excluded, std::vector<int>* key) const;
 
   Router* router_;
   std::unordered_map<int, std::vector<int>> trees_;  // by source: predecessors
   std::unordered_map<int, int> free_queries_;        // by source: queries with nothing excluded
   size_t tree_nodes_ = 0;
+  std::vector<std::unique_ptr<Router>> helpers_;  // prefetch's routers, one per extra thread
   size_t max_entries_;
   std::unordered_map<std::vector<int>, Entry, KeyHash> entries_;
   std::vector<int> key_;  // reused lookup key: s, d, excluded...

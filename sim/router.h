@@ -56,6 +56,8 @@ class Router {
   int64_t last_settled() const { return last_settled_; }
   bool uses_landmarks() const { return landmarks_ != nullptr; }
   size_t node_count() const { return static_cast<size_t>(network_.node_count()); }
+  const Network& network() const { return network_; }
+  const Landmarks* landmarks() const { return landmarks_; }
 
  private:
   struct HeapItem {

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "sim/io/grid_generator.h"
 #include "sim/io/network_generator.h"
 #include "tests/sim/test_support.h"
 
@@ -217,7 +218,8 @@ TEST(Engine, MessagesAreDeliveredAndRerouteVehiclesWhoseRouteCrossesTheObstacle)
   EXPECT_EQ(m.vehicles[1].encounters, 0);
   // Vehicle 2 had not departed: it only stored A, and its first plan avoids it.
   EXPECT_EQ(m.vehicles[2].recalculations, 0);
-  EXPECT_EQ(sink.of(EventType::kDepart, 2)[0]->route, (std::vector<int>{kLoopS, kLoopP, kLoopB, kLoopD}));
+  EXPECT_EQ(sink.of(EventType::kDepart, 2)[0]->route,
+            (std::vector<int>{kLoopS, kLoopP, kLoopB, kLoopD}));
   EXPECT_EQ(m.vehicles[2].encounters, 0);
 }
 
@@ -275,8 +277,8 @@ TEST_F(EngineOnDefaultNetwork, RulesHoldForEveryConfigurationOnManyDraws) {
         (r->event.reroute_reason == RerouteReason::kSelf ? self_reroutes : message_reroutes)++;
         // Start and destination are never excluded; excluded is ascending.
         EXPECT_FALSE(std::count(r->excluded.begin(), r->excluded.end(), r->event.node));
-        EXPECT_FALSE(std::count(r->excluded.begin(), r->excluded.end(),
-                                s.vehicles[vehicle].destination));
+        EXPECT_FALSE(
+            std::count(r->excluded.begin(), r->excluded.end(), s.vehicles[vehicle].destination));
         EXPECT_TRUE(std::is_sorted(r->excluded.begin(), r->excluded.end()));
         if (!c.memory) {
           EXPECT_LE(r->excluded.size(), 1u);
@@ -344,6 +346,42 @@ TEST_F(EngineOnDefaultNetwork, MemoryReducesLoopsOnThePaperScenario) {
   }
   EXPECT_GT(repeats4, 0.0);
   EXPECT_LT(repeats6, repeats4);
+}
+
+TEST(Engine, ACityRunGivesTheSameEventsOnAnyNumberOfRouteThreads) {
+  // 2,500 nodes: the engine plans with landmarks and trees, learns reports in batches and
+  // plans a report's recalculations ahead on the route threads.
+  GridGeneratorOptions grid;
+  grid.columns = grid.rows = 50;
+  const Network g = generate_grid_network(grid);
+  ScenarioSpec spec;
+  spec.vehicles = 400;
+  spec.obstacles = 150;
+  spec.pattern = Pattern::kRandom;
+  Scenario s;
+  ASSERT_TRUE(generate_scenario(g, spec, 5, &s).ok());
+  Engine one(g, 1), three(g, 3);
+  int reroutes = 0;
+  for (int id : {4, 6}) {
+    Config c = config_by_id(id);
+    c.horizon_s = 3000;
+    RecordingSink a, b;
+    const RunMetrics ma = one.run(s, c, &a);
+    const RunMetrics mb = three.run(s, c, &b);
+    ASSERT_EQ(a.events.size(), b.events.size()) << "config " << id;
+    for (size_t k = 0; k < a.events.size(); ++k) {
+      const Event &x = a.events[k].event, &y = b.events[k].event;
+      ASSERT_EQ(x.type, y.type) << k;
+      ASSERT_EQ(x.t, y.t) << k;
+      ASSERT_EQ(x.vehicle, y.vehicle) << k;
+      ASSERT_EQ(x.node, y.node) << k;
+      ASSERT_EQ(a.events[k].route, b.events[k].route) << k;
+      ASSERT_EQ(a.events[k].excluded, b.events[k].excluded) << k;
+    }
+    EXPECT_EQ(ma.mean_travel_s, mb.mean_travel_s);
+    reroutes += static_cast<int>(a.of(EventType::kReroute).size());
+  }
+  EXPECT_GT(reroutes, 100) << "too few recalculations to prove much";
 }
 
 }  // namespace
