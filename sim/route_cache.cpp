@@ -86,11 +86,12 @@ void RouteCache::prefetch(std::span<const Query> queries, int threads) {
   }
 }
 
-// Answers from s's tree, building it on the second query from s; false: ask the router.
+// Answers from s's tree, building it on the kTreeAfterQueries-th query from s; false: ask the
+// router.
 bool RouteCache::path_from_tree(int s, int d, std::vector<int>* path) {
   auto tree = trees_.find(s);
   if (tree == trees_.end()) {
-    if (++free_queries_[s] < 2) return false;
+    if (++free_queries_[s] < kTreeAfterQueries) return false;
     const size_t n = router_->node_count();
     if (tree_nodes_ + n > kMaxTreeNodes) {
       trees_.clear();

@@ -27,8 +27,11 @@ class RouteCache {
 
   // Queries with nothing excluded (every vehicle's first plan, when it knows of no obstacle)
   // are answered from the source's shortest-path tree (Router::shortest_path_tree) once a
-  // source has been asked twice: a city's vehicles start from few zones, and one search from
-  // a zone answers every destination. Trees are kept up to `max_tree_nodes` entries in all.
+  // source has been asked kTreeAfterQueries times: a city's vehicles start from few zones,
+  // and one search from a zone answers every destination; a tree costs a search of the whole
+  // network, so a source asked once or twice (random trips) keeps asking the router. Trees
+  // are kept up to `kMaxTreeNodes` entries in all.
+  static constexpr int kTreeAfterQueries = 8;
   static constexpr size_t kMaxTreeNodes = size_t{1} << 25;
 
   // One query, for prefetch.

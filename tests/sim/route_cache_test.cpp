@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "sim/io/network_generator.h"
 #include "sim/rng.h"
 
@@ -41,6 +44,38 @@ TEST(RouteCache, StartAndDestinationInTheExclusionSetGiveTheSameAnswer) {
   ASSERT_TRUE(cache.shortest_path(0, 85, ex_without, &without));
   EXPECT_EQ(with, without);
   EXPECT_EQ(cache.hits(), 1u);  // one key for both
+}
+
+TEST(RouteCache, FreeQueriesFromTreesAndPrefetchedQueriesAnswerAsTheRouterDoes) {
+  const Network g = generate_network();
+  Router plain(g), cached_router(g);
+  RouteCache cache(&cached_router, 64);
+  std::vector<int> a, b;
+  // Many queries with nothing excluded from three sources: trees answer most of them.
+  for (int q = 0; q < 300; ++q) {
+    const int s = q % 3, d = (q * 7) % 86;
+    ASSERT_EQ(plain.shortest_path(s, d, {}, &a), cache.shortest_path(s, d, {}, &b)) << q;
+    ASSERT_EQ(a, b) << q;
+  }
+  EXPECT_GT(cache.hits(), 250u);
+  // Prefetched on three threads, then asked one by one: the router's answers, from memory.
+  Rng rng(9);
+  std::vector<RouteCache::Query> queries;
+  for (int q = 0; q < 40; ++q) {
+    RouteCache::Query one{rng.uniform_int(0, 85), rng.uniform_int(0, 85), {}};
+    for (int k = 0; k < 5; ++k) one.excluded.push_back(rng.uniform_int(0, 85));
+    std::sort(one.excluded.begin(), one.excluded.end());
+    one.excluded.erase(std::unique(one.excluded.begin(), one.excluded.end()), one.excluded.end());
+    queries.push_back(one);
+  }
+  cache.prefetch(queries, 3);
+  const size_t misses = cache.misses();
+  for (const RouteCache::Query& q : queries) {
+    ASSERT_EQ(plain.shortest_path(q.s, q.d, q.excluded, &a),
+              cache.shortest_path(q.s, q.d, q.excluded, &b));
+    ASSERT_EQ(a, b);
+  }
+  EXPECT_EQ(cache.misses(), misses) << "every prefetched query is answered from memory";
 }
 
 }  // namespace
