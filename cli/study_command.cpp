@@ -12,6 +12,7 @@
 #include "cli/render_module.h"
 #include "cli/render_module_loader.h"
 #include "sim/base/file_io.h"
+#include "sim/base/output_folder.h"
 #include "sim/io/network_files.h"
 #include "sim/sweep/runner.h"
 #include "sim/sweep/study.h"
@@ -77,17 +78,10 @@ bool is_study_file(std::string_view name) {
 // A folder that holds files would mix them with this study's (another study's harm charts
 // beside this one's results): refused unless `overwrite`, which removes a study's files only.
 Status prepare_study_folder(const std::string& dir, bool overwrite) {
-  const std::vector<std::string> held =
-      entries_matching(dir, [](std::string_view) { return true; });
-  if (held.empty()) return Status::Ok();
-  if (overwrite) return remove_entries(dir, entries_matching(dir, is_study_file));
-  std::string list;
-  for (size_t k = 0; k < held.size() && k < 3; ++k) list += (k ? ", " : "") + held[k];
-  if (held.size() > 3) list += ", ... (" + std::to_string(held.size()) + " in all)";
-  return Status::InvalidArgument(dir + " is not empty (" + list +
-                                 "): an earlier run's files would mix with this study's "
-                                 "(--overwrite removes study.csv, summary.md and the charts "
-                                 "there and keeps the rest)");
+  return prepare_output_folder(dir, overwrite, is_study_file,
+                               "an earlier run's files would mix with this study's (--overwrite "
+                               "removes study.csv, summary.md and the charts there and keeps the "
+                               "rest)");
 }
 
 }  // namespace

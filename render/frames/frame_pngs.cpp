@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
-#include <vector>
 
 #include "render/png/png_io.h"
 #include "sim/base/file_io.h"
+#include "sim/base/output_folder.h"
 
 namespace loopscope {
 
@@ -30,17 +30,8 @@ bool is_frame_file_name(std::string_view name) {
 }
 
 Status prepare_frame_folder(const std::string& dir, bool overwrite) {
-  const std::vector<std::string> held =
-      entries_matching(dir, [](std::string_view) { return true; });
-  if (held.empty()) return Status::Ok();
-  if (!overwrite) {
-    std::string list;
-    for (size_t k = 0; k < held.size() && k < 3; ++k) list += (k ? ", " : "") + held[k];
-    if (held.size() > 3) list += ", ... (" + std::to_string(held.size()) + " in all)";
-    return Status::InvalidArgument(dir + " is not empty (" + list +
-                                   "): an earlier run's frames would mix with these");
-  }
-  return remove_entries(dir, entries_matching(dir, is_frame_file_name));
+  return prepare_output_folder(dir, overwrite, is_frame_file_name,
+                               "an earlier run's frames would mix with these");
 }
 
 Status write_frame_pngs(const Timeline& timeline, const FontSet& fonts,

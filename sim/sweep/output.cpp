@@ -9,6 +9,7 @@
 
 #include "sim/base/file_io.h"
 #include "sim/base/input_limits.h"
+#include "sim/base/output_folder.h"
 #include "sim/sweep/checkpoint.h"
 #include "sim/sweep/comparison.h"
 
@@ -49,12 +50,9 @@ Status prepare_sweep_folder(const std::string& dir, const SweepManifest& manifes
       return Status::Ok();
     }
   }
-  std::string list;
-  for (size_t k = 0; k < found.size() && k < 4; ++k) list += (k ? ", " : "") + found[k];
-  if (found.size() > 4) list += ", ...";
-  return Status::InvalidArgument(folder + " already holds " +
-                                 (resume ? "another sweep's files" : "an earlier sweep's files") +
-                                 " (" + list + "), which would mix with this sweep's");
+  return Status::InvalidArgument(
+      folder + " already holds " + (resume ? "another sweep's files" : "an earlier sweep's files") +
+      " (" + entry_list(found, 4) + "), which would mix with this sweep's");
 }
 
 Status add_sweep_reports(OutputFileSet* files, const SweepManifest& manifest,

@@ -4,37 +4,16 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "tests/sim/base/folder_test.h"
 
 namespace loopscope {
 namespace {
 
 namespace fs = std::filesystem;
 
-class FileIo : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("loopscope_file_io_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  static std::string Slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
-  size_t EntryCount() const {
-    return static_cast<size_t>(std::distance(fs::directory_iterator(dir_), {}));
-  }
-  fs::path dir_;
-};
+class FileIo : public testing::FolderTest {};
 
 TEST_F(FileIo, ReadsAFileUpToTheLimit) {
   ASSERT_TRUE(write_file(Path("a"), std::string(1024, 'x')).ok());
