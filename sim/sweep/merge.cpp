@@ -39,7 +39,7 @@ Status check_shard_runs(const SweepManifest& m, const std::string& name,
   const int64_t expected = m.shard.cells_in(m.grid.cell_count()) * nconf;
   if (static_cast<int64_t>(runs.size()) != expected) {
     return Status::Corrupt(name + ": " + std::to_string(runs.size()) + " runs, but shard " +
-                         m.shard.str() + " of this grid has " + std::to_string(expected));
+                           m.shard.str() + " of this grid has " + std::to_string(expected));
   }
   for (size_t i = 0; i < runs.size(); ++i) {
     const RunRecord& r = runs[i];
@@ -72,10 +72,10 @@ Status check_shard_runs(const SweepManifest& m, const std::string& name,
     check("seed", r.seed, seed);
     if (!field.empty()) {
       return Status::Corrupt(name + ":" + std::to_string(i + 2) + ": field '" + field +
-                           "': " + found + ", but row " + std::to_string(i + 1) + " of shard " +
-                           m.shard.str() + " is run " + std::to_string(run) + " (cell " +
-                           std::to_string(cell.index) + ", config " + std::to_string(config) +
-                           ") with " + field + " " + wanted);
+                             "': " + found + ", but row " + std::to_string(i + 1) + " of shard " +
+                             m.shard.str() + " is run " + std::to_string(run) + " (cell " +
+                             std::to_string(cell.index) + ", config " + std::to_string(config) +
+                             ") with " + field + " " + wanted);
     }
   }
   return Status::Ok();
@@ -139,15 +139,15 @@ Status order_shards(std::span<const std::string> dirs, const std::vector<SweepMa
     int& slot = (*dir_of_shard)[static_cast<size_t>(manifests[i].shard.index - 1)];
     if (slot >= 0) {
       return Status::InvalidArgument("shard " + manifests[i].shard.str() + " is given twice: " +
-                           dirs[static_cast<size_t>(slot)] + " and " + dirs[i]);
+                                     dirs[static_cast<size_t>(slot)] + " and " + dirs[i]);
     }
     slot = static_cast<int>(i);
   }
   for (int k = 0; k < count; ++k) {
     if ((*dir_of_shard)[static_cast<size_t>(k)] < 0) {
       return Status::NotFound("shard " + std::to_string(k + 1) + "/" + std::to_string(count) +
-                           " is missing (" + std::to_string(dirs.size()) + " of " +
-                           std::to_string(count) + " shards given)");
+                              " is missing (" + std::to_string(dirs.size()) + " of " +
+                              std::to_string(count) + " shards given)");
     }
   }
   return Status::Ok();
@@ -253,7 +253,8 @@ Status merge_sweep(std::span<const std::string> dirs, const PaperData& paper,
   if (Status s = files.open_stream("vehicles.csv", &vehicles_out); !s.ok()) return s;
   const SweepGrid& grid = manifests[0].grid;
   std::string text = runs_csv_header(grid);
-  for (const RunRecord& r : records) append_runs_csv_row(grid, r, &text);
+  RunCommandLines commands(grid);
+  for (const RunRecord& r : records) append_runs_csv_row(commands, r, &text);
   runs_out->write(text);
   if (Status s = copy_vehicles(manifests[0].grid, readers, vehicles_out); !s.ok()) return s;
 

@@ -101,12 +101,12 @@ Status open_checkpoint(const std::string& dir, const SweepManifest& manifest, bo
 
 // Formatting the rows is most of the writing work: it happens on the worker threads, and
 // the per-vehicle values are dropped before a cell waits for its turn.
-void prepare_rows(const SweepGrid& grid, uint64_t master_seed, const NodeNames& names,
+void prepare_rows(RunCommandLines& commands, uint64_t master_seed, const NodeNames& names,
                   CellResult& cell) {
   std::string runs_text, vehicles_text;
-  const std::vector<RunRecord> cell_runs = cell_records(grid, cell, master_seed);
+  const std::vector<RunRecord> cell_runs = cell_records(commands.grid(), cell, master_seed);
   for (size_t k = 0; k < cell_runs.size(); ++k) {
-    append_runs_csv_row(grid, cell_runs[k], &runs_text);
+    append_runs_csv_row(commands, cell_runs[k], &runs_text);
     append_vehicles_csv_rows(cell_runs[k], cell.runs[k].vehicles, &vehicles_text, &names);
     std::vector<VehicleMetrics>().swap(cell.runs[k].vehicles);
   }
@@ -164,8 +164,9 @@ Status write_sweep(const Network& network, const SweepGrid& grid, const SweepRun
 
   SweepRunOptions run_options = options;
   const NodeNames names(network);
-  run_options.prepare = [&grid, &names, seed = options.seed](CellResult& cell) {
-    prepare_rows(grid, seed, names, cell);
+  RunCommandLines commands(grid);
+  run_options.prepare = [&commands, &names, seed = options.seed](CellResult& cell) {
+    prepare_rows(commands, seed, names, cell);
   };
   run_options.skip_cell = [&checkpoint](int64_t cell) { return checkpoint->has_cell(cell); };
   // The checkpoint records each row's cell, so cells go there as they finish: a stop loses

@@ -136,38 +136,55 @@ std::string csv_value_of(const std::string& json_value) {
 }
 
 void append_runs_csv_row(const RunRecord& r, std::string* out) {
-  append_runs_csv_row(SweepGrid{}, r, out);
+  const SweepGrid paper;
+  RunCommandLines commands(paper);
+  append_runs_csv_row(commands, r, out);
 }
 
-std::string run_command_line(const SweepGrid& grid, const RunRecord& r) {
-  std::string line = "loopscope run --seed " + std::to_string(r.master_seed) + " --vehicles " +
-                     std::to_string(r.vehicles) + " --obstacles " + std::to_string(r.obstacles) +
-                     " --pattern " + pattern_name(r.pattern) + " --trial " +
-                     std::to_string(r.trial) + " --config " + std::to_string(r.config);
-  // Every other key the cell's scenario gives a value the paper's does not: the grid's base
-  // scenario, its departure window, and the values of its varied keys for this row.
+namespace {
+// " --network N --set key=value ...": every key the scenario of a variant's cells gives a
+// value the paper's does not: the grid's base scenario, its departure window, and the
+// variant's values of its varied keys.
+std::string scenario_flags(const SweepGrid& grid, int64_t variant) {
   ScenarioSettings cell = grid.scenario;
   cell.spec.max_depart_s = grid.max_depart_s;
-  const std::vector<std::string> values = grid.variant_values(r.variant);
+  const std::vector<std::string> values = grid.variant_values(variant);
   for (size_t k = 0; k < values.size(); ++k) {
     if (!set_scenario_key(&cell, grid.vary[k].key, values[k]).ok()) continue;
   }
   static const std::map<std::string, std::string> paper = scenario_keys(ScenarioSettings{});
-  // The flags above say these; a run's network is its --network.
+  // The command line's own flags say these; a run's network is its --network.
   static const char* const kOwnFlags[] = {"format",   "version",   "seed",    "trial",
                                           "vehicles", "obstacles", "pattern", "network"};
+  std::string flags;
   if (!cell.network.empty())
-    line += " --network " + shell_word(nlohmann::json(cell.network).dump());
+    flags += " --network " + shell_word(nlohmann::json(cell.network).dump());
   for (const auto& [key, value] : scenario_keys(cell)) {
     if (std::find(std::begin(kOwnFlags), std::end(kOwnFlags), key) != std::end(kOwnFlags)) continue;
     const auto it = paper.find(key);
     if (it != paper.end() && it->second == value) continue;
-    line += " --set " + key + "=" + shell_word(value);
+    flags += " --set " + key + "=" + shell_word(value);
   }
-  return line;
+  return flags;
+}
+}  // namespace
+
+std::string RunCommandLines::operator()(const RunRecord& r) {
+  const std::string line = "loopscope run --seed " + std::to_string(r.master_seed) +
+                           " --vehicles " + std::to_string(r.vehicles) + " --obstacles " +
+                           std::to_string(r.obstacles) + " --pattern " + pattern_name(r.pattern) +
+                           " --trial " + std::to_string(r.trial) + " --config " +
+                           std::to_string(r.config);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  auto it = scenario_flags_.find(r.variant);
+  if (it == scenario_flags_.end()) {
+    it = scenario_flags_.emplace(r.variant, scenario_flags(grid_, r.variant)).first;
+  }
+  return line + it->second;
 }
 
-void append_runs_csv_row(const SweepGrid& grid, const RunRecord& r, std::string* out) {
+void append_runs_csv_row(RunCommandLines& commands, const RunRecord& r, std::string* out) {
+  const SweepGrid& grid = commands.grid();
   const RunMetrics& m = r.metrics;
   CsvLine line;
   line.add(r.run).add(r.cell).add(r.vehicles).add(r.obstacles).add(pattern_name(r.pattern));
@@ -179,7 +196,7 @@ void append_runs_csv_row(const SweepGrid& grid, const RunRecord& r, std::string*
   line.add(m.end_s).add(m.mean_travel_s).add(m.mean_wait_s).add(m.mean_recalculations);
   line.add(m.mean_encounters).add(m.mean_repeat_encounters).add(m.mean_backtracks);
   line.add(m.mean_distance_m).add(m.success_rate).add(m.messages).add(m.message_bytes);
-  line.add(r.master_seed).add(run_command_line(grid, r));
+  line.add(r.master_seed).add(commands(r));
   out->append(line.str());
 }
 

@@ -5,9 +5,11 @@
 // Rows come in run index order (grid order, sim/sweep_grid.h).
 
 #include <cstdint>
+#include <mutex>
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "sim/base/status.h"
@@ -39,15 +41,29 @@ struct RunRecord {
 std::vector<RunRecord> cell_records(const SweepGrid& grid, const CellResult& result,
                                     uint64_t master_seed);
 
-// The `loopscope run ...` command line that re-runs the row exactly: its master seed, cell,
-// trial and configuration, and --set for every scenario key whose value is not the paper's.
-std::string run_command_line(const SweepGrid& grid, const RunRecord& record);
+// The `loopscope run ...` command line that re-runs a row of `grid` exactly: its master seed,
+// cell, trial and configuration, and --set for every scenario key whose value is not the
+// paper's. That --set part depends on the row's variant only, and making it writes the
+// scenario as JSON and parses it back, so it is made once per variant, the first time a row
+// of it asks (from any thread: the sweep formats its rows on its workers).
+class RunCommandLines {
+ public:
+  explicit RunCommandLines(const SweepGrid& grid) : grid_(grid) {}
+  const SweepGrid& grid() const { return grid_; }
+  std::string operator()(const RunRecord& record);
+
+ private:
+  const SweepGrid& grid_;
+  std::mutex mutex_;
+  std::unordered_map<int64_t, std::string> scenario_flags_;  // by variant
+};
 
 // The paper's grid (no varied keys); with `grid`, a column per varied key after `trial`.
 std::string runs_csv_header();
 std::string runs_csv_header(const SweepGrid& grid);
 void append_runs_csv_row(const RunRecord& record, std::string* out);
-void append_runs_csv_row(const SweepGrid& grid, const RunRecord& record, std::string* out);
+// A row of `commands.grid()`.
+void append_runs_csv_row(RunCommandLines& commands, const RunRecord& record, std::string* out);
 std::string vehicles_csv_header();
 // Sources and destinations by `names` (sim/node_names.h), else by index.
 void append_vehicles_csv_rows(const RunRecord& record, std::span<const VehicleMetrics> vehicles,

@@ -88,6 +88,35 @@ TEST(SweepCsv, RunsRowsRoundTripToTheSameBytes) {
   EXPECT_EQ(again, text);
 }
 
+TEST(SweepCsv, EachRowsCommandLineSetsItsOwnVariantsValues) {
+  SweepGrid grid;
+  grid.vary = {{"memory.policy", {"\"persistent\"", "\"expiry\""}}, {"comm.loss", {"0", "0.5"}}};
+  grid.max_depart_s = 40.0;
+  RunCommandLines commands(grid);
+  RunRecord r = sample_record();
+  const std::string base =
+      "loopscope run --seed 0 --vehicles 35 --obstacles 6 --pattern random --trial 2 --config 5";
+  // Variants in the order the grid makes them, the last key fastest; each asked again after
+  // another, so a line made once per variant is still that variant's.
+  const std::string want[] = {
+      base + " --set departure_window_s=40.0",
+      base + " --set comm.loss=0.5 --set departure_window_s=40.0",
+      base + " --set departure_window_s=40.0 --set memory.policy=expiry",
+      base + " --set comm.loss=0.5 --set departure_window_s=40.0 --set memory.policy=expiry"};
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int64_t v = 3; v >= 0; --v) {
+      r.variant = v;
+      EXPECT_EQ(commands(r), want[v]) << v;
+    }
+  }
+  // Another row of a variant made before: its own fields, the variant's --set.
+  r.trial = 0;
+  r.variant = 1;
+  EXPECT_EQ(commands(r),
+            "loopscope run --seed 0 --vehicles 35 --obstacles 6 --pattern random --trial 0 "
+            "--config 5 --set comm.loss=0.5 --set departure_window_s=40.0");
+}
+
 TEST(SweepCsv, BadRunsRowNamesLineAndField) {
   std::string text = runs_csv_header();
   append_runs_csv_row(sample_record(), &text);
