@@ -30,47 +30,50 @@ std::string one_decimal(double s) {
 
 // A recalculation's outcome: what it excluded (or, with memory, remembers) and where the new
 // route goes first.
-std::string reroute_result(const StoryEvent& e, const Network& g, bool memory) {
-  const std::string set = story_node_set(g, e.excluded);
+std::string reroute_result(const StoryEvent& e, const Network& g, const NodeNames& names,
+                           bool memory) {
+  const std::string set = story_node_set(g, names, e.excluded);
   if (!e.route_found) return "no route around " + set;
   const int via = e.route.size() >= 2 ? e.route[1] : -1;
   if (memory) {
-    return "remembers " + set + (via >= 0 ? ": route via " + story_node_name(g, via) : "");
+    return "remembers " + set + (via >= 0 ? ": route via " + story_node_name(g, names, via) : "");
   }
   return "new route excludes " + set;
 }
 
-std::string reroute_text(const StoryEvent& e, const Network& g, bool memory) {
-  const std::string result = reroute_result(e, g, memory);
+std::string reroute_text(const StoryEvent& e, const Network& g, const NodeNames& names,
+                         bool memory) {
+  const std::string result = reroute_result(e, g, names, memory);
   if (e.reason == RerouteReason::kSelf) {
     if (e.route_found && e.backtrack_to >= 0) {
-      return "backs off to " + story_node_name(g, e.backtrack_to) + ", " + result;
+      return "backs off to " + story_node_name(g, names, e.backtrack_to) + ", " + result;
     }
     return e.route_found ? "reroutes, " + result : result + ": waits";
   }
   const std::string heard =
-      e.heard >= 0 ? "hears of " + story_node_name(g, e.heard) : "hears of an obstacle";
+      e.heard >= 0 ? "hears of " + story_node_name(g, names, e.heard) : "hears of an obstacle";
   return heard + ", " + (e.route_found ? result : result + ": keeps its route");
 }
 
-std::string event_text(const StoryEvent& e, const TraceHeader& h) {
+std::string event_text(const StoryEvent& e, const TraceHeader& h, const NodeNames& names) {
   const Network& g = h.network;
   switch (e.kind) {
     case StoryKind::kDepart:
-      return "departs from " + story_node_name(g, e.node) +
-             (e.destination >= 0 ? " for " + story_node_name(g, e.destination) : std::string());
+      return "departs from " + story_node_name(g, names, e.node) +
+             (e.destination >= 0 ? " for " + story_node_name(g, names, e.destination)
+                                 : std::string());
     case StoryKind::kBlocked:
-      return "blocked at " + story_node_name(g, e.node) +
+      return "blocked at " + story_node_name(g, names, e.node) +
              (e.nth > 1 ? " (" + ordinal(e.nth) + " time)" : std::string());
     case StoryKind::kReroute:
-      return reroute_text(e, g, h.config.memory);
+      return reroute_text(e, g, names, h.config.memory);
     case StoryKind::kUnblocked:
       return e.unblock == UnblockReason::kCleared
-                 ? "obstacle " + story_node_name(g, e.node) + " cleared: drives on"
+                 ? "obstacle " + story_node_name(g, names, e.node) + " cleared: drives on"
                  : "waited " + seconds_text(h.config.clearance_s) + " s at " +
-                       story_node_name(g, e.node) + ": drives on";
+                       story_node_name(g, names, e.node) + ": drives on";
     case StoryKind::kFinish:
-      return "arrived at " + story_node_name(g, e.node);
+      return "arrived at " + story_node_name(g, names, e.node);
   }
   return "";
 }
@@ -100,16 +103,17 @@ int count_of(const VehicleStory& story, StoryKind kind) {
 
 }  // namespace
 
-std::string story_node_name(const Network& network, int node) {
+std::string story_node_name(const Network& network, const NodeNames& names, int node) {
   if (node < 0 || node >= network.node_count()) return "?";
   // As every output names nodes (sim/node_names.h): the file's ids, the number for n<index>.
-  return NodeNames(network)(node);
+  return names(node);
 }
 
-std::string story_node_set(const Network& network, const std::vector<int>& nodes) {
+std::string story_node_set(const Network& network, const NodeNames& names,
+                           const std::vector<int>& nodes) {
   std::string s = "{";
   for (size_t k = 0; k < nodes.size(); ++k) {
-    s += (k ? ", " : "") + story_node_name(network, nodes[k]);
+    s += (k ? ", " : "") + story_node_name(network, names, nodes[k]);
   }
   return s + "}";
 }
@@ -127,10 +131,11 @@ std::string ordinal(int n) {
 
 std::string story_clock(double t) { return "t = " + one_decimal(t) + " s"; }
 
-std::vector<StoryCaption> story_captions(const VehicleStory& story, const TraceHeader& header) {
+std::vector<StoryCaption> story_captions(const VehicleStory& story, const TraceHeader& header,
+                                         const NodeNames& names) {
   std::vector<StoryCaption> out;
   for (const StoryEvent& e : story.events) {
-    out.push_back({e.t, story_clock(e.t) + "  " + event_text(e, header)});
+    out.push_back({e.t, story_clock(e.t) + "  " + event_text(e, header, names)});
   }
   return out;
 }
@@ -139,7 +144,8 @@ std::string story_config_text(const Config& config) {
   return "Config " + std::to_string(config.id) + " \u00B7 " + config.name;
 }
 
-StoryCardText story_title_card(const TraceHeader& h, int vehicle, const LoopEpisode* episode) {
+StoryCardText story_title_card(const TraceHeader& h, const NodeNames& names, int vehicle,
+                               const LoopEpisode* episode) {
   StoryCardText card;
   card.title = "Vehicle " + std::to_string(vehicle) + " under " + story_config_text(h.config);
   const Network& g = h.network;
@@ -147,15 +153,18 @@ StoryCardText story_title_card(const TraceHeader& h, int vehicle, const LoopEpis
     std::string between;
     for (size_t k = 0; k < episode->obstacles.size(); ++k) {
       const bool last = k + 1 == episode->obstacles.size();
-      between += (k == 0 ? "" : last ? " and " : ", ") + story_node_name(g, episode->obstacles[k]);
+      between += (k == 0 ? ""
+                  : last ? " and "
+                         : ", ") +
+                 story_node_name(g, names, episode->obstacles[k]);
     }
     card.lines.push_back(
         (episode->oscillation() ? "loops between obstacles " : "loops at obstacle ") + between);
   }
   if (vehicle >= 0 && vehicle < h.vehicle_count()) {
     const VehicleSpec& v = h.scenario.vehicles[static_cast<size_t>(vehicle)];
-    card.lines.push_back("from " + story_node_name(g, v.source) + " to " +
-                         story_node_name(g, v.destination) + ", departing at " +
+    card.lines.push_back("from " + story_node_name(g, names, v.source) + " to " +
+                         story_node_name(g, names, v.destination) + ", departing at " +
                          story_clock(v.depart_s));
   }
   const DrawInfo draw = draw_info(h);

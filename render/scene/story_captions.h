@@ -4,8 +4,9 @@
 // trace, so the frames' lower thirds and the WebVTT subtitles beside the MP4 say the same
 // words (docs/rendering.md, "The story of a loop").
 //
-// Nodes are named by the network file's ids (the trace header's network carries them), as
-// the obstacles' labels on the map are:
+// Nodes are named by the network file's ids (the trace header's network carries them) through
+// the network's NodeNames (sim/node_names.h), which the caller makes once per story (making
+// them reads every node), as the obstacles' labels on the map are:
 //   "t = 36.3 s  blocked at n41 (2nd time)"
 //   "t = 44.3 s  backs off to n33, new route excludes {n41}"
 //   "t = 44.3 s  backs off to n33, remembers {n32, n41}: route via n27"   (with memory)
@@ -16,6 +17,7 @@
 #include "replay/loop_finder.h"
 #include "replay/trace_header.h"
 #include "replay/vehicle_story.h"
+#include "sim/node_names.h"
 
 namespace loopscope {
 
@@ -25,10 +27,12 @@ struct StoryCaption {
   bool operator==(const StoryCaption&) const = default;
 };
 
-// The node's id in the network file ("n41"); its index when the id is empty.
-std::string story_node_name(const Network& network, int node);
+// The node's name by `names`, the network's (its id in the network file, "n41", or its
+// index); "?" for a node outside the network.
+std::string story_node_name(const Network& network, const NodeNames& names, int node);
 // "{n32, n41}", "{}" for none.
-std::string story_node_set(const Network& network, const std::vector<int>& nodes);
+std::string story_node_set(const Network& network, const NodeNames& names,
+                           const std::vector<int>& nodes);
 // "1st", "2nd", "3rd", "4th", ..., "11th", "12th", "13th", "21st", ...
 std::string ordinal(int n);
 // "t = 36.3 s"
@@ -36,8 +40,10 @@ std::string story_clock(double t);
 
 // One caption per told event of the story, in order (departure, encounters, recalculations,
 // leaving an obstacle, arrival). The header gives the node names and whether the vehicle
-// remembers (Config 5 and 6 word a recalculation by the memory it excludes).
-std::vector<StoryCaption> story_captions(const VehicleStory& story, const TraceHeader& header);
+// remembers (Config 5 and 6 word a recalculation by the memory it excludes); `names` are
+// its network's.
+std::vector<StoryCaption> story_captions(const VehicleStory& story, const TraceHeader& header,
+                                         const NodeNames& names);
 
 // A card's text: a title line and smaller lines under it.
 struct StoryCardText {
@@ -52,7 +58,8 @@ std::string story_config_text(const Config& config);
 // The title card: the configuration, the vehicle, the obstacles it loops between (the
 // episode's, when there is one), the seed and the scenario (vehicles, obstacles, pattern,
 // trial, network).
-StoryCardText story_title_card(const TraceHeader& header, int vehicle, const LoopEpisode* episode);
+StoryCardText story_title_card(const TraceHeader& header, const NodeNames& names, int vehicle,
+                               const LoopEpisode* episode);
 
 // How the followed vehicle's run ended, for the end card and the arrival panel.
 struct StoryOutcome {

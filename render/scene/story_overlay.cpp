@@ -322,7 +322,8 @@ FrameStory make_frame_story(const Timeline& timeline, const VehicleStory& story,
   s.vehicle = o.vehicle;
   s.colour_all = o.colour_all;
   s.color = o.colour_all ? vehicle_color(o.vehicle) : kHighlightColors[0];
-  s.captions = story_captions(story, h);
+  const NodeNames names(h.network);  // one for the whole story (captions, labels, card)
+  s.captions = story_captions(story, h, names);
   s.window_from_s = o.window_from_s;
   s.window_to_s = o.window_to_s;
   s.flash_s = o.flash_s;
@@ -335,7 +336,8 @@ FrameStory make_frame_story(const Timeline& timeline, const VehicleStory& story,
       s.exclusions.push_back({e.t, e.excluded});
     }
   }
-  for (int node : met) s.obstacle_labels.emplace_back(node, story_node_name(h.network, node));
+  for (int node : met)
+    s.obstacle_labels.emplace_back(node, story_node_name(h.network, names, node));
   if (o.episode && !o.episode->obstacles.empty()) {
     const int first = o.episode->obstacles.front();
     bool started = false;
@@ -346,7 +348,7 @@ FrameStory make_frame_story(const Timeline& timeline, const VehicleStory& story,
     }
   }
   s.outcome = story_outcome(story, timeline.end_s(), o.episode);
-  s.title_card = story_title_card(h, o.vehicle, o.episode);
+  s.title_card = story_title_card(h, names, o.vehicle, o.episode);
   s.end_card = story_end_card(h, story, s.outcome);
   return s;
 }

@@ -14,6 +14,7 @@
 #include "render/scene/story_overlay.h"
 #include "replay/loop_window.h"
 #include "replay/vehicle_story.h"
+#include "sim/node_names.h"
 #include "tests/render/golden_image.h"
 #include "tests/render/render_fixtures.h"
 
@@ -91,7 +92,8 @@ TEST(StoryVideo, CardsFrameTheClip) {
 TEST(StoryVideo, CuesComeFromTheTraceInVideoTime) {
   const Fixture& f = fixture();
   const StoryVideoPlan plan = plan_story_video(clip_plan(), 10.0);
-  const std::vector<StoryCue> cues = story_cues(plan, story_captions(f.story, f.timeline.header()));
+  const std::vector<StoryCue> cues = story_cues(
+      plan, story_captions(f.story, f.timeline.header(), NodeNames(f.timeline.header().network)));
   // The departure (t = 0) is on screen from the clip's first frame; then every event in
   // (1, 41]: blocked 4, 17, 30; reroutes 12, 25, 38. The last lasts to the end card.
   ASSERT_EQ(cues.size(), 7u);

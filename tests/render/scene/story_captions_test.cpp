@@ -9,6 +9,7 @@
 
 #include "replay/timeline.h"
 #include "replay/vehicle_story.h"
+#include "sim/node_names.h"
 #include "tests/render/render_fixtures.h"
 
 namespace loopscope {
@@ -22,6 +23,11 @@ const Timeline& loop_timeline() {
     return timeline;
   }();
   return *t;
+}
+
+const NodeNames& loop_names() {
+  static const NodeNames names(loop_timeline().header().network);
+  return names;
 }
 
 StoryEvent blocked(double t, int node, int nth) {
@@ -79,7 +85,7 @@ TEST(StoryCaptions, HandMadeStoryWithoutMemory) {
                   waited,
                   cleared,
                   finish};
-  const std::vector<StoryCaption> c = story_captions(story, loop_timeline().header());
+  const std::vector<StoryCaption> c = story_captions(story, loop_timeline().header(), loop_names());
   const std::vector<StoryCaption> want = {
       {0.25, "t = 0.2 s  departs from 0 for 3"},
       {36.3, "t = 36.3 s  blocked at 2 (2nd time)"},
@@ -101,7 +107,7 @@ TEST(StoryCaptions, WithMemoryARecalculationSaysWhatItRemembersAndWhereItGoes) {
   h.config = config_by_id(6);
   VehicleStory story;
   story.events = {reroute(40.0, RerouteReason::kSelf, {2, 4}, {1, 5, 3}, 1)};
-  const std::vector<StoryCaption> c = story_captions(story, h);
+  const std::vector<StoryCaption> c = story_captions(story, h, NodeNames(h.network));
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].text, "t = 40.0 s  backs off to 1, remembers {2, 4}: route via 5");
 }
@@ -109,7 +115,7 @@ TEST(StoryCaptions, WithMemoryARecalculationSaysWhatItRemembersAndWhereItGoes) {
 TEST(StoryCaptions, TheLoopFixtureTraceTellsItsLoop) {
   VehicleStory story;
   ASSERT_TRUE(read_vehicle_story(testing::render_trace_path("render_loop"), 0, &story).ok());
-  const std::vector<StoryCaption> c = story_captions(story, loop_timeline().header());
+  const std::vector<StoryCaption> c = story_captions(story, loop_timeline().header(), loop_names());
   ASSERT_EQ(c.size(), 15u);  // departure, 7 encounters, 7 recalculations
   EXPECT_EQ(c[0].text, "t = 0.0 s  departs from 0 for 3");
   EXPECT_EQ(c[1].text, "t = 4.0 s  blocked at 2");
@@ -135,14 +141,14 @@ TEST(StoryCaptions, OrdinalsAndNodeSets) {
   EXPECT_EQ(ordinal(21), "21st");
   EXPECT_EQ(ordinal(112), "112th");
   const Network& g = loop_timeline().header().network;
-  EXPECT_EQ(story_node_set(g, {}), "{}");
-  EXPECT_EQ(story_node_set(g, {2, 4}), "{2, 4}");
-  EXPECT_EQ(story_node_name(g, 99), "?");
+  EXPECT_EQ(story_node_set(g, NodeNames(g), {}), "{}");
+  EXPECT_EQ(story_node_set(g, NodeNames(g), {2, 4}), "{2, 4}");
+  EXPECT_EQ(story_node_name(g, NodeNames(g), 99), "?");
   // A user's file names its nodes: captions say those names.
   std::vector<Node> nodes = g.nodes();
   for (Node& n : nodes) n.id = "osm" + n.id;
   const Network named("named", nodes, g.arcs());
-  EXPECT_EQ(story_node_set(named, {2, 4}), "{osmn2, osmn4}");
+  EXPECT_EQ(story_node_set(named, NodeNames(named), {2, 4}), "{osmn2, osmn4}");
 }
 
 TEST(StoryCaptions, CardsAndOutcomes) {
@@ -151,7 +157,7 @@ TEST(StoryCaptions, CardsAndOutcomes) {
   ep.vehicle = 0;
   ep.obstacles = {2, 4};
   ep.cycles = 3;
-  const StoryCardText title = story_title_card(h, 0, &ep);
+  const StoryCardText title = story_title_card(h, NodeNames(h.network), 0, &ep);
   EXPECT_EQ(title.title, "Vehicle 0 under Config 4 \u00B7 reroute-no-memory");
   ASSERT_EQ(title.lines.size(), 4u);
   EXPECT_EQ(title.lines[0], "loops between obstacles 2 and 4");
