@@ -18,10 +18,7 @@ namespace fs = std::filesystem;
 using testing::run_command;
 using testing::run_loopscope;
 
-const testing::ScratchDir& scratch() {
-  static const testing::ScratchDir dir("loopscope_assets_");
-  return dir;
-}
+const testing::ScratchDir scratch("loopscope_assets_");
 
 std::string network_path_of(const testing::CommandResult& r) {
   return nlohmann::json::parse(r.out)["network"]["path"].get<std::string>();
@@ -35,7 +32,7 @@ TEST(Assets, TheBuildTreeBinaryReportsTheSourcesNetworkByItsRealPath) {
 }
 
 TEST(Assets, ABinaryInAPrefixLooksOnlyInItsOwnShareFolder) {
-  const fs::path prefix = scratch().fresh("prefix");
+  const fs::path prefix = scratch.fresh("prefix");
   fs::create_directories(prefix / "bin");
   fs::copy_file(LOOPSCOPE_BIN, prefix / "bin/loopscope");
   const std::string bin = (prefix / "bin/loopscope").string();

@@ -17,10 +17,7 @@ namespace fs = std::filesystem;
 using testing::run_command;
 using testing::run_loopscope;
 
-const testing::ScratchDir& scratch() {
-  static const testing::ScratchDir dir("loopscope_paper_");
-  return dir;
-}
+const testing::ScratchDir scratch("loopscope_paper_");
 
 bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
@@ -37,7 +34,7 @@ TEST(PaperCommand, IsListedWithItsOption) {
 }
 
 TEST(PaperCommand, AFailingStepIsNamedWithWhatItSaidAndWritesNothing) {
-  const fs::path out = scratch().fresh("failing");
+  const fs::path out = scratch.fresh("failing");
   const auto r = run_command("LOOPSCOPE_ASSETS=/no/such/assets " + std::string(LOOPSCOPE_BIN) +
                              " paper --out " + out.string());
   EXPECT_EQ(r.exit_code, 1);
@@ -56,7 +53,7 @@ TEST(PaperCommand, AFailingStepIsNamedWithWhatItSaidAndWritesNothing) {
 }
 
 TEST(PaperCommand, AnOutputFolderThatCannotBeMadeIsARuntimeError) {
-  const fs::path file = scratch().fresh("a_file");
+  const fs::path file = scratch.fresh("a_file");
   fs::create_directories(file.parent_path());
   {
     std::FILE* f = std::fopen(file.c_str(), "w");

@@ -1,7 +1,6 @@
 // `loopscope render frames` and `render figure` as a user runs them, with DISPLAY unset.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -20,13 +19,9 @@ std::string trace(const std::string& name) {
   return std::string(LOOPSCOPE_TEST_DATA) + "/traces/" + name + ".jsonl";
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("loopscope_render_cli_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  fs::remove_all(dir / name);
-  return dir / name;
-}
+const testing::ScratchDir scratch_dir("loopscope_render_cli_");
+
+fs::path scratch(const std::string& name) { return scratch_dir.fresh(name); }
 
 // Sets (or with nullptr unsets) an environment variable for the processes a test starts.
 class ScopedEnv {
@@ -112,7 +107,8 @@ TEST(RenderFrames, TheSameBytesOnAnyThreadCountBackendAside) {
 }
 
 TEST(RenderFrames, UsageErrorsExitTwoAndSayWhatIsWrong) {
-  const std::string base = "render frames " + trace("render_loop") + " -o " + scratch("u").string();
+  const fs::path out = scratch("u");
+  const std::string base = "render frames " + trace("render_loop") + " -o " + out.string();
   struct Case {
     std::string args, says;
   };
@@ -125,7 +121,7 @@ TEST(RenderFrames, UsageErrorsExitTwoAndSayWhatIsWrong) {
     EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << ": " << r.err;
   }
-  EXPECT_FALSE(fs::exists(scratch("u") / "frame_00000.png"));
+  EXPECT_FALSE(fs::exists(out / "frame_00000.png"));
 }
 
 TEST(RenderFrames, RuntimeErrorsExitOneAndLeaveNoFrames) {

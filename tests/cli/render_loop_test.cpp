@@ -21,10 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_loopscope;
 
-const testing::ScratchDir& scratch() {
-  static const testing::ScratchDir dir("loopscope_cli_loop_");
-  return dir;
-}
+const testing::ScratchDir scratch("loopscope_cli_loop_");
 
 // Small and quick: the default scenario (55 vehicles, 20 obstacles, seed 1), 320x180,
 // 2 sim seconds a frame. The default network's thin roads at this size and frames 2 s
@@ -58,8 +55,8 @@ Clip parse_clip(const std::string& out) {
 // The PNG frames `render frames` draws of a trace written by `run` with the same draw.
 std::vector<std::string> png_frames(int config, const Clip& clip, const std::string& size,
                                     const std::string& name) {
-  const fs::path trace = scratch().fresh(name + ".jsonl");
-  const fs::path dir = scratch().fresh(name);
+  const fs::path trace = scratch.fresh(name + ".jsonl");
+  const fs::path dir = scratch.fresh(name);
   auto r = run_loopscope("run --config " + std::to_string(config) + " --seed 1 --trace " +
                          trace.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -84,7 +81,7 @@ RgbaImage crop(const RgbaImage& image, int x, int y, int width, int height) {
 }
 
 TEST(RenderLoopCommand, TheClipDecodesToTheFramesOfTheLoopingVehicle) {
-  const fs::path out = scratch().fresh("loop.mp4");
+  const fs::path out = scratch.fresh("loop.mp4");
   const auto r = run_loopscope("render loop --plain -o " + out.string() + kSharp);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Clip clip = parse_clip(r.out);
@@ -114,7 +111,7 @@ TEST(RenderLoopCommand, TheClipDecodesToTheFramesOfTheLoopingVehicle) {
 }
 
 TEST(RenderLoopCommand, SideBySideIsConfig4BesideConfig6InStepAndFfprobeReadsIt) {
-  const fs::path out = scratch().fresh("c4_vs_c6.mp4");
+  const fs::path out = scratch.fresh("c4_vs_c6.mp4");
   // 640x400: halves of 320x368 under a 32-pixel caption band (even, so no chroma sample
   // of the video mixes band and map); smaller halves of these thin roads cost PSNR.
   const auto r = run_loopscope("render loop --plain --side-by-side -o " + out.string() +
@@ -163,7 +160,7 @@ TEST(RenderLoopCommand, SideBySideIsConfig4BesideConfig6InStepAndFfprobeReadsIt)
 TEST(RenderLoopCommand, TheSameRequestGivesTheSameBytesOnOneOrTwoWorkers) {
   std::string bytes[2];
   for (int workers = 1; workers <= 2; ++workers) {
-    const fs::path out = scratch().fresh("threads" + std::to_string(workers) + ".mp4");
+    const fs::path out = scratch.fresh("threads" + std::to_string(workers) + ".mp4");
     const auto r = run_loopscope("render loop --side-by-side -o " + out.string() +
                                  " --size 320x180 --fps 10 --speed 40 --quiet --threads " +
                                  std::to_string(workers));
@@ -175,7 +172,7 @@ TEST(RenderLoopCommand, TheSameRequestGivesTheSameBytesOnOneOrTwoWorkers) {
 }
 
 TEST(RenderLoopCommand, AnExplicitWindowAndTheMpeg4Codec) {
-  const fs::path out = scratch().fresh("window.mp4");
+  const fs::path out = scratch.fresh("window.mp4");
   const auto r =
       run_loopscope("render loop -o " + out.string() + kVideo + " --from 10 --to 16 --codec mpeg4");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -197,7 +194,7 @@ TEST(RenderLoopCommand, BadRequestsFailClearlyAndLeaveNoFile) {
     int exit_code;
     std::string expect;
   };
-  const fs::path out = scratch().fresh("bad.mp4");
+  const fs::path out = scratch.fresh("bad.mp4");
   const std::string small = "--size 320x180 --fps 10 ";
   std::vector<Case> cases = {
       {small + "--from 20 --to 20", 2, "zero length"},
@@ -224,7 +221,7 @@ TEST(RenderLoopCommand, BadRequestsFailClearlyAndLeaveNoFile) {
   EXPECT_NE(both.err.find("a trace has its own draw"), std::string::npos) << both.err;
   EXPECT_FALSE(fs::exists(out));
   // An unwritable output: the message names it; nothing there, nor a temporary beside it.
-  const fs::path dir = scratch().fresh("no_such_dir");
+  const fs::path dir = scratch.fresh("no_such_dir");
   for (const std::string extra : {"", " --side-by-side"}) {
     const std::string path = (dir / "v.mp4").string();
     const auto r = run_loopscope("render loop -o " + path + kVideo + extra);
@@ -233,7 +230,7 @@ TEST(RenderLoopCommand, BadRequestsFailClearlyAndLeaveNoFile) {
     EXPECT_FALSE(fs::exists(dir)) << extra;
   }
   // A failure once the encoder is open (no GL for the frames) leaves no temporary behind.
-  const fs::path folder = scratch().fresh("folder");
+  const fs::path folder = scratch.fresh("folder");
   fs::create_directories(folder);
   for (const std::string extra : {"", " --side-by-side"}) {
     const auto r =

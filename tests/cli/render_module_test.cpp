@@ -19,10 +19,7 @@ namespace fs = std::filesystem;
 using testing::run_command;
 using testing::run_loopscope;
 
-const testing::ScratchDir& scratch() {
-  static const testing::ScratchDir dir("loopscope_render_module_");
-  return dir;
-}
+const testing::ScratchDir scratch("loopscope_render_module_");
 
 std::string trace() { return std::string(LOOPSCOPE_TEST_DATA) + "/traces/render_loop.jsonl"; }
 const std::string kSmall = " --from 10 --to 11 --fps 4 --speed 1 --size 96x54 --threads 1 ";
@@ -41,7 +38,7 @@ bool has(const std::string& text, const std::string& part) {
 }
 
 TEST(RenderModule, CommandsThatDrawNothingLoadNothingThatDraws) {
-  const fs::path out = scratch().fresh("quiet");
+  const fs::path out = scratch.fresh("quiet");
   fs::create_directories(out);
   for (const std::string& args :
        std::vector<std::string>{"--version", "--help", "run --config 1 --vehicles 1",
@@ -57,7 +54,7 @@ TEST(RenderModule, CommandsThatDrawNothingLoadNothingThatDraws) {
 }
 
 TEST(RenderModule, OnlyTheGlBackendLoadsOsMesa) {
-  const fs::path out = scratch().fresh("lazy");
+  const fs::path out = scratch.fresh("lazy");
   const std::string frames = "render frames " + trace() + kSmall + "-o " + out.string();
   const std::string cairo = loaded_libraries("", frames + " --backend cairo");
   EXPECT_TRUE(has(cairo, "loopscope-render.so"));
@@ -66,7 +63,7 @@ TEST(RenderModule, OnlyTheGlBackendLoadsOsMesa) {
   EXPECT_FALSE(has(cairo, "libLLVM"));
   // Into a folder of its own: a frames folder that holds a run's frames is refused.
   const std::string gl_frames =
-      "render frames " + trace() + kSmall + "-o " + scratch().fresh("lazy_gl").string();
+      "render frames " + trace() + kSmall + "-o " + scratch.fresh("lazy_gl").string();
   const std::string gl = loaded_libraries("", gl_frames + " --backend gl");
   EXPECT_TRUE(has(gl, "libOSMesa"));
 }
@@ -96,7 +93,7 @@ TEST(RenderModule, HelpListsAndShowsEveryDrawingCommandInFull) {
 TEST(RenderModule, AMissingModuleIsAClearErrorAndSparesTheOtherCommands) {
   const std::string env = "LOOPSCOPE_RENDER_MODULE=/no/such/dir/loopscope-render.so ";
   const auto r = run_command(env + LOOPSCOPE_BIN + " render figure " + trace() + " --figure 4 -o " +
-                             (scratch().root() / "f.png").string());
+                             (scratch.root() / "f.png").string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err,
             "loopscope render: the drawing module loopscope-render.so is missing (looked for "
@@ -120,7 +117,7 @@ TEST(RenderModule, ALibraryThatIsNotTheModuleIsRefused) {
 // An installed prefix, P/bin/loopscope and P/lib/loopscope/loopscope-render.so (and the
 // assets in P/share/loopscope), and a binary copied alone.
 TEST(RenderModule, FoundInLibLoopscopeOfAPrefixAndNamedWhereLookedWhenAbsent) {
-  const fs::path prefix = scratch().fresh("prefix");
+  const fs::path prefix = scratch.fresh("prefix");
   fs::create_directories(prefix / "bin");
   fs::create_directories(prefix / "lib/loopscope");
   fs::create_directories(prefix / "share");
@@ -154,7 +151,7 @@ TEST(RenderModule, WithoutOsMesaOnlyTheGlBackendFails) {
   const auto in = [&](const std::string& args) {
     return run_command(no_osmesa + LOOPSCOPE_BIN + " " + args);
   };
-  const fs::path out = scratch().fresh("no_osmesa");
+  const fs::path out = scratch.fresh("no_osmesa");
   fs::create_directories(out);
   const std::string frames = "render frames " + trace() + kSmall + "-o " + out.string();
   const auto gl = in(frames + " --backend gl");

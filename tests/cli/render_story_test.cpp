@@ -27,10 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_loopscope;
 
-const testing::ScratchDir& scratch() {
-  static const testing::ScratchDir dir("loopscope_cli_story_");
-  return dir;
-}
+const testing::ScratchDir scratch("loopscope_cli_story_");
 
 const std::string kTrace = std::string(LOOPSCOPE_TEST_DATA) + "/traces/render_loop.jsonl";
 // 10 frames a video second, 10 sim seconds a second: the fixture's first two loop cycles
@@ -85,7 +82,7 @@ struct StoryClip {
 const StoryClip& story_clip() {
   static const StoryClip* clip = [] {
     auto* c = new StoryClip();
-    c->mp4 = scratch().fresh("story") / "clip.mp4";
+    c->mp4 = scratch.fresh("story") / "clip.mp4";
     fs::create_directories(c->mp4.parent_path());
     const auto r = run_loopscope("render loop " + kTrace + " -o " + c->mp4.string() + kClip);
     EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -260,7 +257,7 @@ TEST(RenderStory, TheClipsFramesMatchTheGoldenManifest) {
 }
 
 TEST(RenderStory, AFreshRunRecordsTheTraceItsRunWouldWrite) {
-  const fs::path dir = scratch().fresh("fresh");
+  const fs::path dir = scratch.fresh("fresh");
   fs::create_directories(dir);
   const std::string mp4 = (dir / "c4.mp4").string(), trace = (dir / "c4.jsonl").string();
   auto r = run_loopscope("render loop --seed 1 --plain -o " + mp4 +
@@ -278,7 +275,7 @@ TEST(RenderStory, AFreshRunRecordsTheTraceItsRunWouldWrite) {
 }
 
 TEST(RenderStory, RenderVideoFollowingAVehicleTellsItsStoryAndRenderFramesIsChecked) {
-  const fs::path dir = scratch().fresh("video");
+  const fs::path dir = scratch.fresh("video");
   fs::create_directories(dir);
   const std::string story = (dir / "story.mp4").string(), plain = (dir / "plain.mp4").string();
   const std::string args = " --size 160x90 --fps 5 --speed 10 --to 30 --follow 1 --quiet";

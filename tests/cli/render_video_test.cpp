@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 
@@ -11,12 +10,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_loopscope;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("loopscope_cli_video_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
+const testing::ScratchDir scratch_dir("loopscope_cli_video_");
+
+fs::path scratch(const std::string& name) { return scratch_dir.fresh(name); }
 
 const std::string kTrace = std::string(LOOPSCOPE_TEST_DATA) + "/traces/render_loop.jsonl";
 
@@ -29,7 +25,8 @@ TEST(RenderVideoCommand, WritesAnH264Mp4ThatFfprobeReads) {
   if (std::system("ffprobe -version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no ffprobe";
   const auto probe = testing::run_command(
       "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-      "stream=codec_name,pix_fmt,nb_read_frames,width,height -of default=nw=1 " + out.string());
+      "stream=codec_name,pix_fmt,nb_read_frames,width,height -of default=nw=1 " +
+      out.string());
   EXPECT_EQ(probe.exit_code, 0);
   EXPECT_NE(probe.out.find("codec_name=h264"), std::string::npos) << probe.out;
   EXPECT_NE(probe.out.find("pix_fmt=yuv420p"), std::string::npos) << probe.out;
@@ -45,17 +42,17 @@ TEST(RenderVideoCommand, BadRequestsFailClearlyAndLeaveNoFile) {
     std::string expect;
   };
   const fs::path out = scratch("bad.mp4");
-  for (const Case& c : {Case{"--size 321x180", 2, "even"},
-                        Case{"--size 320x180 --fps 12.5", 2, "whole number"},
-                        Case{"--size 320x180 --from 50 --to 20", 2, "empty"},
-                        Case{"--size 320x180 --crf 60", 2, "crf"}}) {
+  for (const Case& c :
+       {Case{"--size 321x180", 2, "even"}, Case{"--size 320x180 --fps 12.5", 2, "whole number"},
+        Case{"--size 320x180 --from 50 --to 20", 2, "empty"},
+        Case{"--size 320x180 --crf 60", 2, "crf"}}) {
     const auto r = run_loopscope("render video " + kTrace + " -o " + out.string() + " " + c.args);
     EXPECT_EQ(r.exit_code, c.exit_code) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.args;
   }
-  const auto r = run_loopscope("render video " + kTrace +
-                               " -o /no/such/dir/v.mp4 --size 320x180 --to 2");
+  const auto r =
+      run_loopscope("render video " + kTrace + " -o /no/such/dir/v.mp4 --size 320x180 --to 2");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("/no/such/dir/v.mp4"), std::string::npos) << r.err;
 }

@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -21,12 +20,9 @@ std::string trace(const std::string& name) {
   return std::string(LOOPSCOPE_TEST_DATA) + "/traces/" + name;
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("loopscope_cli_replay_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
+const testing::ScratchDir scratch_dir("loopscope_cli_replay_");
+
+fs::path scratch(const std::string& name) { return scratch_dir.fresh(name); }
 
 TEST(ReplayCommand, InfoDescribesTheTrace) {
   const auto r = run_loopscope("replay info " + trace("two_c6.jsonl") + " --json");

@@ -15,15 +15,12 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_loopscope;
 
-const testing::ScratchDir& scratch() {
-  static const testing::ScratchDir dir("loopscope_cli_diff_");
-  return dir;
-}
+const testing::ScratchDir scratch("loopscope_cli_diff_");
 
 // The default draw's traces under all six configurations: <dir>/d.c1.jsonl ... d.c6.jsonl.
 const fs::path& traces() {
   static const fs::path* dir = [] {
-    auto* d = new fs::path(scratch().fresh("traces"));
+    auto* d = new fs::path(scratch.fresh("traces"));
     fs::create_directories(*d);
     const auto r = run_loopscope("run --config all --seed 1 --trace " + (*d / "d.jsonl").string());
     EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -79,7 +76,7 @@ TEST(ReplayDiff, Config4AgainstConfig6SaysWhereTheyPartAndWhatMemoryChanged) {
 }
 
 TEST(ReplayDiff, TracesOfTwoDrawsAreRefusedNamingWhatDiffers) {
-  const fs::path other = scratch().fresh("other.jsonl");
+  const fs::path other = scratch.fresh("other.jsonl");
   auto r = run_loopscope("run --config 4 --seed 2 --trace " + other.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_loopscope("replay diff " + trace(4) + " " + other.string());

@@ -23,10 +23,7 @@ namespace fs = std::filesystem;
 using testing::run_command;
 using testing::run_loopscope;
 
-const testing::ScratchDir& scratch() {
-  static const testing::ScratchDir dir("loopscope_cli_report_");
-  return dir;
-}
+const testing::ScratchDir scratch("loopscope_cli_report_");
 
 void must(const testing::CommandResult& r, const std::string& what) {
   ASSERT_EQ(r.exit_code, 0) << what << ": " << r.err;
@@ -37,7 +34,7 @@ void must(const testing::CommandResult& r, const std::string& what) {
 // poster), a studies/ folder; then the report.
 const fs::path& paper_folder() {
   static const fs::path* dir = [] {
-    auto* d = new fs::path(scratch().fresh("paper"));
+    auto* d = new fs::path(scratch.fresh("paper"));
     const std::string p = d->string();
     fs::create_directories(*d / "traces");
     fs::create_directories(*d / "figures");
@@ -69,7 +66,7 @@ const fs::path& paper_folder() {
 }
 
 TEST(Report, AFolderWithoutASweepIsRefusedNamingWhatIsMissingAndNothingIsWritten) {
-  const fs::path empty = scratch().fresh("empty");
+  const fs::path empty = scratch.fresh("empty");
   fs::create_directories(empty);
   std::ofstream(empty / "runs.csv") << "x\n";
   auto r = run_loopscope("report " + empty.string());
@@ -80,7 +77,7 @@ TEST(Report, AFolderWithoutASweepIsRefusedNamingWhatIsMissingAndNothingIsWritten
   r = run_loopscope("report " + empty.string());
   EXPECT_NE(r.err.find("manifest.json, runs.csv missing"), std::string::npos) << r.err;
   // A broken runs.csv: its message, and still nothing written.
-  const fs::path broken = scratch().fresh("broken");
+  const fs::path broken = scratch.fresh("broken");
   fs::create_directories(broken);
   fs::copy(paper_folder() / "manifest.json", broken / "manifest.json", fs::copy_options::recursive);
   std::ofstream(broken / "runs.csv") << "not,the,header\n";

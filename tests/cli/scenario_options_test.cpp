@@ -16,13 +16,10 @@ using testing::run_loopscope;
 using testing::ScratchDir;
 using testing::slurp;
 
-const ScratchDir& scratch() {
-  static const ScratchDir dir("loopscope_scenario_cli_");
-  return dir;
-}
+const ScratchDir scratch("loopscope_scenario_cli_");
 
 std::string write(const std::string& name, const std::string& text) {
-  const fs::path path = scratch().fresh(name);
+  const fs::path path = scratch.fresh(name);
   std::ofstream(path) << text;
   return path.string();
 }
@@ -37,8 +34,8 @@ TEST(ScenarioOptions, ThePrintedDefaultScenarioPlaysExactlyTheDefaultRun) {
   const auto printed = run_loopscope("run --print-scenario");
   ASSERT_EQ(printed.exit_code, 0) << printed.err;
   const std::string file = write("paper.json", printed.out);
-  const std::string a = scratch().fresh("a.jsonl").string();
-  const std::string b = scratch().fresh("b.jsonl").string();
+  const std::string a = scratch.fresh("a.jsonl").string();
+  const std::string b = scratch.fresh("b.jsonl").string();
   ASSERT_EQ(run_loopscope("run --config 4 --trace " + a).exit_code, 0);
   ASSERT_EQ(run_loopscope("run --config 4 --scenario " + file + " --trace " + b).exit_code, 0);
   EXPECT_EQ(slurp(a), slurp(b));  // header included: the same resolved scenario
@@ -59,7 +56,7 @@ TEST(ScenarioOptions, FlagsOverrideTheFileAndSetOverridesBoth) {
 }
 
 TEST(ScenarioOptions, BadScenariosExitTwoNameFileLineAndKeyAndWriteNothing) {
-  const std::string trace = scratch().fresh("bad.jsonl").string();
+  const std::string trace = scratch.fresh("bad.jsonl").string();
   const std::string file = write(
       "bad.json", "{\"format\":\"loopscope-scenario\",\"version\":1,\n\"comm\":{\"los\":0.5}}");
   auto r = run_loopscope("run --scenario " + file + " --trace " + trace);
@@ -77,8 +74,8 @@ TEST(ScenarioOptions, BadScenariosExitTwoNameFileLineAndKeyAndWriteNothing) {
 }
 
 TEST(ScenarioOptions, ANeutralMechanismLeavesTheEventLinesAlone) {
-  const std::string a = scratch().fresh("n1.jsonl").string();
-  const std::string b = scratch().fresh("n2.jsonl").string();
+  const std::string a = scratch.fresh("n1.jsonl").string();
+  const std::string b = scratch.fresh("n2.jsonl").string();
   ASSERT_EQ(run_loopscope("run --config 6 --trace " + a).exit_code, 0);
   ASSERT_EQ(run_loopscope("run --config 6 --set trust.defence=consensus --set "
                           "trust.consensus=1 --set memory.capacity=null --trace " +
@@ -90,7 +87,7 @@ TEST(ScenarioOptions, ANeutralMechanismLeavesTheEventLinesAlone) {
 }
 
 TEST(ScenarioOptions, AMechanismTraceVerifies) {
-  const std::string t = scratch().fresh("m.jsonl").string();
+  const std::string t = scratch.fresh("m.jsonl").string();
   ASSERT_EQ(run_loopscope("run --config 6 --vehicles 20 --set memory.policy=expiry --set "
                           "memory.delta_s=20 --set comm.range_m=150 --set comm.loss=0.1 --trace " +
                           t)
@@ -116,8 +113,8 @@ TEST(ScenarioOptions, EveryMechanismsTraceVerifiesAndClips) {
   int k = 0;
   for (const char* set : sets) {
     SCOPED_TRACE(set);
-    const std::string t = scratch().fresh("v" + std::to_string(k) + ".jsonl").string();
-    const std::string c = scratch().fresh("c" + std::to_string(k++) + ".jsonl").string();
+    const std::string t = scratch.fresh("v" + std::to_string(k) + ".jsonl").string();
+    const std::string c = scratch.fresh("c" + std::to_string(k++) + ".jsonl").string();
     ASSERT_EQ(run_loopscope(std::string("run --config 6 --vehicles 25 ") + set + " --trace " + t)
                   .exit_code,
               0);
@@ -134,7 +131,7 @@ TEST(StudyCommand, WritesCsvAndSummaryAndRefusesABadStudy) {
   const std::string study = write("s.json", R"({"format":"loopscope-study","version":1,
     "title":"t","base":{"vehicles":10,"obstacles":4},"parameter":"memory.capacity",
     "values":[1,null],"configs":[6],"trials":2})");
-  const fs::path out = scratch().fresh("study");
+  const fs::path out = scratch.fresh("study");
   const auto r =
       run_loopscope("study " + study + " --out " + out.string() + " --no-charts --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -157,7 +154,7 @@ TEST(StudyCommand, WritesCsvAndSummaryAndRefusesABadStudy) {
 
   const std::string bad = write("bad.json", R"({"format":"loopscope-study","version":1,
     "parameter":"memory.capcity","values":[1]})");
-  const fs::path none = scratch().fresh("none");
+  const fs::path none = scratch.fresh("none");
   const auto b = run_loopscope("study " + bad + " --out " + none.string());
   EXPECT_EQ(b.exit_code, 2);
   EXPECT_NE(b.err.find(":2: parameter: 'memory.capcity' is no scenario key a study sweeps (did "
