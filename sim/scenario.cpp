@@ -74,11 +74,18 @@ std::vector<int> boundary(const Network& g, bool west, double fraction) {
   return out;
 }
 
-// Reachability rows computed on first use: the draw asks for few distinct sources.
+// Whether a route joins s to d: nodes of one strongly connected component reach each other (all
+// of them, in a strongly connected network); otherwise a row computed on first use, for few
+// sources. With no-through nodes a route may end at one but never pass it, so only the rows
+// answer, and they do not go on from such a node.
 class ReachCache {
  public:
   explicit ReachCache(const Network& g) : g_(g), rows_(g.node_count()) {}
   bool reaches(int s, int d) {
+    if (!g_.has_no_through()) {
+      if (components_.of_node.empty()) components_ = strongly_connected_components(g_);
+      if (components_.of_node[s] == components_.of_node[d]) return true;
+    }
     std::vector<char>& row = rows_[s];
     if (row.empty()) {
       row.assign(g_.node_count(), 0);
@@ -87,6 +94,7 @@ class ReachCache {
       while (!stack.empty()) {
         const int u = stack.back();
         stack.pop_back();
+        if (u != s && g_.no_through(u)) continue;
         for (int a = g_.first_out(u); a < g_.first_out(u + 1); ++a) {
           if (!row[g_.head(a)]) {
             row[g_.head(a)] = 1;
@@ -100,6 +108,7 @@ class ReachCache {
 
  private:
   const Network& g_;
+  Components components_;
   std::vector<std::vector<char>> rows_;
 };
 

@@ -109,6 +109,41 @@ TEST(Scenario, ObstaclesAreNeverOnNoThroughNodesWhateverThePattern) {
   }
 }
 
+TEST(Scenario, RandomTripsOnAZonedNetworkHaveRoutesThatPassNoZone) {
+  // Zone 16 joins the grid at node 0 only and zone 17 at node 15; a random trip between two
+  // grid nodes never needs them, but one from zone 16 to node 3 must not pass zone 17 either:
+  // every drawn trip has a route.
+  const Network g = zoned_grid();
+  ScenarioSpec spec;
+  spec.pattern = Pattern::kRandom;
+  spec.vehicles = 200;
+  spec.obstacles = 0;
+  Scenario s;
+  ASSERT_TRUE(generate_scenario(g, spec, 4, &s).ok());
+  Router router(g);
+  std::vector<int> path;
+  for (const VehicleSpec& v : s.vehicles) {
+    EXPECT_TRUE(router.shortest_path(v.source, v.destination, {}, &path))
+        << v.source << " -> " << v.destination;
+  }
+}
+
+TEST(Scenario, RandomTripsAvoidPairsJoinedOnlyThroughAZone) {
+  // 0 -> 1 (a zone) -> 2: 2 is reached from 0 only through the zone, so 0 -> 2 is never drawn;
+  // 2 -> 0 and the zone's own trips are.
+  std::vector<Node> nodes(3);
+  NetworkExtras extras;
+  extras.no_through = {0, 1, 0};
+  const Network g("through-a-zone", nodes, {{0, 1, 1}, {1, 2, 1}, {2, 0, 1}}, extras);
+  ScenarioSpec spec;
+  spec.pattern = Pattern::kRandom;
+  spec.vehicles = 100;
+  spec.obstacles = 0;
+  Scenario s;
+  ASSERT_TRUE(generate_scenario(g, spec, 2, &s).ok());
+  for (const VehicleSpec& v : s.vehicles) EXPECT_FALSE(v.source == 0 && v.destination == 2);
+}
+
 TEST(Scenario, EveryBerlinCenterOdTripHasARoute) {
   const std::string net = std::string(LOOPSCOPE_SHARED_NETWORKS) + "/tntp/berlin-center_net.tntp";
   if (!std::filesystem::exists(net)) GTEST_SKIP() << net << " is absent (../shared/networks)";
