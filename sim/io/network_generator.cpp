@@ -33,14 +33,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "sim/rng.h"
+#include "sim/shortest_times.h"
 
 namespace loopscope {
 
@@ -91,35 +90,16 @@ void shuffle(std::vector<T>& v, Rng& rng) {
   }
 }
 
-std::vector<double> shortest_times_from(const Network& g, int source) {
-  std::vector<double> dist(g.node_count(), std::numeric_limits<double>::infinity());
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-  dist[source] = 0.0;
-  heap.push({0.0, source});
-  while (!heap.empty()) {
-    const auto [d, u] = heap.top();
-    heap.pop();
-    if (d > dist[u]) continue;
-    for (int a = g.first_out(u); a < g.first_out(u + 1); ++a) {
-      const double nd = d + g.travel(a);
-      if (nd < dist[g.head(a)]) {
-        dist[g.head(a)] = nd;
-        heap.push({nd, g.head(a)});
-      }
-    }
-  }
-  return dist;
-}
-
 double mean_left_right_s(const Network& g) {
   const std::vector<int> east = east_boundary(g);
   double sum = 0.0;
   int pairs = 0;
+  const ForwardArcs arcs = forward_arcs(g);
+  ShortestTimes search(g.node_count());
   for (int w : west_boundary(g)) {
-    const std::vector<double> dist = shortest_times_from(g, w);
+    search.run(arcs.view(), w, g.no_through_flags());
     for (int e : east) {
-      sum += dist[e];
+      sum += search.time(e);
       ++pairs;
     }
   }
