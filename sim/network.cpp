@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string_view>
 #include <unordered_set>
 #include <utility>
 
@@ -120,7 +121,8 @@ Status check_network(const std::vector<Node>& nodes, const std::vector<Arc>& arc
     return Status::LimitExceeded(prefix + std::to_string(arcs.size()) + " arcs (limit " +
                                  std::to_string(limits::kMaxArcs) + ")");
   }
-  std::unordered_set<std::string> ids;
+  std::unordered_set<std::string_view> ids;  // views of the nodes' own ids: no copies
+  ids.reserve(nodes.size());
   for (size_t i = 0; i < nodes.size(); ++i) {
     const Node& v = nodes[i];
     if (!ids.insert(v.id).second) {

@@ -6,9 +6,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <tuple>
 #include <unordered_map>
 #include <utility>
@@ -103,6 +105,15 @@ struct Value {
 
 using EdgeValues = std::array<Value, kEdgeFieldCount>;
 
+// Maps by string that find by string_view with no copy (one lookup per <data> and per edge
+// end: a copy each made a big file's load much slower).
+struct TextHash {
+  using is_transparent = void;
+  size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+};
+template <typename T>
+using TextMap = std::unordered_map<std::string, T, TextHash, std::equal_to<>>;
+
 class GraphmlReader {
  public:
   GraphmlReader(std::string_view text, const std::string& name, const NetworkLoadOptions& options)
@@ -145,11 +156,11 @@ class GraphmlReader {
   std::string_view text_;
   const std::string& name_;
   const NetworkLoadOptions& options_;
-  std::unordered_map<std::string, Key> keys_;
+  TextMap<Key> keys_;
   std::array<std::vector<Value>, kDomainCount> defaults_;
   std::vector<Node> nodes_;
   std::vector<pugi::xml_node> node_elements_;  // for "first at line" in messages
-  std::unordered_map<std::string, int> node_index_;
+  TextMap<int> node_index_;
   std::vector<Arc> arcs_;
   std::vector<std::vector<ShapePoint>> via_;  // one per arc
   bool any_via_ = false;
@@ -246,7 +257,7 @@ Status GraphmlReader::ReadData(pugi::xml_node element, Domain domain, const std:
   for (pugi::xml_node data : element.children("data")) {
     const std::string_view key_id = data.attribute("key").as_string();
     if (key_id.empty()) return Fail(data, what + ": <data> without key");
-    const auto it = keys_.find(std::string(key_id));
+    const auto it = keys_.find(key_id);
     // An undeclared key is most likely a typo; reading on would only report a missing field.
     if (it == keys_.end()) {
       return Fail(data, what + ": data key " + quote_value(key_id) + " is not declared by a <key>");
@@ -364,7 +375,7 @@ Status GraphmlReader::ReadEnds(pugi::xml_node edge, const std::string& what,
     const char* attribute = e == 0 ? "source" : "target";
     const std::string_view node_id = edge.attribute(attribute).as_string();
     if (node_id.empty()) return Fail(edge, what + ": missing " + attribute);
-    const auto it = node_index_.find(std::string(node_id));
+    const auto it = node_index_.find(node_id);
     if (it == node_index_.end()) {
       return Fail(edge, what + ": " + attribute + " " + quote_value(node_id) + " is not a node");
     }

@@ -15,6 +15,7 @@
 #include "sim/base/file_io.h"
 #include "sim/base/input_limits.h"
 #include "sim/base/json_text.h"
+#include "sim/io/network_json_direct.h"
 #include "sim/io/network_text.h"
 
 namespace loopscope {
@@ -22,6 +23,7 @@ namespace {
 
 using network_text::error_line;
 using network_text::is_space;
+using network_text::is_utf8;
 using network_text::limit_text;
 using network_text::quote_value;
 using network_text::where;
@@ -635,31 +637,6 @@ Status NetworkJsonReader::ReadNetworkExtras(const json& doc) {
 // ---------------------------------------------------------------------------------------
 // The writer
 
-// Whether `text` is UTF-8 (JSON strings must be; json_text would replace the bytes that are
-// not, and the file would not give back the same ids).
-bool is_utf8(std::string_view text) {
-  size_t i = 0;
-  while (i < text.size()) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    const size_t n = c < 0x80             ? 1
-                     : (c & 0xE0) == 0xC0 ? 2
-                     : (c & 0xF0) == 0xE0 ? 3
-                     : (c & 0xF8) == 0xF0 ? 4
-                                          : 0;
-    if (n == 0 || i + n > text.size()) return false;
-    uint32_t code = n == 1 ? c : c & (0x7F >> n);
-    for (size_t k = 1; k < n; ++k) {
-      const unsigned char b = static_cast<unsigned char>(text[i + k]);
-      if ((b & 0xC0) != 0x80) return false;
-      code = (code << 6) | (b & 0x3F);
-    }
-    constexpr uint32_t kMin[] = {0, 0, 0x80, 0x800, 0x10000};
-    if (code < kMin[n] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
-    i += n;
-  }
-  return true;
-}
-
 Status check_utf8(const Network& g, const std::string& path) {
   if (!is_utf8(g.name())) {
     return Status::InvalidArgument("cannot write " + path + ": network name is not UTF-8");
@@ -700,6 +677,12 @@ std::string network_json_text(const Network& g) {
 }  // namespace
 
 Status parse_network_json(std::string_view text, const std::string& name, Network* out) {
+  text = network_text::strip_bom(text);
+  if (read_network_json_direct(text, network_text::stem(name), out)) return Status::Ok();
+  return parse_network_json_general(text, name, out);
+}
+
+Status parse_network_json_general(std::string_view text, const std::string& name, Network* out) {
   text = network_text::strip_bom(text);
   json doc;
   if (Status s = parse_text(text, name, &doc); !s.ok()) return s;

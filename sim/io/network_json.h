@@ -27,6 +27,10 @@ Status load_network_json(const std::string& path, Network* out);
 // The same from memory; `name` stands for the path in messages and names the network when
 // the text does not. Safe on any input (fuzzed).
 Status parse_network_json(std::string_view text, const std::string& name, Network* out);
+// The same through the general reader alone (nlohmann's DOM), never the direct one
+// (sim/io/network_json_direct.h), which parse_network_json tries first: what tests and the
+// fuzzer compare the direct reader with.
+Status parse_network_json_general(std::string_view text, const std::string& name, Network* out);
 
 // The network object of a document already parsed (a trace header's), found at `path` in it
 // ("header.network"). Messages start with that path; the caller says where the document is.

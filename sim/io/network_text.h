@@ -16,6 +16,9 @@ namespace loopscope::network_text {
 // The text without a leading UTF-8 byte order mark.
 std::string_view strip_bom(std::string_view text);
 bool is_space(char c);
+// Whether `text` is UTF-8 by RFC 3629 (no overlong forms, no surrogates), as JSON strings
+// must be: nlohmann refuses anything else, and json_text would replace such bytes.
+bool is_utf8(std::string_view text);
 size_t first_non_space(std::string_view text);
 
 // 1-based line of a byte offset.
