@@ -115,12 +115,13 @@ int network_info_command(const NetworkCommandOptions& o) {
   const BoundaryTrips trips = boundary_trips(g, west, east, o.threads);
   const Components components = strongly_connected_components(g);
   const int largest = components.largest >= 0 ? components.sizes[components.largest] : 0;
+  const int two_way_segments = g.two_way_segment_count();
   nlohmann::ordered_json j;
   j["path"] = path;
   j["name"] = g.name();
   j["nodes"] = g.node_count();
   j["arcs"] = g.arc_count();
-  j["two_way_segments"] = g.two_way_segment_count();
+  j["two_way_segments"] = two_way_segments;
   j["strongly_connected"] = components.count() == 1;
   j["components"] = {{"count", components.count()}, {"largest", largest}};
   if (!g.projection().empty())
@@ -137,7 +138,7 @@ int network_info_command(const NetworkCommandOptions& o) {
   }
   std::cout << "network " << g.name() << " (" << path << ")\n"
             << "  nodes " << g.node_count() << ", arcs " << g.arc_count() << ", two-way segments "
-            << g.two_way_segment_count() << "\n"
+            << two_way_segments << "\n"
             << "  strongly connected: " << (components.count() == 1 ? "yes" : "no") << "\n";
   if (components.count() != 1) {
     std::cout << "  components " << components.count() << ", the largest " << largest
