@@ -34,11 +34,20 @@ struct ForwardArcs {
 };
 ForwardArcs forward_arcs(const Network& network);
 
-// One search at a time with buffers kept between searches (one per thread): a 4-ary heap
-// with decrease-key (each node in it once; a parent's four children share a cache line),
-// and only the nodes a search touched are reset before the next.
+// One search at a time with buffers kept between searches (one per thread); only the nodes
+// a search touched are reset before the next. Two queues, chosen by the arcs' times:
+//  - buckets of width w/2, w the least arc time (Dial's queue widened to real times): a
+//    node's bucket is final when it is reached, since every arc from it leads at least one
+//    bucket further, so a bucket's nodes are settled in any order with no comparisons.
+//    Taken when the longest arc spans at most kMaxBucketsPerArc buckets (the ring of
+//    buckets stays small and few are empty);
+//  - otherwise a 4-ary heap with decrease-key.
+// Both settle each node at its least left-fold sum (the equations that fix it have one
+// solution when every arc adds to a time), so they give the same doubles.
 class ShortestTimes {
  public:
+  static constexpr double kMaxBucketsPerArc = 4096;
+
   explicit ShortestTimes(int node_count);
 
   // Times from `source` along `arcs`. `no_through`: empty, or one flag per node. With
@@ -56,15 +65,29 @@ class ShortestTimes {
     double key;
     int node;
   };
+  // Which queue `arcs` get (computed once per set of arcs).
+  void choose_queue(const CsrArcs& arcs);
+  void reset();
+  void run_heap(const CsrArcs& arcs, int source, std::span<const char> no_through,
+                std::span<const char> is_target, int targets);
+  void run_buckets(const CsrArcs& arcs, int source, std::span<const char> no_through,
+                   std::span<const char> is_target, int targets);
   void reach(int v, double key);
   int pop();
   void sift_up(size_t i, Entry e);
   void sift_down(size_t i, Entry e);
 
   std::vector<double> dist_;
+  std::vector<int> touched_;
+  // The heap.
   std::vector<int> position_;  // in heap_, or -1
   std::vector<Entry> heap_;
-  std::vector<int> touched_;
+  // The buckets: a ring, bucket b at ring_[b % ring_.size()]; an entry goes stale when its
+  // node is reached again at a lower time.
+  const double* chosen_for_ = nullptr;  // the arcs' travel times the choice was made for
+  size_t chosen_size_ = 0;
+  double bucket_width_ = 0;  // 0: the heap
+  std::vector<std::vector<Entry>> ring_;
 };
 
 // A whole search's times (+infinity where unreachable).

@@ -44,18 +44,23 @@ std::vector<double> plain_dijkstra(const CsrArcs& arcs, int source,
   return dist;
 }
 
-// A random directed network: many equal-length alternatives (times from a few values, whose
-// sums round differently), one-way arcs, unreachable parts, some no-through nodes.
-Network random_network(uint64_t seed, int n, bool no_through) {
+// Arc times from a few values, whose sums round differently: within a small ratio (the
+// bucket queue) or a wide one (the heap).
+const std::vector<double> kNarrowTimes = {0.1, 0.2, 0.3, 0.7, 1.0 / 3.0, 12.5};
+const std::vector<double> kWideTimes = {1e-3, 0.1, 0.3, 1.0 / 3.0, 70.0, 9e3};
+
+// A random directed network: many equal-length alternatives, one-way arcs, unreachable
+// parts, some no-through nodes.
+Network random_network(uint64_t seed, int n, bool no_through,
+                       const std::vector<double>& times = kNarrowTimes) {
   Rng rng(seed);
   std::vector<Node> nodes;
   for (int v = 0; v < n; ++v) nodes.push_back({"n" + std::to_string(v), 1.0 * v, 0.0});
   std::vector<Arc> arcs;
-  const double times[] = {0.1, 0.2, 0.3, 0.7, 1.0 / 3.0, 12.5};
   for (int k = 0; k < 4 * n; ++k) {
     const int from = rng.uniform_int(0, n - 1), to = rng.uniform_int(0, n - 1);
     if (from == to) continue;
-    arcs.push_back({from, to, times[rng.uniform_int(0, 5)]});
+    arcs.push_back({from, to, times[static_cast<size_t>(rng.uniform_int(0, 5))]});
   }
   NetworkExtras extras;
   if (no_through) {
@@ -73,8 +78,9 @@ void ExpectSameBits(const std::vector<double>& a, const std::vector<double>& b) 
 }
 
 TEST(ShortestTimes, EqualsPlainDijkstraBitForBitBothWays) {
-  for (uint64_t seed = 1; seed <= 6; ++seed) {
-    const Network g = random_network(seed, 300, seed % 2 == 0);
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    const Network g =
+        random_network(seed, 300, seed % 2 == 0, seed <= 4 ? kNarrowTimes : kWideTimes);
     const ForwardArcs forward = forward_arcs(g);
     const ReverseArcs r = reverse_arcs(g);
     const CsrArcs backward{r.first_in, r.tail, r.travel};
@@ -90,19 +96,21 @@ TEST(ShortestTimes, EqualsPlainDijkstraBitForBitBothWays) {
 }
 
 TEST(ShortestTimes, StopsOnceTheTargetsAreSettledWithTheirFinalTimes) {
-  const Network g = random_network(9, 400, false);
-  const ForwardArcs arcs = forward_arcs(g);
-  std::vector<char> is_target(static_cast<size_t>(g.node_count()), 0);
-  const std::vector<int> targets = {3, 50, 51, 399};
-  for (int t : targets) is_target[static_cast<size_t>(t)] = 1;
-  ShortestTimes search(g.node_count());
-  for (int source : {0, 3, 77, 200}) {
-    const std::vector<double> all = plain_dijkstra(arcs.view(), source, {});
-    search.run(arcs.view(), source, {}, is_target, static_cast<int>(targets.size()));
-    for (int t : targets) EXPECT_EQ(search.time(t), all[static_cast<size_t>(t)]);
-    // The next full search after an early stop is whole again.
-    search.run(arcs.view(), source, {});
-    ExpectSameBits(search.times(), all);
+  for (const std::vector<double>& times : {kNarrowTimes, kWideTimes}) {
+    const Network g = random_network(9, 400, false, times);
+    const ForwardArcs arcs = forward_arcs(g);
+    std::vector<char> is_target(static_cast<size_t>(g.node_count()), 0);
+    const std::vector<int> targets = {3, 50, 51, 399};
+    for (int t : targets) is_target[static_cast<size_t>(t)] = 1;
+    ShortestTimes search(g.node_count());
+    for (int source : {0, 3, 77, 200}) {
+      const std::vector<double> all = plain_dijkstra(arcs.view(), source, {});
+      search.run(arcs.view(), source, {}, is_target, static_cast<int>(targets.size()));
+      for (int t : targets) EXPECT_EQ(search.time(t), all[static_cast<size_t>(t)]);
+      // The next full search after an early stop is whole again.
+      search.run(arcs.view(), source, {});
+      ExpectSameBits(search.times(), all);
+    }
   }
 }
 
