@@ -1,16 +1,18 @@
 // City-scale figures for issue 14 (README.md "Benchmarks"), one line each, with the peak
 // resident set size after each step:
 //  - network load time: Berlin-Center (TNTP, ../shared/networks) and a generated
-//    320 x 320 grid (102,400 nodes) written to a temporary JSON file and read back;
+//    320 x 320 grid (102,400 nodes) written to temporary JSON and GraphML files and read back;
 //  - network info time: strongly connected components and the west-east free-flow trips
-//    (sim/boundary_trips.h), as `network info` computes them;
+//    (sim/boundary_trips.h), as `network info` computes them, also on a 180 x 180 grid
+//    (32,400 nodes: issue 14's "30,000+ nodes in < 2 s");
 //  - the router: settled nodes and time a query, plain Dijkstra against bidirectional A*
 //    with landmarks (exact: the paths are compared), 500 excluded nodes per query;
 //  - first plan: N vehicles' first routes (no exclusions), over the threads, landmarks
 //    shared, as the engine's first step will at city scale.
 // A plain program, not Google Benchmark: each step runs once or a fixed number of times.
 //
-//   build/bench/city_bench [--vehicles N] [--queries Q] [--threads T]
+//   build/bench/city_bench [--vehicles N] [--queries Q] [--threads T] [--shared DIR]
+// (--shared: where ../shared/networks is, when not where the build was configured to look)
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -27,6 +29,7 @@
 
 #include "sim/boundary_trips.h"
 #include "sim/components.h"
+#include "sim/io/graphml.h"
 #include "sim/io/grid_generator.h"
 #include "sim/io/network_files.h"
 #include "sim/io/network_json.h"
@@ -54,6 +57,7 @@ struct Args {
   int vehicles = 100000;
   int queries = 200;
   int threads = 2;
+  std::string shared = LOOPSCOPE_SHARED_NETWORKS;
 };
 
 void info_step(const std::string& name, const Network& g, int threads) {
@@ -172,8 +176,38 @@ Args parse(int argc, char** argv) {
     if (flag == "--vehicles") a.vehicles = value;
     if (flag == "--queries") a.queries = value;
     if (flag == "--threads") a.threads = value;
+    if (flag == "--shared") a.shared = argv[i + 1];
   }
   return a;
+}
+
+std::string temporary(const std::string& extension) {
+  return (std::filesystem::temp_directory_path() /
+          ("city_bench_" + std::to_string(::getpid()) + extension))
+      .string();
+}
+
+Network grid_network(int columns, int rows) {
+  GridGeneratorOptions grid;
+  grid.columns = columns;
+  grid.rows = rows;
+  return generate_grid_network(grid);
+}
+
+// Loading alone, from a file written for it (then removed).
+void load_step(const std::string& name, const Network& g, const std::string& path) {
+  const Status saved = path.ends_with(".json") ? save_network_json(g, path) : save_graphml(g, path);
+  if (!saved.ok()) {
+    std::printf("%-14s %s\n", name.c_str(), saved.message().c_str());
+    return;
+  }
+  Network back;
+  const auto start = Clock::now();
+  const Status s = load_network(path, &back);
+  std::printf("%-14s network load     %8.3f s  (%s, %d nodes)  peak RSS %.0f MiB\n", name.c_str(),
+              seconds_since(start), s.ok() ? path.substr(path.rfind('.')).c_str() : "failed",
+              back.node_count(), peak_rss_mib());
+  std::filesystem::remove(path);
 }
 
 }  // namespace
@@ -182,19 +216,16 @@ Args parse(int argc, char** argv) {
 int main(int argc, char** argv) {
   using namespace loopscope;
   const Args args = parse(argc, argv);
-  city("berlin-center", std::string(LOOPSCOPE_SHARED_NETWORKS) + "/tntp/berlin-center_net.tntp",
-       args);
-  GridGeneratorOptions grid;
-  grid.columns = 320;
-  grid.rows = 320;
-  const std::string json = (std::filesystem::temp_directory_path() /
-                            ("city_bench_" + std::to_string(::getpid()) + ".json"))
-                               .string();
-  if (Status s = save_network_json(generate_grid_network(grid), json); !s.ok()) {
+  city("berlin-center", args.shared + "/tntp/berlin-center_net.tntp", args);
+  info_step("grid180x180", grid_network(180, 180), args.threads);
+  const std::string json = temporary(".json");
+  const Network grid = grid_network(320, 320);
+  if (Status s = save_network_json(grid, json); !s.ok()) {
     std::printf("grid320x320: %s\n", s.message().c_str());
     return 1;
   }
   city("grid320x320", json, args);
   std::filesystem::remove(json);
+  load_step("grid320x320", grid, temporary(".graphml"));
   return 0;
 }
