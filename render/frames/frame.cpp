@@ -1,7 +1,9 @@
 #include "render/frames/frame.h"
 
 #include <algorithm>
+#include <memory>
 #include <utility>
+#include <vector>
 
 #include "render/scene/scene_draw_list.h"
 
@@ -28,6 +30,23 @@ Camera frame_camera(const Scene& scene, const TraceState& state, const FrameOpti
   return Camera::fit({scene.min_x, scene.min_y, scene.max_x, scene.max_y}, c);
 }
 
+void frame_shapes(const FrameLayers& layers, DrawList* out) {
+  out->width = layers.shapes.width;
+  out->height = layers.shapes.height;
+  out->background = layers.shapes.background;
+  out->commands.clear();
+  const std::vector<DrawCommand>& over = layers.shapes.commands;
+  if (!layers.base) {
+    out->commands = over;
+    return;
+  }
+  // The base's closing PopClip and the shapes' opening PushClip of the same rectangle cancel.
+  const std::vector<DrawCommand>& base = layers.base->commands;
+  out->commands.reserve(base.size() + over.size() - 2);
+  out->commands.insert(out->commands.end(), base.begin(), base.end() - 1);
+  out->commands.insert(out->commands.end(), over.begin() + 1, over.end());
+}
+
 FrameBuilder::FrameBuilder(const Timeline& timeline, FontSet fonts)
     : timeline_(timeline), fonts_(std::move(fonts)), scenes_(timeline) {}
 
@@ -50,7 +69,11 @@ void FrameBuilder::build(double t, const FrameOptions& options, FrameLayers* out
   }
   out->shapes.background = style_.background;
   out->text.background = kNoColor;
-  append_scene_map(scene_, camera_, style_, &out->shapes);
+  update_base(w, h);
+  out->base = base_;
+  out->shapes.add(PushClip{camera_.viewport()});
+  append_map_over_base(scene_, camera_, style_, &out->shapes);
+  out->shapes.add(PopClip{});
   append_scene_labels(scene_, camera_, style_, &out->text);
   const FrameLayout layout = frame_layout(w, h, style_, options.hud);
   if (!options.story) {
@@ -63,7 +86,26 @@ void FrameBuilder::build(double t, const FrameOptions& options, FrameLayers* out
                &out->shapes, &out->text);
 }
 
+void FrameBuilder::update_base(double width, double height) {
+  if (base_ && base_->width == width && base_->height == height && base_camera_ == camera_ &&
+      base_style_ == style_ && base_obstacles_ == scene_.obstacles) {
+    return;
+  }
+  auto base = std::make_shared<DrawList>();
+  base->width = width;
+  base->height = height;
+  base->background = style_.background;
+  base->add(PushClip{camera_.viewport()});
+  append_map_base(scene_, camera_, style_, base.get());
+  base->add(PopClip{});
+  base_ = std::move(base);
+  base_camera_ = camera_;
+  base_style_ = style_;
+  base_obstacles_ = scene_.obstacles;
+}
+
 void FrameBuilder::build_card(StoryCard card, const FrameOptions& options, FrameLayers* out) {
+  out->base.reset();
   for (DrawList* list : {&out->shapes, &out->text}) {
     list->width = options.width;
     list->height = options.height;

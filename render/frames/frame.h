@@ -4,6 +4,7 @@
 // the frame: one point a pixel.
 
 #include <memory>
+#include <vector>
 
 #include "render/draw/draw_list.h"
 #include "render/draw/font.h"
@@ -29,9 +30,21 @@ struct FrameOptions {
 };
 
 struct FrameLayers {
-  DrawList shapes;  // shapes only: what GL draws
-  DrawList text;    // text only, on a transparent page of the same size
+  // The map's base (render/scene/scene_draw_list.h append_map_base): the background, then
+  // the roads, cleared obstacles and nodes clipped to the map (PushClip ... PopClip). Made
+  // once for a network, camera, style and obstacle states and shared by every frame that
+  // has them, so GL draws it once and starts each frame from its pixels
+  // (render/frames/frame_renderer.h). Null: `shapes` is the whole frame (cards).
+  std::shared_ptr<const DrawList> base;
+  // Shapes only, over the base: what GL draws each frame. With a base it begins by pushing
+  // the map's clip again (the base's last command pops it).
+  DrawList shapes;
+  DrawList text;  // text only, on a transparent page of the same size
 };
+
+// The frame's shapes as one list: the base and `shapes` joined inside the map's one clip,
+// exactly what append_scene_map and the HUD draw (Cairo draws this; so would GL, uncached).
+void frame_shapes(const FrameLayers& layers, DrawList* out);
 
 // Builds the frames of one trace. Keeps its scene and buffers: one builder per thread.
 class FrameBuilder {
@@ -51,12 +64,21 @@ class FrameBuilder {
   const TraceState& state() const { return scenes_.state(); }
 
  private:
+  // Keeps base_ if the frame's base is the one it holds, else makes a new one.
+  void update_base(double width, double height);
+
   const Timeline& timeline_;
   FontSet fonts_;
   SceneBuilder scenes_;
   Scene scene_;
   Camera camera_;
   SceneStyle style_;
+  // The base of the last frame and what it was made of (beside the network, which is the
+  // timeline's): a new one when any of these differs.
+  std::shared_ptr<const DrawList> base_;
+  Camera base_camera_;
+  SceneStyle base_style_;
+  std::vector<SceneObstacle> base_obstacles_;
 };
 
 // The camera of a frame of `width` x `height` pixels looking at `scene` (the map area of

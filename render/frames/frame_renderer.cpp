@@ -34,6 +34,8 @@ struct FrameRenderer::Impl {
   std::unique_ptr<GlRasterizer> rasterizer;  // GL only, before the context goes
   std::unique_ptr<CairoCanvas> canvas;       // the text layer (GL) or everything (Cairo)
   DrawList combined;                         // Cairo: shapes then text
+  // GL: the base the rasterizer keeps (held, so no other base takes its address).
+  std::shared_ptr<const DrawList> kept_base;
 
   ~Impl() {
     // The rasterizer frees its GL objects in its context: make it current here, whatever
@@ -59,6 +61,17 @@ Status FrameRenderer::create(FrameBackend backend, const FontSet& fonts, GlConte
   return Status::Ok();
 }
 
+Status FrameRenderer::draw_gl_shapes(const FrameLayers& layers, RgbaImage* out) {
+  Impl& d = *impl_;
+  if (!layers.base) return d.rasterizer->rasterize(layers.shapes, 1.0, out);
+  if (layers.base != d.kept_base) {  // a new network, camera or obstacle state: draw it once
+    d.kept_base.reset();
+    if (Status s = d.rasterizer->keep_base(*layers.base, 1.0); !s.ok()) return s;
+    d.kept_base = layers.base;
+  }
+  return d.rasterizer->rasterize_over_base(layers.shapes, 1.0, out);
+}
+
 FrameBackend FrameRenderer::backend() const { return impl_->backend; }
 
 int FrameRenderer::max_side() const {
@@ -75,17 +88,14 @@ Status FrameRenderer::render(const FrameLayers& layers, RgbaImage* out) {
                                    " pixels a side)");
   }
   if (d.backend == FrameBackend::kCairo) {
-    d.combined.width = layers.shapes.width;
-    d.combined.height = layers.shapes.height;
-    d.combined.background = layers.shapes.background;
-    d.combined.commands = layers.shapes.commands;
+    frame_shapes(layers, &d.combined);
     d.combined.commands.insert(d.combined.commands.end(), layers.text.commands.begin(),
                                layers.text.commands.end());
     d.canvas->rasterize(d.combined, 1.0);
     copy_argb32(d.canvas->pixels(), out);
     return Status::Ok();
   }
-  if (Status s = d.rasterizer->rasterize(layers.shapes, 1.0, out); !s.ok()) return s;
+  if (Status s = draw_gl_shapes(layers, out); !s.ok()) return s;
   if (!layers.text.commands.empty()) {
     d.canvas->rasterize(layers.text, 1.0);
     composite_over(d.canvas->pixels(), out);

@@ -35,10 +35,13 @@ class FrameRenderer {
   // The largest frame side this renderer draws, in pixels.
   int max_side() const;
   // Draws `layers` into *out (reusing its buffer). Errors: a frame too large, GL errors.
+  // GL draws a frame's base once and keeps its pixels for the frames that share it
+  // (render/frames/frame.h); the pixels are the same as drawing frame_shapes(layers).
   Status render(const FrameLayers& layers, RgbaImage* out);
 
  private:
   FrameRenderer();
+  Status draw_gl_shapes(const FrameLayers& layers, RgbaImage* out);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

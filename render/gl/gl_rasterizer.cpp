@@ -57,6 +57,7 @@ namespace {
   X(PFNGLSCISSORPROC, Scissor)                                 \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                           \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                         \
+  X(PFNGLCOPYIMAGESUBDATAPROC, CopyImageSubData)               \
   X(PFNGLREADPIXELSPROC, ReadPixels)
 
 struct GlApi {
@@ -159,9 +160,14 @@ struct GlRasterizer::Impl {
   int fbo_width = 0, fbo_height = 0;
   int max_side = 0;
   GlBatch batch;  // reused between frames
+  // The kept base's pixels (keep_base), premultiplied as in the framebuffer.
+  GLuint base_colour = 0;
+  int base_width = 0, base_height = 0;
+  Color base_background;
 
   ~Impl() {
     if (!gl.DeleteProgram) return;  // functions never loaded: nothing was made
+    if (base_colour) gl.DeleteRenderbuffers(1, &base_colour);
     if (colour) gl.DeleteRenderbuffers(1, &colour);
     if (fbo) gl.DeleteFramebuffers(1, &fbo);
     if (vbo) gl.DeleteBuffers(1, &vbo);
@@ -170,6 +176,13 @@ struct GlRasterizer::Impl {
   }
 
   Status compile(GLenum type, const char* source, GLuint* out);
+  Status check_size(const GlBatch& batch) const;
+  // Draws the batch's ranges into the framebuffer, over its background or (clear false)
+  // over what the framebuffer holds.
+  void draw_ranges(const GlBatch& batch, bool clear);
+  // The framebuffer's pixels as straight RGBA; `background` says whether any can be
+  // translucent.
+  Status read_back(int width, int height, Color background, RgbaImage* out);
   Status build_program();
   Status ensure_framebuffer(int width, int height);
   Status check(const char* what);
@@ -283,34 +296,34 @@ Status GlRasterizer::rasterize(const DrawList& list, double scale, RgbaImage* ou
   return draw(impl_->batch, out);
 }
 
-Status GlRasterizer::draw(const GlBatch& batch, RgbaImage* out) {
-  Impl& d = *impl_;
-  GlApi& gl = d.gl;
-  if (batch.width > d.max_side || batch.height > d.max_side) {
-    return Status::IoError("OpenGL: a " + std::to_string(batch.width) + "x" +
-                           std::to_string(batch.height) + " image is too large (at most " +
-                           std::to_string(d.max_side) + " pixels a side)");
-  }
-  if (Status s = d.ensure_framebuffer(batch.width, batch.height); !s.ok()) return s;
-  gl.BindFramebuffer(GL_FRAMEBUFFER, d.fbo);
-  gl.Viewport(0, 0, batch.width, batch.height);
-  gl.Disable(GL_SCISSOR_TEST);
-  const Color bg = batch.background;
-  const float bg_alpha = bg.a / 255.0f;
-  gl.ClearColor(bg.r / 255.0f * bg_alpha, bg.g / 255.0f * bg_alpha, bg.b / 255.0f * bg_alpha,
-                bg_alpha);
-  gl.Clear(GL_COLOR_BUFFER_BIT);
+Status GlRasterizer::Impl::check_size(const GlBatch& b) const {
+  if (b.width <= max_side && b.height <= max_side) return Status::Ok();
+  return Status::IoError("OpenGL: a " + std::to_string(b.width) + "x" + std::to_string(b.height) +
+                         " image is too large (at most " + std::to_string(max_side) +
+                         " pixels a side)");
+}
 
-  gl.UseProgram(d.program);
-  gl.Uniform2f(d.viewport_uniform, static_cast<float>(batch.width),
-               static_cast<float>(batch.height));
-  gl.BindVertexArray(d.vao);
-  gl.BindBuffer(GL_ARRAY_BUFFER, d.vbo);
-  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(batch.vertices.size() * sizeof(GlVertex)),
-                batch.vertices.data(), GL_STREAM_DRAW);
+void GlRasterizer::Impl::draw_ranges(const GlBatch& b, bool clear) {
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl.Viewport(0, 0, b.width, b.height);
+  gl.Disable(GL_SCISSOR_TEST);
+  if (clear) {
+    const Color bg = b.background;
+    const float bg_alpha = bg.a / 255.0f;
+    gl.ClearColor(bg.r / 255.0f * bg_alpha, bg.g / 255.0f * bg_alpha, bg.b / 255.0f * bg_alpha,
+                  bg_alpha);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+  }
+
+  gl.UseProgram(program);
+  gl.Uniform2f(viewport_uniform, static_cast<float>(b.width), static_cast<float>(b.height));
+  gl.BindVertexArray(vao);
+  gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(b.vertices.size() * sizeof(GlVertex)),
+                b.vertices.data(), GL_STREAM_DRAW);
   gl.Enable(GL_BLEND);
   gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  for (const GlDrawRange& range : batch.ranges) {
+  for (const GlDrawRange& range : b.ranges) {
     if (range.clipped) {
       if (range.clip_width <= 0 || range.clip_height <= 0) continue;
       gl.Enable(GL_SCISSOR_TEST);
@@ -322,14 +335,14 @@ Status GlRasterizer::draw(const GlBatch& batch, RgbaImage* out) {
     gl.DrawArrays(GL_TRIANGLES, static_cast<GLint>(range.first), static_cast<GLsizei>(range.count));
   }
   gl.Disable(GL_SCISSOR_TEST);
+}
 
-  if (out->width != batch.width || out->height != batch.height) {
-    *out = RgbaImage(batch.width, batch.height);
-  }
+Status GlRasterizer::Impl::read_back(int width, int height, Color background, RgbaImage* out) {
+  if (out->width != width || out->height != height) *out = RgbaImage(width, height);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.ReadPixels(0, 0, batch.width, batch.height, GL_RGBA, GL_UNSIGNED_BYTE, out->pixels.data());
-  if (Status s = d.check("drawing"); !s.ok()) return s;
-  if (bg.a != 255) {  // premultiplied in the framebuffer; RgbaImage is straight
+  gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out->pixels.data());
+  if (Status s = check("drawing"); !s.ok()) return s;
+  if (background.a != 255) {  // premultiplied in the framebuffer; RgbaImage is straight
     uint8_t* p = out->pixels.data();
     for (size_t i = 0, n = out->pixels.size(); i < n; i += 4) {
       const uint32_t a = p[i + 3];
@@ -340,6 +353,55 @@ Status GlRasterizer::draw(const GlBatch& batch, RgbaImage* out) {
     }
   }
   return Status::Ok();
+}
+
+Status GlRasterizer::draw(const GlBatch& batch, RgbaImage* out) {
+  Impl& d = *impl_;
+  if (Status s = d.check_size(batch); !s.ok()) return s;
+  if (Status s = d.ensure_framebuffer(batch.width, batch.height); !s.ok()) return s;
+  d.draw_ranges(batch, /*clear=*/true);
+  return d.read_back(batch.width, batch.height, batch.background, out);
+}
+
+Status GlRasterizer::keep_base(const DrawList& base, double scale) {
+  Impl& d = *impl_;
+  GlApi& gl = d.gl;
+  build_gl_batch(base, scale, &d.batch);
+  const GlBatch& b = d.batch;
+  if (Status s = d.check_size(b); !s.ok()) return s;
+  if (Status s = d.ensure_framebuffer(b.width, b.height); !s.ok()) return s;
+  d.draw_ranges(b, /*clear=*/true);
+  if (!d.base_colour) gl.GenRenderbuffers(1, &d.base_colour);
+  if (d.base_width != b.width || d.base_height != b.height) {
+    gl.BindRenderbuffer(GL_RENDERBUFFER, d.base_colour);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, b.width, b.height);
+  }
+  // A copy of the pixels as they are (premultiplied): drawing over it later is drawing on.
+  gl.CopyImageSubData(d.colour, GL_RENDERBUFFER, 0, 0, 0, 0, d.base_colour, GL_RENDERBUFFER, 0, 0,
+                      0, 0, b.width, b.height, 1);
+  if (Status s = d.check("keeping the base"); !s.ok()) {
+    d.base_width = d.base_height = 0;
+    return s;
+  }
+  d.base_width = b.width;
+  d.base_height = b.height;
+  d.base_background = b.background;
+  return Status::Ok();
+}
+
+Status GlRasterizer::rasterize_over_base(const DrawList& list, double scale, RgbaImage* out) {
+  Impl& d = *impl_;
+  build_gl_batch(list, scale, &d.batch);
+  const GlBatch& b = d.batch;
+  if (d.base_width != b.width || d.base_height != b.height) {
+    return Status::IoError("OpenGL: no " + std::to_string(b.width) + "x" +
+                           std::to_string(b.height) + " base is kept to draw over");
+  }
+  if (Status s = d.ensure_framebuffer(b.width, b.height); !s.ok()) return s;
+  d.gl.CopyImageSubData(d.base_colour, GL_RENDERBUFFER, 0, 0, 0, 0, d.colour, GL_RENDERBUFFER, 0, 0,
+                        0, 0, b.width, b.height, 1);
+  d.draw_ranges(b, /*clear=*/false);
+  return d.read_back(b.width, b.height, d.base_background, out);
 }
 
 }  // namespace loopscope

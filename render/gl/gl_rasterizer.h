@@ -38,6 +38,14 @@ class GlRasterizer {
   // The same for a batch built already.
   Status draw(const GlBatch& batch, RgbaImage* out);
 
+  // A base to draw over (render/frames/frame.h: a frame's roads and nodes): draws `base` as
+  // rasterize() does and keeps its pixels in the context, replacing the base kept before.
+  Status keep_base(const DrawList& base, double scale);
+  // Draws `list`'s shapes over a copy of the kept base instead of over list's background:
+  // the same pixels as rasterizing the base's and list's shapes as one list. Errors: no
+  // base kept, or one of another size.
+  Status rasterize_over_base(const DrawList& list, double scale, RgbaImage* out);
+
  private:
   GlRasterizer();
   struct Impl;

@@ -39,6 +39,7 @@ class Camera {
   }
   double points_per_metre() const { return scale_; }
   const Rect& viewport() const { return viewport_; }
+  bool operator==(const Camera&) const = default;
 
  private:
   Rect viewport_;

@@ -97,13 +97,12 @@ void append_obstacle(Point at, double radius, const SceneStyle& style, DrawList*
                       solid_stroke(style.obstacle_bar, 0.34 * radius)));
 }
 
-void append_scene_map(const Scene& scene, const Camera& camera, const SceneStyle& style,
-                      DrawList* out) {
+void append_map_base(const Scene& scene, const Camera& camera, const SceneStyle& style,
+                     DrawList* out) {
   const auto page = [&](int node) {
     const Point w = scene.nodes[static_cast<size_t>(node)];
     return camera.to_page(w.x, w.y);
   };
-  out->add(PushClip{camera.viewport()});
   const Stroke road = solid_stroke(style.road, style.u(style.road_width), true);
   for (const SceneRoad& r : scene.roads) {
     if (r.via.empty()) {
@@ -131,6 +130,14 @@ void append_scene_map(const Scene& scene, const Camera& camera, const SceneStyle
     if (!covered[v])
       out->add(disc(page(static_cast<int>(v)), style.u(style.node_radius), style.node));
   }
+}
+
+void append_map_over_base(const Scene& scene, const Camera& camera, const SceneStyle& style,
+                          DrawList* out) {
+  const auto page = [&](int node) {
+    const Point w = scene.nodes[static_cast<size_t>(node)];
+    return camera.to_page(w.x, w.y);
+  };
   // False reports: dashed rings, apart from the real obstacles' discs and rings.
   for (int node : scene.false_obstacles) {
     CircleShape c = ring(page(node), style.u(style.obstacle_radius), style.false_obstacle,
@@ -167,6 +174,13 @@ void append_scene_map(const Scene& scene, const Camera& camera, const SceneStyle
       if (level == pass) append_vehicle(v, camera, style, out);
     }
   }
+}
+
+void append_scene_map(const Scene& scene, const Camera& camera, const SceneStyle& style,
+                      DrawList* out) {
+  out->add(PushClip{camera.viewport()});
+  append_map_base(scene, camera, style, out);
+  append_map_over_base(scene, camera, style, out);
   out->add(PopClip{});
 }
 

@@ -11,9 +11,21 @@
 
 namespace loopscope {
 
-// Appends the map layer, clipped to the camera's viewport. Shapes only, no text.
+// Appends the map layer, clipped to the camera's viewport. Shapes only, no text. It is
+// PushClip, append_map_base, append_map_over_base, PopClip.
 void append_scene_map(const Scene& scene, const Camera& camera, const SceneStyle& style,
                       DrawList* out);
+
+// The map's base, unclipped: every road, the cleared obstacles' rings and the node discs
+// (but those under an active obstacle). It depends only on the network, the camera, the
+// style and the obstacles' states, so a sequence of frames can draw it once and draw over
+// it (render/frames/frame.h).
+void append_map_base(const Scene& scene, const Camera& camera, const SceneStyle& style,
+                     DrawList* out);
+// The rest of the map, unclipped, drawn over the base: false reports, memories, active
+// obstacles, trails, routes and vehicles.
+void append_map_over_base(const Scene& scene, const Camera& camera, const SceneStyle& style,
+                          DrawList* out);
 
 // Appends the node and vehicle labels the scene asks for, clipped to the viewport.
 void append_scene_labels(const Scene& scene, const Camera& camera, const SceneStyle& style,

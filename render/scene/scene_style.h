@@ -61,6 +61,7 @@ struct SceneStyle {
   Color hud_rule = Color::rgb(0xD8D8D8);
 
   double u(double size) const { return size * unit; }
+  bool operator==(const SceneStyle&) const = default;
 };
 
 // The style for a page of `width` x `height` points: the unit grows with the short side,
