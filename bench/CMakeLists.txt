@@ -17,6 +17,9 @@ loopscope_add_bench(replay_bench SOURCES replay_bench.cpp
 loopscope_add_bench(charts_bench SOURCES charts_bench.cpp LIBS loopscope_charts loopscope_cairo)
 # ms a 1920x1080 frame of the default network with 55 vehicles, GL and Cairo, +- PNG.
 loopscope_add_bench(frames_bench SOURCES frames_bench.cpp LIBS loopscope_frames Threads::Threads)
+# Frames at city scale: a 30,276-node grid with 10,000 vehicles at 1920x1080, GL, stage by stage.
+loopscope_add_bench(city_frames_bench SOURCES city_frames_bench.cpp
+                    LIBS loopscope_frames loopscope_sim_io)
 # Video encoding in-process against PNG frames + the ffmpeg program, in the same run.
 loopscope_add_bench(video_bench SOURCES video_bench.cpp LIBS loopscope_frames Threads::Threads)
 # The real networks benchmarks may read (../shared/networks beside the project, never needed
