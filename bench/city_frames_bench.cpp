@@ -113,7 +113,8 @@ Status whole_frame_rows(const Timeline& timeline, const FontSet& fonts,
 }
 
 // Stage by stage on this thread, as FrameRenderer's GL path runs them: the base (roads,
-// cleared obstacles, nodes) is drawn when it changes, every frame starts from its pixels.
+// cleared obstacles, nodes) is drawn when it changes (and kept from its second frame on),
+// every frame starts from its pixels.
 struct Stages {
   double scene = 0, layers = 0, batch = 0, gl = 0, text = 0, png = 0;
   int bases = 0;
@@ -121,17 +122,19 @@ struct Stages {
 
 // Draws frame `layers` as FrameRenderer does, timing each stage into *f.
 Status stage_frame(const FrameLayers& layers, GlRasterizer& gl, CairoCanvas& canvas,
-                   std::shared_ptr<const DrawList>* kept, GlBatch* batch, RgbaImage* image,
+                   std::shared_ptr<const DrawList> kept[2], GlBatch* batch, RgbaImage* image,
                    Stages* f) {
   auto start = Clock::now();
   build_gl_batch(layers.shapes, 1.0, batch);  // again inside rasterize_over_base: timed apart
   f->batch = ms_since(start);
   start = Clock::now();
-  if (layers.base != *kept) {
-    if (Status s = gl.keep_base(*layers.base, 1.0); !s.ok()) return s;
-    *kept = layers.base;
+  if (layers.base != kept[0]) {  // kept[0]: the base kept, kept[1]: the last frame's
+    const bool keep = layers.base == kept[1];
+    if (Status s = gl.draw_base(*layers.base, 1.0, keep); !s.ok()) return s;
+    if (keep) kept[0] = layers.base;
     ++f->bases;
   }
+  kept[1] = layers.base;
   if (Status s = gl.rasterize_over_base(layers.shapes, 1.0, image); !s.ok()) return s;
   f->gl = ms_since(start) - f->batch;
   start = Clock::now();
@@ -152,7 +155,7 @@ Status stage_rows(const Timeline& timeline, const FontSet& fonts, const FrameSeq
   Scene scene;
   FrameBuilder builder(timeline, fonts);
   FrameLayers layers;
-  std::shared_ptr<const DrawList> kept;
+  std::shared_ptr<const DrawList> kept[2];
   GlBatch batch;
   RgbaImage image;
   Stages ms;
@@ -165,7 +168,7 @@ Status stage_rows(const Timeline& timeline, const FontSet& fonts, const FrameSeq
     start = Clock::now();
     builder.build(t, o.frame, &layers);  // the scene again, then the draw lists
     f.layers = ms_since(start) - f.scene;
-    if (Status s = stage_frame(layers, *gl, canvas, &kept, &batch, &image, &f); !s.ok()) return s;
+    if (Status s = stage_frame(layers, *gl, canvas, kept, &batch, &image, &f); !s.ok()) return s;
     start = Clock::now();
     if (Status s = write_png(image, dir + "/frame.png", 1); !s.ok()) return s;
     f.png = ms_since(start);

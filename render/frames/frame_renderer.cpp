@@ -34,8 +34,9 @@ struct FrameRenderer::Impl {
   std::unique_ptr<GlRasterizer> rasterizer;  // GL only, before the context goes
   std::unique_ptr<CairoCanvas> canvas;       // the text layer (GL) or everything (Cairo)
   DrawList combined;                         // Cairo: shapes then text
-  // GL: the base the rasterizer keeps (held, so no other base takes its address).
-  std::shared_ptr<const DrawList> kept_base;
+  // GL: the base the rasterizer keeps, and the last frame's (held, so no other base takes
+  // their addresses).
+  std::shared_ptr<const DrawList> kept_base, last_base;
 
   ~Impl() {
     // The rasterizer frees its GL objects in its context: make it current here, whatever
@@ -64,11 +65,15 @@ Status FrameRenderer::create(FrameBackend backend, const FontSet& fonts, GlConte
 Status FrameRenderer::draw_gl_shapes(const FrameLayers& layers, RgbaImage* out) {
   Impl& d = *impl_;
   if (!layers.base) return d.rasterizer->rasterize(layers.shapes, 1.0, out);
-  if (layers.base != d.kept_base) {  // a new network, camera or obstacle state: draw it once
-    d.kept_base.reset();
-    if (Status s = d.rasterizer->keep_base(*layers.base, 1.0); !s.ok()) return s;
-    d.kept_base = layers.base;
+  if (layers.base != d.kept_base) {
+    // A new network, camera or obstacle state: draw the base. Keep it once a second frame
+    // shares it (a camera following a vehicle makes a new base every frame: no copies then).
+    const bool keep = layers.base == d.last_base;
+    if (keep) d.kept_base.reset();
+    if (Status s = d.rasterizer->draw_base(*layers.base, 1.0, keep); !s.ok()) return s;
+    if (keep) d.kept_base = layers.base;
   }
+  d.last_base = layers.base;
   return d.rasterizer->rasterize_over_base(layers.shapes, 1.0, out);
 }
 

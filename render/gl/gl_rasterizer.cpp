@@ -160,10 +160,12 @@ struct GlRasterizer::Impl {
   int fbo_width = 0, fbo_height = 0;
   int max_side = 0;
   GlBatch batch;  // reused between frames
-  // The kept base's pixels (keep_base), premultiplied as in the framebuffer.
+  // The kept base's pixels (draw_base), premultiplied as in the framebuffer.
   GLuint base_colour = 0;
-  int base_width = 0, base_height = 0;
+  int base_width = 0, base_height = 0;  // 0: none kept
   Color base_background;
+  bool framebuffer_holds_base = false;  // draw_base drew it and nothing since
+  Color drawn_base_background;
 
   ~Impl() {
     if (!gl.DeleteProgram) return;  // functions never loaded: nothing was made
@@ -359,11 +361,12 @@ Status GlRasterizer::draw(const GlBatch& batch, RgbaImage* out) {
   Impl& d = *impl_;
   if (Status s = d.check_size(batch); !s.ok()) return s;
   if (Status s = d.ensure_framebuffer(batch.width, batch.height); !s.ok()) return s;
+  d.framebuffer_holds_base = false;
   d.draw_ranges(batch, /*clear=*/true);
   return d.read_back(batch.width, batch.height, batch.background, out);
 }
 
-Status GlRasterizer::keep_base(const DrawList& base, double scale) {
+Status GlRasterizer::draw_base(const DrawList& base, double scale, bool keep) {
   Impl& d = *impl_;
   GlApi& gl = d.gl;
   build_gl_batch(base, scale, &d.batch);
@@ -371,6 +374,9 @@ Status GlRasterizer::keep_base(const DrawList& base, double scale) {
   if (Status s = d.check_size(b); !s.ok()) return s;
   if (Status s = d.ensure_framebuffer(b.width, b.height); !s.ok()) return s;
   d.draw_ranges(b, /*clear=*/true);
+  d.framebuffer_holds_base = true;
+  d.drawn_base_background = b.background;
+  if (!keep) return d.check("drawing the base");
   if (!d.base_colour) gl.GenRenderbuffers(1, &d.base_colour);
   if (d.base_width != b.width || d.base_height != b.height) {
     gl.BindRenderbuffer(GL_RENDERBUFFER, d.base_colour);
@@ -393,15 +399,20 @@ Status GlRasterizer::rasterize_over_base(const DrawList& list, double scale, Rgb
   Impl& d = *impl_;
   build_gl_batch(list, scale, &d.batch);
   const GlBatch& b = d.batch;
-  if (d.base_width != b.width || d.base_height != b.height) {
-    return Status::IoError("OpenGL: no " + std::to_string(b.width) + "x" +
-                           std::to_string(b.height) + " base is kept to draw over");
+  Color background = d.drawn_base_background;
+  if (!d.framebuffer_holds_base || d.fbo_width != b.width || d.fbo_height != b.height) {
+    if (d.base_width != b.width || d.base_height != b.height) {
+      return Status::IoError("OpenGL: no " + std::to_string(b.width) + "x" +
+                             std::to_string(b.height) + " base is drawn or kept to draw over");
+    }
+    if (Status s = d.ensure_framebuffer(b.width, b.height); !s.ok()) return s;
+    d.gl.CopyImageSubData(d.base_colour, GL_RENDERBUFFER, 0, 0, 0, 0, d.colour, GL_RENDERBUFFER, 0,
+                          0, 0, 0, b.width, b.height, 1);
+    background = d.base_background;
   }
-  if (Status s = d.ensure_framebuffer(b.width, b.height); !s.ok()) return s;
-  d.gl.CopyImageSubData(d.base_colour, GL_RENDERBUFFER, 0, 0, 0, 0, d.colour, GL_RENDERBUFFER, 0, 0,
-                        0, 0, b.width, b.height, 1);
+  d.framebuffer_holds_base = false;
   d.draw_ranges(b, /*clear=*/false);
-  return d.read_back(b.width, b.height, d.base_background, out);
+  return d.read_back(b.width, b.height, background, out);
 }
 
 }  // namespace loopscope

@@ -39,11 +39,13 @@ class GlRasterizer {
   Status draw(const GlBatch& batch, RgbaImage* out);
 
   // A base to draw over (render/frames/frame.h: a frame's roads and nodes): draws `base` as
-  // rasterize() does and keeps its pixels in the context, replacing the base kept before.
-  Status keep_base(const DrawList& base, double scale);
-  // Draws `list`'s shapes over a copy of the kept base instead of over list's background:
-  // the same pixels as rasterizing the base's and list's shapes as one list. Errors: no
-  // base kept, or one of another size.
+  // rasterize() does, for the next rasterize_over_base, and with `keep` keeps its pixels
+  // in the context for the ones after (replacing the base kept before). Keeping costs a copy
+  // of the image: worth it only for a base that more frames share.
+  Status draw_base(const DrawList& base, double scale, bool keep);
+  // Draws `list`'s shapes over the base just drawn or else over a copy of the kept base,
+  // instead of over list's background: the same pixels as rasterizing the base's and list's
+  // shapes as one list. Errors: no base of list's size drawn or kept.
   Status rasterize_over_base(const DrawList& list, double scale, RgbaImage* out);
 
  private:
