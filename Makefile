@@ -75,6 +75,7 @@ bench: build
 	$(BUILD)/bench/frames_bench
 	$(BUILD)/bench/video_bench --frames 120
 	$(BUILD)/bench/city_bench
+	$(BUILD)/bench/city_frames_bench --frames 30
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.h')
