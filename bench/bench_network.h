@@ -24,15 +24,14 @@ inline const Network& bench_default_network() {
   return network;
 }
 
-// The default scenario (55 vehicles, 20 obstacles, left-right, seed 1) under Config 4, the
-// looping configuration, written as a trace to `path`.
-inline Status write_bench_trace(const std::string& path) {
-  const Network& network = bench_default_network();
-  ScenarioSpec spec;
+// `spec`'s draw on `network` (cell seed of master seed 1, trial 0) under Config `config_id`,
+// written as a trace to `path`.
+inline Status write_bench_trace(const std::string& path, const Network& network,
+                                const ScenarioSpec& spec, int config_id) {
   Scenario scenario;
   if (Status s = generate_scenario(network, spec, cell_seed(1, spec, 0), &scenario); !s.ok())
     return s;
-  const Config config = config_by_id(4);
+  const Config config = config_by_id(config_id);
   TraceWriter writer(path);
   TraceHeaderInfo info;
   info.seed = 1;
@@ -40,6 +39,12 @@ inline Status write_bench_trace(const std::string& path) {
   Engine engine(network);
   const RunMetrics m = engine.run(scenario, config, &writer);
   return writer.commit(m);
+}
+
+// The default scenario (55 vehicles, 20 obstacles, left-right, seed 1) under Config 4, the
+// looping configuration, written as a trace to `path`.
+inline Status write_bench_trace(const std::string& path) {
+  return write_bench_trace(path, bench_default_network(), ScenarioSpec{}, 4);
 }
 
 }  // namespace loopscope

@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/bench_clock.h"
 #include "render/cairo/cairo_canvas.h"
 #include "render/charts/boxplot_chart.h"
 #include "render/charts/sweep_chart_data.h"
@@ -32,20 +33,10 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = loopscope::BenchClock;
 using loopscope::BoxplotSpec;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-// CPU time of the whole process (every thread), in ms: less disturbed than wall time when
-// other work shares the machine.
-double process_cpu_ms() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
-}
+using loopscope::ms_since;
+using loopscope::process_cpu_ms;
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());

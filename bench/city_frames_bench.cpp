@@ -22,6 +22,8 @@
 #include <memory>
 #include <string>
 
+#include "bench/bench_clock.h"
+#include "bench/bench_network.h"
 #include "render/cairo/cairo_canvas.h"
 #include "render/frames/composite.h"
 #include "render/frames/frame.h"
@@ -39,18 +41,9 @@
 namespace loopscope {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = BenchClock;
 
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-// CPU time of the whole process (every thread, llvmpipe's included).
-double cpu_ms() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
-}
+double cpu_ms() { return process_cpu_ms(); }
 
 struct Args {
   int frames = 60;
@@ -66,22 +59,11 @@ constexpr double kFromS = 20.0;
 Status write_city_trace(const std::string& path) {
   GridGeneratorOptions grid;
   grid.columns = grid.rows = kGridSide;
-  const Network network = generate_grid_network(grid);
   ScenarioSpec spec;
   spec.vehicles = kVehicles;
   spec.obstacles = 100;
   spec.pattern = Pattern::kRandom;
-  Scenario scenario;
-  if (Status s = generate_scenario(network, spec, cell_seed(1, spec, 0), &scenario); !s.ok())
-    return s;
-  const Config config = config_by_id(4);
-  TraceWriter writer(path);
-  TraceHeaderInfo info;
-  info.seed = 1;
-  if (Status s = writer.begin(network, scenario, config, info); !s.ok()) return s;
-  Engine engine(network);
-  const RunMetrics m = engine.run(scenario, config, &writer);
-  return writer.commit(m);
+  return write_bench_trace(path, generate_grid_network(grid), spec, 4);
 }
 
 void row(const char* what, double wall_ms, double cpu, int n) {

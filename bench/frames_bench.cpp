@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 
+#include "bench/bench_clock.h"
 #include "bench/bench_network.h"
 #include "render/frames/frame_pngs.h"
 #include "render/frames/frame_sequence.h"
@@ -25,19 +26,9 @@
 namespace loopscope {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = BenchClock;
 
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-// CPU time of the whole process (every thread, llvmpipe's included): what a frame costs
-// when other programs share the machine and wall time says little.
-double cpu_ms() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
-}
+double cpu_ms() { return process_cpu_ms(); }
 
 // One table row a measurement: ms a frame, frames a second, CPU ms a frame since start().
 class Rows {

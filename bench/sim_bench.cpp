@@ -10,8 +10,8 @@
 
 #include "bench/bench_network.h"
 #include "sim/engine.h"
-#include "sim/router.h"
 #include "sim/io/trace_writer.h"
+#include "sim/router.h"
 
 namespace loopscope {
 namespace {
