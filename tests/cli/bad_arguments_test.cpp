@@ -92,6 +92,9 @@ const BadArguments kBadArguments[] = {
     {"run_config_9", "run --config 9", 2, "--config: 9 not in {1,2,3,4,5,6,all}"},
     {"run_pattern_unknown", "run --pattern zigzag", 2,
      "--pattern: zigzag not in {left-right,random,od}"},
+    {"run_pattern_od_without_demand", "run --pattern od --trace {out}", 2,
+     "network 'paper86' has no demand table for the od pattern (a TNTP set's X_trips.tntp "
+     "beside its X_net.tntp)"},
     {"run_seed_abc", "run --seed abc", 2, "--seed: abc is not a seed"},
     {"run_seed_negative", "run --seed -1 --trace {out}", 2,
      "--seed: -1 is not a seed (an integer from 0 to 18446744073709551615)"},

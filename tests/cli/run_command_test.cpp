@@ -96,6 +96,28 @@ TEST(RunCommand, CsvHasEveryVehicleOfEveryRunAsTheSweepsVehiclesCsvDoes) {
   EXPECT_EQ(rows, 6 * 7);
 }
 
+TEST(RunCommand, OdTripsComeFromTheTripTableAndReplayVerifiesThem) {
+  const std::string net = std::string(LOOPSCOPE_TEST_DATA) + "/networks/tntp/tiny_net.tntp";
+  const fs::path trace = scratch("od.jsonl");
+  const std::string args =
+      "run --network " + net + " --pattern od --vehicles 40 --obstacles 1 --config 6 --json";
+  auto one = run_loopscope(args + " --threads 1 --trace " + trace.string());
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const auto j = nlohmann::json::parse(one.out);
+  ASSERT_EQ(j["runs"][0]["vehicles"].size(), 40u);
+  for (const auto& v : j["runs"][0]["vehicles"]) {
+    // Zones 1 and 2 (ids "1", "2") are the trip table's only origins and destinations.
+    const std::string from = v["source"].get<std::string>(),
+                      to = v["destination"].get<std::string>();
+    EXPECT_TRUE((from == "1" && to == "2") || (from == "2" && to == "1")) << from << " " << to;
+  }
+  const auto two = run_loopscope(args + " --threads 2");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_EQ(one.out, two.out) << "the same results on any number of route threads";
+  const auto verify = run_loopscope("replay verify " + trace.string());
+  EXPECT_EQ(verify.exit_code, 0) << verify.out << verify.err;
+}
+
 TEST(RunCommand, BadArgumentsAreUsageErrorsWithExitTwo) {
   for (const char* args :
        {"run --config 7", "run --config x", "run --vehicles 0", "run --vehicles abc",
