@@ -10,12 +10,13 @@
 //  - first plan: N vehicles' first routes (no exclusions), over the threads, landmarks
 //    shared;
 //  - whole runs: Configs 4 and 6 with R vehicles (--run-vehicles; od trips from the trip
-//    table where the network has one, else random) and 500 obstacles, horizon 10^6 s:
-//    the time, the share of trips finished and the peak RSS.
+//    table where the network has one, else random) and 500 obstacles, horizon --horizon S
+//    (25,000 s: Config 6 finishes over 90% of Berlin-Center's 100,000 trips by then): the
+//    time, the share of trips finished and the peak RSS.
 // A plain program, not Google Benchmark: each step runs once or a fixed number of times.
 //
 //   build/bench/city_bench [--vehicles N] [--queries Q] [--threads T] [--run-vehicles R]
-//                          [--shared DIR]
+//                          [--horizon S] [--shared DIR]
 // (--shared: where ../shared/networks is, when not where the build was configured to look)
 
 #include <sys/resource.h>
@@ -64,6 +65,7 @@ struct Args {
   int queries = 200;
   int threads = 2;
   int run_vehicles = 10000;
+  double horizon_s = 25000;
   std::string shared = LOOPSCOPE_SHARED_NETWORKS;
 };
 
@@ -157,7 +159,7 @@ void first_plan_step(const std::string& name, const Network& g, const Landmarks&
       static_cast<double>(nodes.load()) / vehicles, peak_rss_mib());
 }
 
-void run_step(const std::string& name, const Network& g, int vehicles) {
+void run_step(const std::string& name, const Network& g, int vehicles, double horizon_s) {
   ScenarioSpec spec;
   spec.vehicles = vehicles;
   spec.obstacles = 500;
@@ -173,7 +175,7 @@ void run_step(const std::string& name, const Network& g, int vehicles) {
   Engine engine(g);
   for (int id : {4, 6}) {
     Config config = config_by_id(id);
-    config.horizon_s = 1e6;
+    config.horizon_s = horizon_s;
     start = Clock::now();
     const RunMetrics m = engine.run(scenario, config);
     std::printf(
@@ -200,7 +202,7 @@ void city(const std::string& name, const std::string& path, const Args& args) {
               seconds_since(start), landmarks.count(), peak_rss_mib());
   router_step(name, g, landmarks, args.queries);
   first_plan_step(name, g, landmarks, args.vehicles, args.threads);
-  if (args.run_vehicles > 0) run_step(name, g, args.run_vehicles);
+  if (args.run_vehicles > 0) run_step(name, g, args.run_vehicles, args.horizon_s);
 }
 
 Args parse(int argc, char** argv) {
@@ -212,6 +214,7 @@ Args parse(int argc, char** argv) {
     if (flag == "--queries") a.queries = value;
     if (flag == "--threads") a.threads = value;
     if (flag == "--run-vehicles") a.run_vehicles = value;
+    if (flag == "--horizon") a.horizon_s = std::atof(argv[i + 1]);
     if (flag == "--shared") a.shared = argv[i + 1];
   }
   return a;

@@ -26,7 +26,11 @@ int VehicleMemory::learn(int node, double t, double severity, int source, bool* 
     it->order = ++next_order_;
     return -1;
   }
-  entries_.insert(it, Entry{node, t, severity, source, ++next_order_});
+  entries_.insert(it, Entry{.node = node,
+                            .source = source,
+                            .learned_s = t,
+                            .severity = severity,
+                            .order = ++next_order_});
   if (capacity_ <= 0 || static_cast<int>(entries_.size()) <= capacity_) return -1;
   auto oldest = std::min_element(entries_.begin(), entries_.end(),
                                  [](const Entry& a, const Entry& b) { return a.order < b.order; });
@@ -56,9 +60,11 @@ void VehicleMemory::learn_all(std::span<const Learned> batch) {
     while (old != entries_.end() && old->node < node) merged_.push_back(*old++);
     const Learned& first = batch[order_scratch_[a].second];
     const Learned& last = batch[order_scratch_[b - 1].second];
-    Entry e = old != entries_.end() && old->node == node
-                  ? *old++
-                  : Entry{node, first.t, first.severity, first.source, 0};
+    Entry e = old != entries_.end() && old->node == node ? *old++
+                                                         : Entry{.node = node,
+                                                                 .source = first.source,
+                                                                 .learned_s = first.t,
+                                                                 .severity = first.severity};
     e.learned_s = last.t;
     e.severity = last.severity;
     // learn() numbers each call; the entry keeps its last one's.

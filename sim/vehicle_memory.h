@@ -17,11 +17,12 @@ namespace loopscope {
 
 class VehicleMemory {
  public:
+  // 32 bytes (the two ints side by side): 100,000 vehicles may each hold hundreds.
   struct Entry {
     int node = -1;
+    int source = -1;         // the vehicle whose report taught it; -1: its own encounter
     double learned_s = 0.0;  // when it was last observed or received
     double severity = 1.0;   // of the obstacle reported there (1: it blocks)
-    int source = -1;         // the vehicle whose report taught it; -1: its own encounter
     uint64_t order = 0;      // learning order: the larger, the more recent
   };
 
