@@ -112,6 +112,9 @@ struct Vehicle {
   // those from `heard_upto` up to `heard_until` (all so far while it travels) it has heard.
   size_t heard_upto = 0;
   size_t heard_until = SIZE_MAX;
+  // Its free-flow trip time when its first plan excluded nothing (that plan is the free-flow
+  // path); -1: asked for at the end.
+  double free_flow_s = -1.0;
   std::vector<int> blocked_at;  // nodes blocked at on this trip (repeat encounters)
   HoldDown held;
   ReportFilter trust;
@@ -254,6 +257,7 @@ struct Engine::Impl {
   bool recalculate(int i, int start, int cause, RerouteReason reason, double t);
   void finish_at_horizon(double horizon);
   double free_flow_s(int source, int destination);
+  double path_time_s(const std::vector<int>& route) const;
 };
 
 void Engine::Impl::reset(const Scenario& s, const Config& c, EventSink* out) {
@@ -390,8 +394,12 @@ void Engine::Impl::step(const Scheduled& item) {
 
 double Engine::Impl::free_flow_s(int source, int destination) {
   if (!routes.shortest_path(source, destination, {}, &path)) return 0.0;
+  return path_time_s(path);
+}
+
+double Engine::Impl::path_time_s(const std::vector<int>& route) const {
   double s = 0.0;
-  for (size_t k = 0; k + 1 < path.size(); ++k) s += network.arc_travel_s(path[k], path[k + 1]);
+  for (size_t k = 0; k + 1 < route.size(); ++k) s += network.arc_travel_s(route[k], route[k + 1]);
   return s;
 }
 
@@ -402,7 +410,9 @@ RunMetrics Engine::Impl::results() {
   result.end_s = all_finished ? last_event_t : config->horizon_s;
   result.vehicles.reserve(vehicles.size());
   for (Vehicle& v : vehicles) {
-    v.metrics.detour_s = v.metrics.travel_s - free_flow_s(v.source, v.destination);
+    const double free_flow =
+        v.free_flow_s >= 0 ? v.free_flow_s : free_flow_s(v.source, v.destination);
+    v.metrics.detour_s = v.metrics.travel_s - free_flow;
     v.metrics.source = v.source;
     v.metrics.destination = v.destination;
     v.metrics.depart_s = v.depart_s;
@@ -491,6 +501,11 @@ void Engine::Impl::depart(int i, double t) {
     found = plan(v.source, v.destination);
   }
   assert(found && "a vehicle's destination must be reachable from its source");
+  const auto endpoint = [&](int node) { return node == v.source || node == v.destination; };
+  if (!query.has_costs() &&
+      std::all_of(query.excluded().begin(), query.excluded().end(), endpoint)) {
+    v.free_flow_s = path_time_s(path);  // what free_flow_s() would find again at the end
+  }
   set_route(i, path);
   v.next = 0;
   Event e = event(EventType::kDepart, t, i, v.source);
