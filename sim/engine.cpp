@@ -202,6 +202,13 @@ struct Engine::Impl {
     v.memory.learn_all(batch);
   }
 
+  // Whether v's planned route passes `node` after its decision node: what makes a report
+  // about `node` cause a recalculation (docs/model.md, "Communication").
+  static bool passes_beyond_decision(const Vehicle& v, int node) {
+    const auto beyond = v.route.begin() + static_cast<std::ptrdiff_t>(v.next) + 1;
+    return std::find(beyond, v.route.end(), node) != v.route.end();
+  }
+
   void set_route(int i, const std::vector<int>& route) {
     vehicles[i].route = route;
     crossings.set_route(i, route);
@@ -679,8 +686,7 @@ void Engine::Impl::prefetch_recalculations(int message, double t) {
         v.status == VehiclePhase::kNotDeparted) {
       continue;
     }
-    const auto beyond = v.route.begin() + static_cast<std::ptrdiff_t>(v.next) + 1;
-    if (std::find(beyond, v.route.end(), m.node) == v.route.end()) continue;
+    if (!passes_beyond_decision(v, m.node)) continue;
     const int decision = v.route[v.next];
     gather(j, decision, m.node, t);
     if (query.has_costs()) continue;
@@ -740,8 +746,7 @@ void Engine::Impl::believe(int j, int message, double t) {
   if (crossings.watched(m.node) && crossing_stamp[static_cast<size_t>(j)] != delivery_stamp) {
     return;  // its route does not pass the node at all
   }
-  const auto beyond = v.route.begin() + static_cast<std::ptrdiff_t>(v.next) + 1;
-  if (std::find(beyond, v.route.end(), m.node) == v.route.end()) return;
+  if (!passes_beyond_decision(v, m.node)) return;
   const int decision = v.route[v.next];
   if (recalculate(j, decision, m.node, RerouteReason::kMessage, t)) {
     set_route(j, path);
