@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "sim/components.h"
 #include "sim/rng.h"
@@ -9,7 +10,11 @@
 namespace loopscope {
 
 Status OdDemand::create(const Network& network, std::vector<OdWeight> pairs, OdDemand* out) {
-  const std::vector<char> endpoint = trip_endpoint_flags(network);
+  return create(network, std::move(pairs), trip_endpoint_flags(network), out);
+}
+
+Status OdDemand::create(const Network& network, std::vector<OdWeight> pairs,
+                        std::span<const char> endpoint, OdDemand* out) {
   const int n = network.node_count();
   OdDemand demand;
   for (size_t i = 0; i < pairs.size(); ++i) {

@@ -7,6 +7,7 @@
 // trip drawn can be completed (docs/model.md, "Network").
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ class OdDemand {
   // that is no trip endpoint, or with source == destination, are dropped.
   // Errors: an index out of range, a flow not finite and > 0 (InvalidArgument), no pair left.
   static Status create(const Network& network, std::vector<OdWeight> pairs, OdDemand* out);
+  // The same with the network's trip_endpoint_flags already at hand (one per node).
+  static Status create(const Network& network, std::vector<OdWeight> pairs,
+                       std::span<const char> endpoint, OdDemand* out);
 
   const std::vector<OdWeight>& pairs() const { return pairs_; }
   double total_flow() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); }

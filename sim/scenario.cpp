@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <utility>
 
 #include "sim/components.h"
@@ -250,14 +251,15 @@ class TripDraw {
         destinations_(std::move(destinations)),
         reach_(network) {}
 
-  Status prepare() {
+  // `endpoint`: the network's trip_endpoint_flags, with the od pattern.
+  Status prepare(std::span<const char> endpoint) {
     if (spec_.pattern != Pattern::kOd) return Status::Ok();
     if (network_.demand().empty()) {
       return Status::InvalidArgument("network '" + network_.name() +
                                      "' has no demand table for the od pattern (a TNTP set's "
                                      "X_trips.tntp beside its X_net.tntp)");
     }
-    return OdDemand::create(network_, network_.demand(), &demand_);
+    return OdDemand::create(network_, network_.demand(), endpoint, &demand_);
   }
 
   Status draw(Rng* rng, std::vector<VehicleSpec>* out) {
@@ -294,10 +296,11 @@ class TripDraw {
 
 // Where obstacles may stand (before the trips' endpoints are taken out): any node a route can
 // pass. With the od pattern only the trips' own component, the rest of a city being out of
-// every route's way.
-std::vector<char> obstacle_sites(const Network& network, const ScenarioSpec& spec) {
+// every route's way (`endpoint`: the network's trip_endpoint_flags, with the od pattern).
+std::vector<char> obstacle_sites(const Network& network, const ScenarioSpec& spec,
+                                 std::span<const char> endpoint) {
   std::vector<char> site = spec.pattern == Pattern::kOd
-                               ? trip_endpoint_flags(network)
+                               ? std::vector<char>(endpoint.begin(), endpoint.end())
                                : std::vector<char>(static_cast<size_t>(network.node_count()), 1);
   for (int v = 0; v < network.node_count(); ++v) {
     if (network.no_through(v)) site[static_cast<size_t>(v)] = 0;
@@ -325,8 +328,11 @@ Status generate_scenario(const Network& network, const ScenarioSpec& spec, uint6
 
   Rng rng(seed);
   TripDraw trips(network, spec, std::move(sources), std::move(destinations));
-  if (Status s = trips.prepare(); !s.ok()) return s;
-  const std::vector<char> obstacle_site = obstacle_sites(network, spec);
+  // Computed once: the od pattern's demand and its obstacle sites both read it.
+  const std::vector<char> endpoint =
+      spec.pattern == Pattern::kOd ? trip_endpoint_flags(network) : std::vector<char>();
+  if (Status s = trips.prepare(endpoint); !s.ok()) return s;
+  const std::vector<char> obstacle_site = obstacle_sites(network, spec, endpoint);
   // If the vehicles happen to use so many nodes that too few stay free for the
   // obstacles, the whole cell is drawn again from the same stream (deterministic).
   for (int attempt = 0; attempt < kMaxDrawAttempts; ++attempt) {
