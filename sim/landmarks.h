@@ -11,10 +11,19 @@
 // the router checks (zone centroids with near-free connectors would otherwise make every
 // bound near zero).
 //
-// Landmarks are chosen by farthest selection inside the largest strongly connected
-// component: the first is the node farthest (there and back) from that component's
-// lowest-index node, each next one the node whose round trip to the nearest chosen landmark
-// is longest. Ties go to the lowest index, so the choice is a function of the network.
+// Landmarks are chosen among the nodes trips are drawn between that may be passed (the
+// largest strongly connected component without no-through nodes; sim/components.h,
+// trip_endpoint_flags, with them), the first half by
+// farthest selection, the rest by avoid selection (Goldberg and Werneck):
+//  - farthest: the first is the node farthest (there and back) from that component's
+//    lowest-index node, each next one the node whose round trip to the nearest chosen
+//    landmark is longest. These spread along the network's edge.
+//  - avoid: from a root drawn from a fixed-seed stream, the end of the shortest-path tree's
+//    region where the landmarks so far bound worst (landmarks.cpp). These fill what the
+//    edge leaves loose inside (on Berlin-Center and on a 320 x 320 grid, 6-7% fewer nodes
+//    settled a query than with farthest selection alone).
+// Ties go to the lowest index and the roots are drawn from a fixed seed, so the choice is a
+// function of the network.
 
 #include <cstdint>
 #include <limits>
@@ -38,9 +47,14 @@ class Landmarks {
   // for tight bounds on city networks at 32 times per node of memory.
   static constexpr int kDefaultCount = 16;
 
+  // How they are chosen (above): the default, or farthest selection alone (for comparison).
+  enum class Selection { kFarthestThenAvoid, kFarthest };
+
   Landmarks() = default;
-  // Runs 2 * count Dijkstra searches over the whole network (no exclusions).
-  explicit Landmarks(const Network& network, int count = kDefaultCount);
+  // Runs 2 * count Dijkstra searches over the whole network (no exclusions), and one more
+  // per avoid landmark.
+  explicit Landmarks(const Network& network, int count = kDefaultCount,
+                     Selection selection = Selection::kFarthestThenAvoid);
 
   int count() const { return count_; }
   int node_count() const { return node_count_; }

@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
+#include "sim/io/network_files.h"
 #include "sim/io/network_generator.h"
 #include "sim/rng.h"
 
@@ -43,6 +46,56 @@ TEST(Landmarks, AreDistinctSpreadAndAFunctionOfTheNetwork) {
   // The first one is on the rim of the grid: farthest from node 0 (the south-west corner).
   const Node& first = g.node(a.nodes()[0]);
   EXPECT_TRUE(first.x > 0.8 * g.max_x() || first.y > 0.8 * g.max_y()) << first.id;
+}
+
+// The mean over random pairs of the landmarks' best lower bound on the time between them,
+// as a share of that time (1: exact).
+double bound_share(const Network& g, const Landmarks& lm, int pairs) {
+  Rng rng(3);
+  double sum = 0.0;
+  int counted = 0;
+  for (int q = 0; q < pairs; ++q) {
+    const int s = rng.uniform_int(0, g.node_count() - 1);
+    const int d = rng.uniform_int(0, g.node_count() - 1);
+    if (s == d || g.no_through(s) || g.no_through(d)) continue;
+    const double t = free_flow_times(g, s, false)[static_cast<size_t>(d)];
+    if (!std::isfinite(t) || t <= 0.0) continue;
+    double best = 0.0;
+    for (int k = 0; k < lm.count(); ++k) {
+      if (std::isfinite(lm.from_landmark(k, s)) && std::isfinite(lm.from_landmark(k, d))) {
+        best = std::max(best, lm.from_landmark(k, d) - lm.from_landmark(k, s));
+      }
+      if (std::isfinite(lm.to_landmark(k, s)) && std::isfinite(lm.to_landmark(k, d))) {
+        best = std::max(best, lm.to_landmark(k, s) - lm.to_landmark(k, d));
+      }
+    }
+    sum += best / t;
+    ++counted;
+  }
+  return counted > 0 ? sum / counted : 0.0;
+}
+
+TEST(Landmarks, AvoidSelectionBoundsCityStreetsTighterThanFarthestAlone) {
+  // Farthest selection puts every landmark on the network's edge; a city's interior is then
+  // bounded loosely (sim/landmarks.h). Berlin-Center, when the networks are at hand.
+  const std::string path = std::string(LOOPSCOPE_SHARED_NETWORKS) + "/tntp/berlin-center_net.tntp";
+  Network g;
+  if (!load_network(path, &g).ok()) GTEST_SKIP() << "no " << path << " (a clone without ../shared)";
+  const Landmarks avoid(g), farthest(g, Landmarks::kDefaultCount, Landmarks::Selection::kFarthest);
+  EXPECT_EQ(std::vector<int>(avoid.nodes().begin(), avoid.nodes().begin() + 8),
+            std::vector<int>(farthest.nodes().begin(), farthest.nodes().begin() + 8))
+      << "the first half is farthest selection's";
+  for (const Landmarks* lm : {&avoid, &farthest}) {
+    for (int k = 0; k < lm->count(); ++k) {
+      const int l = lm->nodes()[static_cast<size_t>(k)];
+      EXPECT_FALSE(g.no_through(l)) << "a landmark at zone " << l;
+      // Each is reached from the first and reaches it: none stands in a pocket behind zones.
+      EXPECT_TRUE(std::isfinite(lm->from_landmark(0, l))) << l;
+      EXPECT_TRUE(std::isfinite(lm->to_landmark(0, l))) << l;
+    }
+  }
+  const double a = bound_share(g, avoid, 150), f = bound_share(g, farthest, 150);
+  EXPECT_GT(a, f) << "avoid " << a << ", farthest alone " << f;
 }
 
 TEST(Landmarks, FewNodesGiveFewLandmarksAndUnreachableIsInfinite) {
