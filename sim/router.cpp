@@ -37,35 +37,46 @@ Router::Router(const Network& network, const Landmarks* landmarks)
     back_seen_stamp_.resize(network.node_count(), 0);
     back_dist_.resize(network.node_count(), 0.0);
     back_bound_.resize(network.node_count(), 0.0);
+    bounds_stamp_.resize(network.node_count(), 0);
+    bounds_.resize(network.node_count());
   }
 }
 
+// A 4-ary heap: half the depth of a binary one, and a node's children share a cache line or
+// two. The order it pops is (key, node), the same as any heap's: only stale duplicates of a
+// node (which every search skips) can tie.
 void Router::push(std::vector<HeapItem>& heap, HeapItem item) {
   heap.push_back(item);
   size_t i = heap.size() - 1;
   while (i > 0) {
-    const size_t parent = (i - 1) / 2;
-    if (!before(heap[i], heap[parent])) break;
-    std::swap(heap[i], heap[parent]);
+    const size_t parent = (i - 1) / 4;
+    if (!before(item, heap[parent])) break;
+    heap[i] = heap[parent];
     i = parent;
   }
+  heap[i] = item;
 }
 
 Router::HeapItem Router::pop(std::vector<HeapItem>& heap) {
   const HeapItem top = heap.front();
-  heap.front() = heap.back();
+  const HeapItem last = heap.back();
   heap.pop_back();
   const size_t n = heap.size();
+  if (n == 0) return top;
   size_t i = 0;
   for (;;) {
-    const size_t l = 2 * i + 1;
-    if (l >= n) break;
-    size_t best = l;
-    if (l + 1 < n && before(heap[l + 1], heap[l])) best = l + 1;
-    if (!before(heap[best], heap[i])) break;
-    std::swap(heap[i], heap[best]);
+    const size_t first = 4 * i + 1;
+    if (first >= n) break;
+    size_t best = first;
+    const size_t end = std::min(first + 4, n);
+    for (size_t c = first + 1; c < end; ++c) {
+      if (before(heap[c], heap[best])) best = c;
+    }
+    if (!before(heap[best], last)) break;
+    heap[i] = heap[best];
     i = best;
   }
+  heap[i] = last;
   return top;
 }
 
@@ -76,6 +87,7 @@ void Router::begin_query(int s, int d, std::span<const int> excluded) {
     std::fill(settled_stamp_.begin(), settled_stamp_.end(), 0);
     std::fill(back_settled_stamp_.begin(), back_settled_stamp_.end(), 0);
     std::fill(back_seen_stamp_.begin(), back_seen_stamp_.end(), 0);
+    std::fill(bounds_stamp_.begin(), bounds_stamp_.end(), 0);
     stamp_ = 1;
   }
   for (int v : excluded) {
@@ -140,22 +152,18 @@ bool Router::dijkstra(int s, int d) {
 }
 
 // The landmarks whose bounds are best at the source; the source's and the destination's rows
-// read once.
+// read once. At a no-through end (a zone) the rows are its connectors' (end_times).
 void Router::choose_landmarks(int s, int d) {
   const int k_count = landmarks_->count();
   from_to_d_.assign(landmarks_->from_row(d), landmarks_->from_row(d) + k_count);
-  d_to_.assign(landmarks_->to_row(d), landmarks_->to_row(d) + k_count);
-  from_to_s_.assign(landmarks_->from_row(s), landmarks_->from_row(s) + k_count);
   s_to_.assign(landmarks_->to_row(s), landmarks_->to_row(s) + k_count);
-  // A bound through a landmark joins two paths at a node, which must be passable: at d for
-  // d(v,L) - d(d,L), at s for d(L,v) - d(L,s).
-  use_to_bounds_ = no_through_.empty() || !no_through_[d];
-  use_from_bounds_ = no_through_.empty() || !no_through_[s];
+  end_times(d, /*into_d=*/true, &d_to_);
+  end_times(s, /*into_d=*/false, &from_to_s_);
   std::vector<std::pair<double, int>> ranked;
   ranked.reserve(static_cast<size_t>(k_count));
   for (int k = 0; k < k_count; ++k) {
     const double a = from_to_s_[k] == kInf ? -kInf : from_to_d_[k] - from_to_s_[k];
-    const double b = d_to_[k] == kInf || !use_to_bounds_ ? -kInf : s_to_[k] - d_to_[k];
+    const double b = d_to_[k] == kInf ? -kInf : s_to_[k] - d_to_[k];
     ranked.push_back({-std::max(a, b), k});  // best first, then the lower index
   }
   std::sort(ranked.begin(), ranked.end());
@@ -163,36 +171,89 @@ void Router::choose_landmarks(int s, int d) {
   for (int k = 0; k < std::min(k_count, kActiveLandmarks); ++k) active_.push_back(ranked[k].second);
 }
 
-bool Router::passable(int v) const { return no_through_.empty() || !no_through_[v]; }
-
-// A lower bound on the time from v to d: max over the active landmarks L of d(L,d) - d(L,v)
-// and d(v,L) - d(d,L), where defined (sim/landmarks.h); +infinity when v provably cannot
-// reach d. Not shrunk.
-double Router::bound_to_d(int v) const {
-  const double* from_v = landmarks_->from_row(v);
-  const double* to_v = landmarks_->to_row(v);
-  // d(L,d) <= d(L,v) + d(v,d) holds only where a route may pass v: at a no-through source
-  // (a zone) L's way to d may need to pass it, and the bound would be too large.
-  const bool join_at_v = passable(v);
-  double best = 0.0;
-  for (int k : active_) {
-    if (join_at_v && from_v[k] != kInf) best = std::max(best, from_to_d_[k] - from_v[k]);
-    if (use_to_bounds_ && d_to_[k] != kInf) best = std::max(best, to_v[k] - d_to_[k]);
+// The times a bound through a landmark L joins at an end e of the query: d(e,L) at the
+// destination (into_d), d(L,e) at the source. A bound joins two paths at that node, so it must
+// be passable; a zone (no-through) is not, but every path to it ends with one of its in-arcs
+// (u, e) and every path from it starts with an out-arc (e, w), and those connectors' nodes
+// may be joined at (or are the path's other end). So for a zone
+//   d(v,e) >= d(v,L) - max over u of (d(u,L) - travel(u,e))   (v != e), and
+//   d(e,v) >= d(L,v) - max over w of (d(L,w) - travel(e,w))   (v != e):
+// the max stands for d(e,L) (d(L,e)) in the bounds; +infinity (no bound) when a connector's
+// time is. Without this every bound at a zone end would be lost (its connectors are often
+// free, so the zone's own times would bound nothing).
+void Router::end_times(int e, bool into_d, std::vector<double>* out) const {
+  const int k_count = landmarks_->count();
+  if (passable(e)) {
+    const double* row = into_d ? landmarks_->to_row(e) : landmarks_->from_row(e);
+    out->assign(row, row + k_count);
+    return;
   }
-  return best;
+  out->assign(static_cast<size_t>(k_count), -kInf);
+  const auto take = [&](int joined, double travel) {
+    const double* row = into_d ? landmarks_->to_row(joined) : landmarks_->from_row(joined);
+    for (int k = 0; k < k_count; ++k) {
+      const double t = row[k] == kInf ? kInf : row[k] - travel;
+      (*out)[static_cast<size_t>(k)] = std::max((*out)[static_cast<size_t>(k)], t);
+    }
+  };
+  if (into_d) {
+    const ReverseArcs& r = landmarks_->reverse();
+    for (int a = r.first_in[e]; a < r.first_in[e + 1]; ++a) take(r.tail[a], r.travel[a]);
+  } else {
+    for (int a = network_.first_out(e); a < network_.first_out(e + 1); ++a) {
+      take(network_.head(a), network_.travel(a));
+    }
+  }
+  for (double& t : *out) {
+    if (t == -kInf) t = kInf;  // no connector: no bound
+  }
 }
 
-// A lower bound on the time from s to v, the same way: d(L,v) - d(L,s), d(s,L) - d(v,L).
-double Router::bound_from_s(int v) const {
+bool Router::passable(int v) const { return no_through_.empty() || !no_through_[v]; }
+
+// Lower bounds on the time from v to d and from s to v, each the max over the active
+// landmarks L of the two triangle bounds (sim/landmarks.h):
+//   to d:   d(L,d) - d(L,v) and d(v,L) - d(d,L);
+//   from s: d(L,v) - d(L,s) and d(s,L) - d(v,L);
+// where defined; +infinity when v provably cannot reach d (be reached from s). Not shrunk.
+// Computed once per node and query (both searches and both phases ask).
+const Router::NodeBounds& Router::node_bounds(int v) {
+  NodeBounds& b = bounds_[v];
+  if (bounds_stamp_[v] == stamp_) return b;
+  bounds_stamp_[v] = stamp_;
+  b = {0.0, 0.0};
+  // A bound through d(L,v) or d(v,L) joins at v, which needs v passable: at a no-through
+  // source (a zone) L's way to d may need to pass it, and the bound would be too large.
+  const bool join_at_v = passable(v);
   const double* from_v = landmarks_->from_row(v);
   const double* to_v = landmarks_->to_row(v);
-  const bool join_at_v = passable(v);
-  double best = 0.0;
-  for (int k : active_) {
-    if (use_from_bounds_ && from_to_s_[k] != kInf) best = std::max(best, from_v[k] - from_to_s_[k]);
-    if (join_at_v && to_v[k] != kInf) best = std::max(best, s_to_[k] - to_v[k]);
+  const bool at_d = v == target_, at_s = v == source_;
+  // An infinite time makes its term -infinity or NaN, which std::max(best, term) ignores, so
+  // only the joins need a test (the common passable node takes the loop without one).
+  if (join_at_v && !at_d && !at_s) {
+    double to_d = 0.0, from_s = 0.0;
+    for (int k : active_) {
+      const double from = from_v[k], to = to_v[k];
+      to_d = std::max(to_d, from_to_d_[k] - from);
+      to_d = std::max(to_d, to - d_to_[k]);
+      from_s = std::max(from_s, from - from_to_s_[k]);
+      from_s = std::max(from_s, s_to_[k] - to);
+    }
+    b = {to_d, from_s};
+    return b;
   }
-  return best;
+  for (int k : active_) {
+    const double from = from_v[k], to = to_v[k];
+    if (!at_d) {
+      if (join_at_v) b.to_d = std::max(b.to_d, from_to_d_[k] - from);
+      b.to_d = std::max(b.to_d, to - d_to_[k]);
+    }
+    if (!at_s) {
+      b.from_s = std::max(b.from_s, from - from_to_s_[k]);
+      if (join_at_v) b.from_s = std::max(b.from_s, s_to_[k] - to);
+    }
+  }
+  return b;
 }
 
 double Router::shrunk(double bound) { return bound == kInf ? kInf : bound * (1.0 - kBoundShrink); }
@@ -200,24 +261,24 @@ double Router::shrunk(double bound) { return bound == kInf ? kInf : bound * (1.0
 // The potential of the first phase: half the bound to d less half the bound from s (Ikeda's
 // average potential, consistent both ways, so each search settles nodes at their exact
 // times); +infinity when v cannot be on an s-d path. The search back uses its negation.
-double Router::potential(int v) const {
+double Router::potential(int v) {
   if (v != source_ && v != target_ && !passable(v)) return 0.0;  // never expanded: no need
-  const double to_d = bound_to_d(v), from_s = bound_from_s(v);
-  if (to_d == kInf || from_s == kInf) return kInf;
-  return 0.5 * (to_d - from_s);
+  const NodeBounds& b = node_bounds(v);
+  if (b.to_d == kInf || b.from_s == kInf) return kInf;
+  return 0.5 * (b.to_d - b.from_s);
 }
 
 // The forward search's key offset for v: the potential in the first phase; in the second a
 // lower bound (shrunk) from what the search back proved: exact inside it, and outside it its
 // radius less v's backward potential, or the landmarks' bound if larger.
-double Router::lower_bound(int v) const {
+double Router::lower_bound(int v) {
   if (!second_phase_) return potential(v);
   // A node that may not be passed is never expanded, so it needs no bound (and the
   // landmarks' would join paths at it).
   if (v != source_ && !passable(v)) return 0.0;
   if (back_settled_stamp_[v] == stamp_) return shrunk(back_dist_[v]);
   if (back_radius_ == kInf) return kInf;  // the search back found every node that reaches d
-  double best = bound_to_d(v);
+  double best = node_bounds(v).to_d;
   if (best == kInf) return kInf;
   const double p = potential(v);
   if (p != kInf) best = std::max(best, back_radius_ + p);  // back key >= radius: -p is v's

@@ -75,11 +75,15 @@ class Router {
   bool dijkstra(int s, int d);
   bool passable(int v) const;
   // A*: landmarks and bounds.
+  struct NodeBounds {
+    double to_d = 0.0;    // a lower bound on the time from v to d
+    double from_s = 0.0;  // ... from s to v
+  };
   void choose_landmarks(int s, int d);
-  double bound_to_d(int v) const;
-  double bound_from_s(int v) const;
-  double potential(int v) const;
-  double lower_bound(int v) const;  // the forward search's; +infinity: v cannot reach d
+  void end_times(int e, bool into_d, std::vector<double>* out) const;
+  const NodeBounds& node_bounds(int v);
+  double potential(int v);
+  double lower_bound(int v);  // the forward search's; +infinity: v cannot reach d
   // A*: the two phases (router.cpp says how they fit).
   bool astar(int s, int d);
   bool search_both_ways(int s, int d);
@@ -107,7 +111,9 @@ class Router {
   std::vector<HeapItem> back_heap_;
   std::vector<uint32_t> back_settled_stamp_, back_seen_stamp_;
   std::vector<double> back_dist_;
-  std::vector<double> back_bound_;  // its potential of a node it has seen
+  std::vector<double> back_bound_;      // its potential of a node it has seen
+  std::vector<uint32_t> bounds_stamp_;  // node_bounds' cache
+  std::vector<NodeBounds> bounds_;
   // Every node the search back has not settled has back_dist + back_bound >= this.
   double back_radius_ = 0.0;
   double meeting_ = 0.0;  // the shortest s-d length found where the searches met
@@ -115,8 +121,8 @@ class Router {
   int target_ = 0;
   // A*: the landmarks used for this query and the destination's times to and from them.
   std::vector<int> active_;
+  // d_to_ and from_to_s_ are end_times' (a zone end's connectors').
   std::vector<double> from_to_d_, d_to_, from_to_s_, s_to_;
-  bool use_to_bounds_ = true, use_from_bounds_ = true;
   uint32_t stamp_ = 0;
   int source_ = 0;
   double last_distance_ = 0.0;

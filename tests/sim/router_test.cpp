@@ -322,6 +322,69 @@ TEST(Router, LandmarksAtZonesGiveDijkstrasAnswersFromZoneToZone) {
   }
 }
 
+// A street grid (jittered times) with zones as TNTP sets have them: centroids 0..19 tied by
+// free connectors (time 0) to three road nodes near each other.
+Network grid_with_free_connectors() {
+  const int side = 30, zones = 20;
+  Lcg rng{91};
+  std::vector<Node> nodes;
+  std::vector<Arc> arcs;
+  for (int z = 0; z < zones; ++z) nodes.push_back({"z" + std::to_string(z), 0, 0});
+  const auto at = [&](int c, int r) { return zones + c * side + r; };
+  for (int c = 0; c < side; ++c) {
+    for (int r = 0; r < side; ++r) {
+      nodes.push_back({"c" + std::to_string(c) + "r" + std::to_string(r), c * 10.0, r * 10.0});
+    }
+  }
+  for (int c = 0; c < side; ++c) {
+    for (int r = 0; r < side; ++r) {
+      if (c + 1 < side) arcs.push_back({at(c, r), at(c + 1, r), 1 + rng.unit()});
+      if (c > 0) arcs.push_back({at(c, r), at(c - 1, r), 1 + rng.unit()});
+      if (r + 1 < side) arcs.push_back({at(c, r), at(c, r + 1), 1 + rng.unit()});
+      if (r > 0) arcs.push_back({at(c, r), at(c, r - 1), 1 + rng.unit()});
+    }
+  }
+  for (int z = 0; z < zones; ++z) {
+    const int c = rng.below(side - 1), r = rng.below(side - 1);
+    for (int v : {at(c, r), at(c + 1, r), at(c, r + 1)}) {
+      arcs.push_back({z, v, 0.0});
+      arcs.push_back({v, z, 0.0});
+    }
+  }
+  NetworkExtras extras;
+  extras.no_through.assign(nodes.size(), 0);
+  for (int z = 0; z < zones; ++z) extras.no_through[z] = 1;
+  return Network("grid zones", nodes, arcs, extras);
+}
+
+TEST(Router, ZoneToZoneQueriesAreExactAndBoundedThroughTheConnectors) {
+  // Trip tables join zones, so most of a city run's queries start and end at one. A bound
+  // joins paths at its end, which a zone may not be; the router joins at the connectors
+  // instead (router.cpp, end_times): here that settles 8.7 times fewer nodes than Dijkstra;
+  // joining at no zone end settled 5.5 times fewer.
+  const Network g = grid_with_free_connectors();
+  const Landmarks landmarks(g);
+  Router plain(g), alt(g, &landmarks);
+  Lcg rng{5};
+  std::vector<int> a, b;
+  int64_t settled_plain = 0, settled_alt = 0;
+  for (int s = 0; s < 20; ++s) {
+    for (int d = 0; d < 20; ++d) {
+      std::vector<int> excluded;
+      for (int k = 0; k < 20; ++k) excluded.push_back(rng.below(g.node_count()));
+      const bool fa = plain.shortest_path(s, d, excluded, &a);
+      ASSERT_EQ(fa, alt.shortest_path(s, d, excluded, &b)) << s << " -> " << d;
+      ASSERT_EQ(a, b) << s << " -> " << d;
+      if (fa) {
+        ASSERT_EQ(plain.last_distance(), alt.last_distance()) << s << " -> " << d;
+      }
+      settled_plain += plain.last_settled();
+      settled_alt += alt.last_settled();
+    }
+  }
+  EXPECT_LT(settled_alt * 7, settled_plain) << settled_alt << " settled, against " << settled_plain;
+}
+
 TEST(Router, ALandmarkAtAZoneBoundsNoTripFromAnotherZone) {
   // Zones L (0), s (1) and d (4); road nodes X (2) and Y (3). L ties to X, s to X and Y, d to Y.
   // L reaches s (a route may end at a zone) but never d (it would have to pass s), while s
