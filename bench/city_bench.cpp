@@ -6,7 +6,8 @@
 //    (sim/boundary_trips.h), as `network info` computes them, also on a 180 x 180 grid
 //    (32,400 nodes: issue 14's "30,000+ nodes in < 2 s");
 //  - the router: settled nodes and time a query, plain Dijkstra against bidirectional A*
-//    with landmarks (exact: the paths are compared), 500 excluded nodes per query;
+//    with landmarks (exact: the paths are compared), 500 excluded nodes per query, between
+//    random nodes and, where the network has zones, between zones (an od run's queries);
 //  - first plan: N vehicles' first routes (no exclusions), over the threads, landmarks
 //    shared;
 //  - whole runs: Configs 4 and 6 with R vehicles (--run-vehicles; od trips from the trip
@@ -79,23 +80,14 @@ void info_step(const std::string& name, const Network& g, int threads) {
       name.c_str(), seconds_since(start), c.count(), t.pairs, t.unreachable, peak_rss_mib());
 }
 
-void router_step(const std::string& name, const Network& g, const Landmarks& landmarks,
-                 int queries) {
-  const std::vector<int> inside = largest_component_nodes(g);
-  Rng rng(14);
-  const auto pick = [&] {
-    return inside[static_cast<size_t>(rng.uniform_int(0, static_cast<int>(inside.size()) - 1))];
-  };
-  struct Query {
-    int s, d;
-    std::vector<int> excluded;
-  };
-  std::vector<Query> q;
-  for (int k = 0; k < queries; ++k) {
-    Query one{pick(), pick(), {}};
-    for (int e = 0; e < 500; ++e) one.excluded.push_back(pick());
-    q.push_back(std::move(one));
-  }
+struct RouterQuery {
+  int s, d;
+  std::vector<int> excluded;
+};
+
+// Plain Dijkstra against the landmarks' search on the same queries, paths compared.
+void compare_routers(const std::string& label, const Network& g, const Landmarks& landmarks,
+                     const std::vector<RouterQuery>& q) {
   Router plain(g), alt(g, &landmarks);
   std::vector<std::vector<int>> reference(q.size());
   int64_t plain_settled = 0, alt_settled = 0;
@@ -116,12 +108,40 @@ void router_step(const std::string& name, const Network& g, const Landmarks& lan
   const double alt_s = seconds_since(start);
   const double n = static_cast<double>(q.size());
   std::printf(
-      "%-14s router, 500 excluded: Dijkstra %.0f settled %.3f ms; landmarks %.0f "
+      "%-20s router, 500 excluded: Dijkstra %.0f settled %.3f ms; landmarks %.0f "
       "settled %.3f ms; %.1fx fewer, %.1fx faster; %d paths differ\n",
-      name.c_str(), static_cast<double>(plain_settled) / n, 1e3 * plain_s / n,
+      label.c_str(), static_cast<double>(plain_settled) / n, 1e3 * plain_s / n,
       static_cast<double>(alt_settled) / n, 1e3 * alt_s / n,
       static_cast<double>(plain_settled) / static_cast<double>(alt_settled), plain_s / alt_s,
       differ);
+}
+
+// Random pairs of the largest component's nodes; on a network with zones also random pairs
+// of the zones trips join (what an od run asks), 500 excluded nodes each.
+void router_step(const std::string& name, const Network& g, const Landmarks& landmarks,
+                 int queries) {
+  const std::vector<int> inside = largest_component_nodes(g);
+  Rng rng(14);
+  const auto pick = [&](const std::vector<int>& from) {
+    return from[static_cast<size_t>(rng.uniform_int(0, static_cast<int>(from.size()) - 1))];
+  };
+  const auto make = [&](const std::vector<int>& ends) {
+    std::vector<RouterQuery> q;
+    for (int k = 0; k < queries; ++k) {
+      RouterQuery one{pick(ends), pick(ends), {}};
+      for (int e = 0; e < 500; ++e) one.excluded.push_back(pick(inside));
+      q.push_back(std::move(one));
+    }
+    return q;
+  };
+  compare_routers(name, g, landmarks, make(inside));
+  if (!g.has_no_through()) return;
+  std::vector<int> zones;
+  const std::vector<char> endpoints = trip_endpoint_flags(g);
+  for (int v = 0; v < g.node_count(); ++v) {
+    if (endpoints[static_cast<size_t>(v)] && g.no_through(v)) zones.push_back(v);
+  }
+  if (!zones.empty()) compare_routers(name + " zones", g, landmarks, make(zones));
 }
 
 void first_plan_step(const std::string& name, const Network& g, const Landmarks& landmarks,
