@@ -42,41 +42,32 @@ Router::Router(const Network& network, const Landmarks* landmarks)
   }
 }
 
-// A 4-ary heap: half the depth of a binary one, and a node's children share a cache line or
-// two. The order it pops is (key, node), the same as any heap's: only stale duplicates of a
-// node (which every search skips) can tie.
 void Router::push(std::vector<HeapItem>& heap, HeapItem item) {
   heap.push_back(item);
   size_t i = heap.size() - 1;
   while (i > 0) {
-    const size_t parent = (i - 1) / 4;
-    if (!before(item, heap[parent])) break;
-    heap[i] = heap[parent];
+    const size_t parent = (i - 1) / 2;
+    if (!before(heap[i], heap[parent])) break;
+    std::swap(heap[i], heap[parent]);
     i = parent;
   }
-  heap[i] = item;
 }
 
 Router::HeapItem Router::pop(std::vector<HeapItem>& heap) {
   const HeapItem top = heap.front();
-  const HeapItem last = heap.back();
+  heap.front() = heap.back();
   heap.pop_back();
   const size_t n = heap.size();
-  if (n == 0) return top;
   size_t i = 0;
   for (;;) {
-    const size_t first = 4 * i + 1;
-    if (first >= n) break;
-    size_t best = first;
-    const size_t end = std::min(first + 4, n);
-    for (size_t c = first + 1; c < end; ++c) {
-      if (before(heap[c], heap[best])) best = c;
-    }
-    if (!before(heap[best], last)) break;
-    heap[i] = heap[best];
+    const size_t l = 2 * i + 1;
+    if (l >= n) break;
+    size_t best = l;
+    if (l + 1 < n && before(heap[l + 1], heap[l])) best = l + 1;
+    if (!before(heap[best], heap[i])) break;
+    std::swap(heap[i], heap[best]);
     i = best;
   }
-  heap[i] = last;
   return top;
 }
 
