@@ -4,6 +4,8 @@
 // reroute with backtrack), clearance() = step 5 (natural clearance after 10 s); plan() is
 // Algorithm 1 (Dijkstra avoiding O').
 //
+// O_i is a BroadcastMemory per vehicle over the run's one BroadcastLog under the paper's
+// channel and memory rules (sim/broadcast_memory.h), else a VehicleMemory per vehicle.
 // Beyond the paper (docs/model.md, "Beyond the paper"), each mechanism is one named piece:
 // a VehicleMemory per vehicle (capacity, decay: forget()), a HoldDown per vehicle, the
 // DeliveryModel for the channel (range, latency, loss; relay()), a ReportFilter per vehicle
@@ -21,6 +23,7 @@
 #include <queue>
 #include <vector>
 
+#include "sim/broadcast_memory.h"
 #include "sim/cost_router.h"
 #include "sim/delivery.h"
 #include "sim/hold_down.h"
@@ -107,8 +110,9 @@ struct Vehicle {
   double blocked_since = 0.0;
   double blocked_severity = 1.0;
   uint32_t spell = 0;
-  VehicleMemory memory;  // O_i (only filled with memory on)
-  // Deferred learning (Impl::catch_up): the messages before `heard_upto` are in `memory`;
+  VehicleMemory memory;    // O_i (only filled with memory on), unless it is `shared`
+  BroadcastMemory shared;  // O_i when Impl::shares(): the log's reports and its own entries
+  // Deferred learning (Impl::catch_up): the messages before `heard_upto` are in O_i;
   // those from `heard_upto` up to `heard_until` (all so far while it travels) it has heard.
   size_t heard_upto = 0;
   size_t heard_until = SIZE_MAX;
@@ -182,17 +186,30 @@ struct Engine::Impl {
   // every report sent while it travels, so it learns them in one batch when it next needs
   // its memory (catch_up) rather than 100,000 sorted inserts per report: the same entries.
   bool deferred_learning = false;
+  // With deferred learning, the reports are also kept once in `log`, and each such vehicle's
+  // O_i is a BroadcastMemory over it instead of a VehicleMemory: the same entries, in a few
+  // entries per vehicle instead of one per report (off: a test compares the two).
+  bool share_memory = true;
+  bool shared_memory = false;
+  BroadcastLog log;
+  std::vector<VehicleMemory::Entry> shared_entries;  // a shared O_i's entries, for a plan
   std::vector<VehicleMemory::Learned> batch;
   std::vector<RouteCache::Query> prefetched;
 
   void prefetch_recalculations(int message, double t);
 
   bool defers(const Vehicle& v) const { return deferred_learning && v.comm && v.remembers; }
+  bool shares(const Vehicle& v) const { return shared_memory && defers(v); }
   void catch_up(int i) {
     Vehicle& v = vehicles[i];
     if (!defers(v)) return;
     const size_t until = std::min(v.heard_until, sent.size());
     if (v.heard_upto >= until) return;
+    if (shares(v)) {
+      v.heard_upto = until;
+      v.shared.catch_up(until);
+      return;
+    }
     batch.clear();
     for (size_t k = v.heard_upto; k < until; ++k) {
       const Message& m = sent[k];
@@ -260,6 +277,7 @@ struct Engine::Impl {
   void end_spell(int i, double t, UnblockReason reason);
   void continue_route(int i, double t);
   void gather(int i, int start, int cause, double t);
+  void memory_plan_entries(const Vehicle& v, int cause);
   bool plan(int start, int destination);
   bool recalculate(int i, int start, int cause, RerouteReason reason, double t);
   void finish_at_horizon(double horizon);
@@ -297,6 +315,13 @@ void Engine::Impl::reset(const Scenario& s, const Config& c, EventSink* out) {
   deferred_learning = memory.policy == MemoryPolicy::kPersistent && !memory.bounded() &&
                       rules->comm.instant_global() &&
                       rules->trust.defence == TrustDefence::kAcceptAll && s.false_reports.empty();
+  // Then every message is a report that reaches every vehicle that talks (no refutations,
+  // relays or false reports), and nobody forgets: what BroadcastMemory requires.
+  shared_memory = deferred_learning && share_memory;
+  log.clear();
+  for (size_t i = 0; i < vehicles.size(); ++i) {
+    if (shares(vehicles[i])) vehicles[i].shared.reset(&log, static_cast<int>(i));
+  }
 }
 
 void Engine::Impl::reset_vehicle(Vehicle& v, const VehicleSpec& spec) {
@@ -477,7 +502,11 @@ void Engine::Impl::sample(double t, const StateSampler& sampler) {
     out = VehicleSnapshot{};
     out.status = v.status;
     catch_up(static_cast<int>(i));
-    v.memory.nodes(&out.memory);
+    if (shares(v)) {
+      v.shared.nodes(&out.memory);
+    } else {
+      v.memory.nodes(&out.memory);
+    }
     position(v, t, &out.x, &out.y);
     if (is_moving(v.status)) {
       out.from = v.arc_from;
@@ -624,6 +653,7 @@ void Engine::Impl::send(Message m, double t) {
       event(relayed ? EventType::kRelay : kLine[static_cast<int>(m.kind)], t, m.sender, m.node);
   if (relayed) e.sender = m.origin;
   emit(e);
+  if (shared_memory) log.append({m.node, m.t, m.severity, m.origin}, m.sender);
   sent.push_back(std::move(m));
   const Message& msg = sent.back();
   std::vector<int> receivers;
@@ -801,6 +831,10 @@ void Engine::Impl::false_report(int k, double t) {
 void Engine::Impl::learn(int i, int node, double t, double severity, int source) {
   catch_up(i);
   Vehicle& v = vehicles[i];
+  if (shares(v)) {
+    v.shared.learn(node, t, severity, source);
+    return;  // nothing decays
+  }
   v.memory.learn(node, t, severity, source);
   if (rules->memory.decays()) {
     schedule(t + rules->memory.delta_s, Kind::kForget, i, 0, node);
@@ -864,7 +898,7 @@ void Engine::Impl::gather(int i, int start, int cause, double t) {
   const MemoryRules& memory = rules->memory;
   query.begin(start, v.destination);
   if (v.remembers) {
-    v.memory.plan_entries(cause, &plan_entries);
+    memory_plan_entries(v, cause);
     for (const VehicleMemory::Entry* e : plan_entries) {
       if (memory.policy == MemoryPolicy::kSoft) {
         const double fresh = std::max(0.0, 1.0 - (t - e->learned_s) / memory.delta_s);
@@ -877,7 +911,10 @@ void Engine::Impl::gather(int i, int start, int cause, double t) {
     }
   }
   if (cause >= 0) {  // the obstacle at hand: what it is known to be right now
-    const VehicleMemory::Entry* known = v.memory.find(cause);
+    VehicleMemory::Entry shared_cause;
+    const VehicleMemory::Entry* known = !shares(v)                            ? v.memory.find(cause)
+                                        : v.shared.find(cause, &shared_cause) ? &shared_cause
+                                                                              : nullptr;
     const double severity = known ? known->severity
                             : open_window[cause] >= 0
                                 ? scenario->obstacles[open_window[cause]].severity
@@ -894,6 +931,19 @@ void Engine::Impl::gather(int i, int start, int cause, double t) {
     for (int node : held_nodes) query.avoid(node);
   }
   query.finish();
+}
+
+// VehicleMemory::plan_entries of v's O_i into `plan_entries`, whichever keeps it.
+void Engine::Impl::memory_plan_entries(const Vehicle& v, int cause) {
+  if (!shares(v)) {
+    v.memory.plan_entries(cause, &plan_entries);
+    return;
+  }
+  v.shared.entries(&shared_entries);  // no capacity: every entry but the cause
+  plan_entries.clear();
+  for (const VehicleMemory::Entry& e : shared_entries) {
+    if (e.node != cause) plan_entries.push_back(&e);
+  }
 }
 
 bool Engine::Impl::plan(int start, int destination) {
@@ -934,6 +984,8 @@ void Engine::Impl::finish_at_horizon(double horizon) {
 Engine::Engine(const Network& network, int route_threads)
     : impl_(std::make_unique<Impl>(network, route_threads)) {}
 Engine::~Engine() = default;
+
+void Engine::share_broadcast_memory(bool on) { impl_->share_memory = on; }
 
 RunMetrics Engine::run(const Scenario& scenario, const Config& config, EventSink* sink) {
   return impl_->run(scenario, config, sink, {}, nullptr);

@@ -40,6 +40,11 @@ class Engine {
   RunMetrics run(const Scenario& scenario, const Config& config, EventSink* sink,
                  std::span<const double> sample_times, const StateSampler& sampler);
 
+  // Under the paper's channel and memory rules the vehicles' memories share the run's
+  // reports (sim/broadcast_memory.h; on by default); off, each keeps a VehicleMemory of its
+  // own, as under other rules. The events and results are the same either way (tested).
+  void share_broadcast_memory(bool on);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -3,8 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <limits>
 #include <map>
 #include <set>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "sim/io/grid_generator.h"
 #include "sim/io/network_generator.h"
@@ -382,6 +387,89 @@ TEST(Engine, ACityRunGivesTheSameEventsOnAnyNumberOfRouteThreads) {
     reroutes += static_cast<int>(a.of(EventType::kReroute).size());
   }
   EXPECT_GT(reroutes, 100) << "too few recalculations to prove much";
+}
+
+// Every field of every event as text (doubles in hex: exact), so two runs compare whole.
+class EventText : public EventSink {
+ public:
+  void on_event(const Event& e) override {
+    if (e.type == EventType::kReroute) ++reroutes;
+    char head[256];
+    std::snprintf(head, sizeof head, "%d %a %d %d %d %d %a %d %d %d %d %d %d %d |",
+                  static_cast<int>(e.type), e.t, e.vehicle, e.node, e.from, e.to, e.arrive_s,
+                  e.sender, static_cast<int>(e.reroute_reason), static_cast<int>(e.unblock_reason),
+                  static_cast<int>(e.forget_reason), static_cast<int>(e.lost_reason),
+                  static_cast<int>(e.reject_reason), e.route_found ? 1 : 0);
+    text += head;
+    for (int n : e.route) text += " " + std::to_string(n);
+    text += " |";
+    for (int n : e.excluded) text += " " + std::to_string(n);
+    text += " |";
+    for (int n : e.penalized) text += " " + std::to_string(n);
+    text += "\n";
+  }
+  std::string text;
+  int reroutes = 0;
+};
+
+TEST(Engine, SharedBroadcastMemoryPlaysTheRunOfAMemoryPerVehicle) {
+  // A city grid with obstacle windows, partial obstacles, a second window at some nodes (the
+  // same node reported again, later, with another severity: refreshes) and mixed adoption
+  // (vehicles that remember without talking, or talk without remembering).
+  GridGeneratorOptions grid;
+  grid.columns = grid.rows = 30;
+  const Network g = generate_grid_network(grid);
+  ScenarioSpec spec;
+  spec.vehicles = 300;
+  spec.obstacles = 60;
+  spec.pattern = Pattern::kRandom;
+  spec.max_depart_s = 200;
+  spec.windows.appear_max_s = 100;
+  spec.windows.duration = WindowDuration::kFixed;
+  spec.windows.duration_s = 120;
+  spec.partial_fraction = 0.3;
+  Scenario s;
+  ASSERT_TRUE(generate_scenario(g, spec, 3, &s).ok());
+  const size_t first_windows = s.obstacles.size();
+  for (size_t k = 0; k < first_windows; k += 2) {
+    ObstacleSpec again = s.obstacles[k];
+    again.appear_s = again.clear_s + 1;
+    again.clear_s = std::numeric_limits<double>::infinity();
+    again.severity = again.severity < 1.0 ? 1.0 : 0.25;
+    s.obstacles.push_back(again);
+  }
+  Scenario mixed = s;
+  for (size_t i = 0; i < mixed.vehicles.size(); ++i)
+    mixed.vehicles[i].config = 2 + static_cast<int>(i % 5);
+  const std::vector<double> samples = {50, 150, 400, 1e9};
+  for (const Scenario* run : {&s, &mixed}) {
+    for (int id : {5, 6}) {
+      Config c = config_by_id(id);
+      c.horizon_s = 3000;
+      std::string memories[2];
+      EventText events[2];
+      RunMetrics metrics[2];
+      for (int shared = 0; shared < 2; ++shared) {
+        Engine engine(g);
+        engine.share_broadcast_memory(shared == 1);
+        metrics[shared] = engine.run(*run, c, &events[shared], samples,
+                                     [&](double, std::span<const VehicleSnapshot> vehicles) {
+                                       for (const VehicleSnapshot& v : vehicles) {
+                                         for (int n : v.memory) {
+                                           memories[shared] += std::to_string(n) + " ";
+                                         }
+                                         memories[shared] += "\n";
+                                       }
+                                     });
+      }
+      EXPECT_EQ(events[0].text, events[1].text) << "config " << id;
+      EXPECT_EQ(memories[0], memories[1]) << "config " << id;
+      EXPECT_EQ(metrics[0].mean_travel_s, metrics[1].mean_travel_s);
+      EXPECT_EQ(metrics[0].messages, metrics[1].messages);
+      EXPECT_GT(metrics[0].messages, 40) << "too few reports to prove much";
+      EXPECT_GT(events[0].reroutes, 20) << "too few recalculations to prove much";
+    }
+  }
 }
 
 }  // namespace
