@@ -110,8 +110,10 @@ struct Vehicle {
   double blocked_since = 0.0;
   double blocked_severity = 1.0;
   uint32_t spell = 0;
-  VehicleMemory memory;    // O_i (only filled with memory on), unless it is `shared`
-  BroadcastMemory shared;  // O_i when Impl::shares(): the log's reports and its own entries
+  VehicleMemory memory;  // O_i (only filled with memory on), unless it is `shared`
+  // O_i when Impl::shares(): the log's reports and its own entries (made only then, so that
+  // a vehicle under other rules is no larger for it).
+  std::unique_ptr<BroadcastMemory> shared;
   // Deferred learning (Impl::catch_up): the messages before `heard_upto` are in O_i;
   // those from `heard_upto` up to `heard_until` (all so far while it travels) it has heard.
   size_t heard_upto = 0;
@@ -207,7 +209,7 @@ struct Engine::Impl {
     if (v.heard_upto >= until) return;
     if (shares(v)) {
       v.heard_upto = until;
-      v.shared.catch_up(until);
+      v.shared->catch_up(until);
       return;
     }
     batch.clear();
@@ -320,7 +322,9 @@ void Engine::Impl::reset(const Scenario& s, const Config& c, EventSink* out) {
   shared_memory = deferred_learning && share_memory;
   log.clear();
   for (size_t i = 0; i < vehicles.size(); ++i) {
-    if (shares(vehicles[i])) vehicles[i].shared.reset(&log, static_cast<int>(i));
+    if (!shares(vehicles[i])) continue;
+    vehicles[i].shared = std::make_unique<BroadcastMemory>();
+    vehicles[i].shared->reset(&log, static_cast<int>(i));
   }
 }
 
@@ -503,7 +507,7 @@ void Engine::Impl::sample(double t, const StateSampler& sampler) {
     out.status = v.status;
     catch_up(static_cast<int>(i));
     if (shares(v)) {
-      v.shared.nodes(&out.memory);
+      v.shared->nodes(&out.memory);
     } else {
       v.memory.nodes(&out.memory);
     }
@@ -832,7 +836,7 @@ void Engine::Impl::learn(int i, int node, double t, double severity, int source)
   catch_up(i);
   Vehicle& v = vehicles[i];
   if (shares(v)) {
-    v.shared.learn(node, t, severity, source);
+    v.shared->learn(node, t, severity, source);
     return;  // nothing decays
   }
   v.memory.learn(node, t, severity, source);
@@ -912,9 +916,9 @@ void Engine::Impl::gather(int i, int start, int cause, double t) {
   }
   if (cause >= 0) {  // the obstacle at hand: what it is known to be right now
     VehicleMemory::Entry shared_cause;
-    const VehicleMemory::Entry* known = !shares(v)                            ? v.memory.find(cause)
-                                        : v.shared.find(cause, &shared_cause) ? &shared_cause
-                                                                              : nullptr;
+    const VehicleMemory::Entry* known = !shares(v) ? v.memory.find(cause)
+                                        : v.shared->find(cause, &shared_cause) ? &shared_cause
+                                                                               : nullptr;
     const double severity = known ? known->severity
                             : open_window[cause] >= 0
                                 ? scenario->obstacles[open_window[cause]].severity
@@ -939,7 +943,7 @@ void Engine::Impl::memory_plan_entries(const Vehicle& v, int cause) {
     v.memory.plan_entries(cause, &plan_entries);
     return;
   }
-  v.shared.entries(&shared_entries);  // no capacity: every entry but the cause
+  v.shared->entries(&shared_entries);  // no capacity: every entry but the cause
   plan_entries.clear();
   for (const VehicleMemory::Entry& e : shared_entries) {
     if (e.node != cause) plan_entries.push_back(&e);

@@ -3,8 +3,10 @@
 // "Memory" and "Beyond the paper"). The paper's memory keeps every entry for the whole trip;
 // MemoryRules may keep only the k most recently learned (capacity) or let entries lapse
 // (decay: the engine schedules each entry's end and calls forget()). The engine keeps one per
-// vehicle, and so does replay's timeline (replay/timeline.h), which rebuilds memory from a
-// trace's events by these same rules: a capacity's evictions are not trace lines of their own.
+// vehicle (under the paper's channel and memory rules a BroadcastMemory instead, with the same
+// entries: sim/broadcast_memory.h), and so does replay's timeline (replay/timeline.h), which
+// rebuilds memory from a trace's events by these same rules: a capacity's evictions are not
+// trace lines of their own.
 
 #include <cstdint>
 #include <span>
