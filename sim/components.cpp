@@ -6,11 +6,13 @@ namespace loopscope {
 
 namespace {
 
-// The state of one iterative Tarjan run; see strongly_connected_components.
+// The state of one iterative Tarjan run; see strongly_connected_components. With
+// `through_only`, arcs from or to a no-through node are not followed (trip_endpoint_flags).
 class Tarjan {
  public:
-  explicit Tarjan(const Network& g)
+  explicit Tarjan(const Network& g, bool through_only = false)
       : g_(g),
+        through_only_(through_only && g.has_no_through()),
         index_(static_cast<size_t>(g.node_count()), -1),
         low_(static_cast<size_t>(g.node_count()), 0),
         on_stack_(static_cast<size_t>(g.node_count()), 0) {
@@ -47,6 +49,7 @@ class Tarjan {
       const int v = f.node;
       if (f.next_arc < g_.first_out(v + 1)) {
         const int w = g_.head(f.next_arc++);
+        if (through_only_ && (g_.no_through(v) || g_.no_through(w))) continue;
         if (index_[w] < 0) {
           Open(w);  // invalidates f
         } else if (on_stack_[w]) {
@@ -76,6 +79,7 @@ class Tarjan {
   }
 
   const Network& g_;
+  const bool through_only_;
   std::vector<int> index_, low_;
   std::vector<char> on_stack_;
   std::vector<int> stack_;
@@ -106,15 +110,9 @@ std::vector<char> trip_endpoint_flags(const Network& network) {
     for (int v : largest_component_nodes(network)) inside[static_cast<size_t>(v)] = 1;
     return inside;
   }
-  // The through nodes' graph: every node kept (indices stay), arcs between through nodes only;
-  // each no-through node is then a component of its own and never the largest but in a network
-  // of no-through nodes only.
-  std::vector<Arc> through_arcs;
-  for (const Arc& a : network.arcs()) {
-    if (!network.no_through(a.from) && !network.no_through(a.to)) through_arcs.push_back(a);
-  }
-  const Components c = strongly_connected_components(
-      Network(network.name(), network.nodes(), std::move(through_arcs)));
+  // The through nodes' graph: arcs between through nodes only; each no-through node is then a
+  // component of its own and never the largest but in a network of no-through nodes only.
+  const Components c = Tarjan(network, /*through_only=*/true).Run();
   if (c.largest < 0 || c.sizes[static_cast<size_t>(c.largest)] < 1) return inside;
   const auto in_core = [&](int v) {
     return !network.no_through(v) && c.of_node[static_cast<size_t>(v)] == c.largest;
