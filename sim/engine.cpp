@@ -197,8 +197,15 @@ struct Engine::Impl {
   std::vector<VehicleMemory::Entry> shared_entries;  // a shared O_i's entries, for a plan
   std::vector<VehicleMemory::Learned> batch;
   std::vector<RouteCache::Query> prefetched;
+  // Departures in (time, index) order, and how many have left and been planned ahead: the
+  // first plans of the next kDeparturesAhead are found on the route threads in one go
+  // (plan_departures_ahead).
+  static constexpr size_t kDeparturesAhead = 256;
+  std::vector<int> departure_order;
+  size_t departed = 0, planned_ahead = 0;
 
   void prefetch_recalculations(int message, double t);
+  void plan_departures_ahead();
 
   bool defers(const Vehicle& v) const { return deferred_learning && v.comm && v.remembers; }
   bool shares(const Vehicle& v) const { return shared_memory && defers(v); }
@@ -360,6 +367,11 @@ void Engine::Impl::schedule_start() {
   for (size_t i = 0; i < vehicles.size(); ++i) {
     schedule(vehicles[i].depart_s, Kind::kDepart, static_cast<int>(i));
   }
+  departure_order.resize(vehicles.size());
+  for (size_t i = 0; i < vehicles.size(); ++i) departure_order[i] = static_cast<int>(i);
+  std::stable_sort(departure_order.begin(), departure_order.end(),
+                   [&](int a, int b) { return vehicles[a].depart_s < vehicles[b].depart_s; });
+  departed = planned_ahead = 0;
   for (size_t k = 0; k < scenario->false_reports.size(); ++k) {
     schedule(scenario->false_reports[k].t, Kind::kFalseReport, static_cast<int>(k));
   }
@@ -529,7 +541,27 @@ void Engine::Impl::sample(double t, const StateSampler& sampler) {
   sampler(t, snapshots);
 }
 
+// The first plans of the next departures, found on the route threads (RouteCache::prefetch)
+// before each vehicle asks for its own. A guess: a vehicle that remembers and leaves after
+// the first report will avoid what it knows, so only plans that exclude nothing are found
+// ahead, for vehicles that remember nothing or while nothing has been reported; a wrong guess
+// costs a search, never a different path (the cache answers exactly).
+void Engine::Impl::plan_departures_ahead() {
+  const size_t position = departed++;
+  if (route_threads < 2 || position < planned_ahead) return;
+  const size_t end = std::min(departure_order.size(), position + kDeparturesAhead);
+  prefetched.clear();
+  for (size_t k = position; k < end; ++k) {
+    const Vehicle& v = vehicles[static_cast<size_t>(departure_order[k])];
+    if (v.remembers && messages > 0) continue;
+    prefetched.push_back({v.source, v.destination, {}});
+  }
+  planned_ahead = end;
+  routes.prefetch(prefetched, route_threads);
+}
+
 void Engine::Impl::depart(int i, double t) {
+  plan_departures_ahead();
   Vehicle& v = vehicles[i];
   v.status = VehiclePhase::kAtNode;
   // The first plan avoids what the vehicle already knows; if nothing avoids it, it

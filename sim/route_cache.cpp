@@ -57,7 +57,8 @@ void RouteCache::prefetch(std::span<const Query> queries, int threads) {
   for (size_t k = 0; k < queries.size(); ++k) {
     std::vector<int> key;
     make_key(queries[k].s, queries[k].d, queries[k].excluded, &key);
-    if (key.size() == 2 || entries_.count(key) > 0) continue;  // trees answer free queries
+    if (entries_.count(key) > 0) continue;
+    if (key.size() == 2 && will_use_tree(queries[k].s)) continue;  // trees answer free queries
     if (!seen.insert(key).second) continue;
     keys.push_back(std::move(key));
     todo.push_back(k);
@@ -84,6 +85,13 @@ void RouteCache::prefetch(std::span<const Query> queries, int threads) {
   for (size_t k = 0; k < todo.size(); ++k) {
     entries_.emplace(std::move(keys[k]), std::move(answers[k]));
   }
+}
+
+// Whether the next query from s with nothing excluded is answered from s's tree.
+bool RouteCache::will_use_tree(int s) const {
+  if (trees_.count(s) > 0) return true;
+  const auto asked = free_queries_.find(s);
+  return asked != free_queries_.end() && asked->second + 1 >= kTreeAfterQueries;
 }
 
 // Answers from s's tree, building it on the kTreeAfterQueries-th query from s; false: ask the

@@ -39,10 +39,10 @@ class RouteCache {
     int s = 0, d = 0;
     std::vector<int> excluded;  // ascending
   };
-  // Answers the queries it does not hold yet on `threads` threads (a Router each, built like
-  // this cache's), and keeps the answers, so that the same shortest_path calls made one by
-  // one afterwards find them. The answers are what one router would give, on any number of
-  // threads. Does nothing with one thread.
+  // Answers the queries it does not hold yet (nor would answer from a tree) on `threads`
+  // threads (a Router each, built like this cache's), and keeps the answers, so that the same
+  // shortest_path calls made one by one afterwards find them. The answers are what one router would
+  // give, on any number of threads. Does nothing with one thread.
   void prefetch(std::span<const Query> queries, int threads);
 
   size_t hits() const { return hits_; }
@@ -58,6 +58,7 @@ class RouteCache {
   };
 
   bool path_from_tree(int s, int d, std::vector<int>* path);
+  bool will_use_tree(int s) const;
   void make_key(int s, int d, std::span<const int> excluded, std::vector<int>* key) const;
 
   Router* router_;

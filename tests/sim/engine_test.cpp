@@ -355,7 +355,8 @@ TEST_F(EngineOnDefaultNetwork, MemoryReducesLoopsOnThePaperScenario) {
 
 TEST(Engine, ACityRunGivesTheSameEventsOnAnyNumberOfRouteThreads) {
   // 2,500 nodes: the engine plans with landmarks and trees, learns reports in batches and
-  // plans a report's recalculations ahead on the route threads.
+  // plans a report's recalculations and the next 256 departures' first plans ahead on the
+  // route threads.
   GridGeneratorOptions grid;
   grid.columns = grid.rows = 50;
   const Network g = generate_grid_network(grid);

@@ -78,5 +78,22 @@ TEST(RouteCache, FreeQueriesFromTreesAndPrefetchedQueriesAnswerAsTheRouterDoes) 
   EXPECT_EQ(cache.misses(), misses) << "every prefetched query is answered from memory";
 }
 
+TEST(RouteCache, PrefetchedFreeQueriesAnswerFromMemory) {
+  // The engine finds departures' first plans ahead: free queries from sources with no tree.
+  const Network g = generate_network();
+  Router plain(g), cached_router(g);
+  RouteCache cache(&cached_router, 1024);
+  std::vector<int> a, b;
+  std::vector<RouteCache::Query> queries;
+  for (int q = 0; q < 60; ++q) queries.push_back({10 + q % 30, (q * 11) % 86, {}});
+  cache.prefetch(queries, 2);
+  const size_t misses = cache.misses();
+  for (const RouteCache::Query& q : queries) {
+    ASSERT_EQ(plain.shortest_path(q.s, q.d, {}, &a), cache.shortest_path(q.s, q.d, {}, &b));
+    ASSERT_EQ(a, b);
+  }
+  EXPECT_EQ(cache.misses(), misses) << "every prefetched free query is answered from memory";
+}
+
 }  // namespace
 }  // namespace loopscope
