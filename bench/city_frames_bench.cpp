@@ -8,9 +8,11 @@
 // A plain program, never a test: no timing is asserted anywhere.
 //
 //   build/bench/city_frames_bench [--frames N] [--trace PATH] [--trail S] [--backend gl|cairo]
+//                                 [--png PATH]
 //
 // --trace keeps the simulated trace at PATH (made once, ~30 s, then reused: the same
-// options give the same file). LP_NUM_THREADS is llvmpipe's thread count.
+// options give the same file). --png writes frame 0 (GL, from the stage rows) to look at.
+// LP_NUM_THREADS is llvmpipe's thread count.
 
 #include <unistd.h>
 
@@ -50,6 +52,7 @@ struct Args {
   std::string trace;  // empty: a temporary file
   FrameBackend backend = FrameBackend::kGl;
   double trail_s = 10.0;  // render frames' default
+  std::string png;        // non-empty: frame 0 is written there too, to look at
 };
 
 constexpr int kGridSide = 174;
@@ -127,7 +130,7 @@ Status stage_frame(const FrameLayers& layers, GlRasterizer& gl, CairoCanvas& can
 }
 
 Status stage_rows(const Timeline& timeline, const FontSet& fonts, const FrameSequenceOptions& o,
-                  const FramePlan& plan, const std::string& dir) {
+                  const FramePlan& plan, const std::string& dir, const std::string& png) {
   std::unique_ptr<GlContext> context;
   std::unique_ptr<GlRasterizer> gl;
   if (Status s = create_gl_context(o.gl, &context); !s.ok()) return s;
@@ -157,6 +160,9 @@ Status stage_rows(const Timeline& timeline, const FontSet& fonts, const FrameSeq
     if (i < 0) continue;
     ms.scene += f.scene, ms.layers += f.layers, ms.batch += f.batch, ms.gl += f.gl;
     ms.text += f.text, ms.png += f.png, ms.bases += f.bases;
+    if (i == 0 && !png.empty()) {
+      if (Status w = write_png(image, png, 1); !w.ok()) return w;
+    }
     if (i == 0) {
       std::printf(
           "frame 0: base %zu shapes; over it %zu shapes, %zu GL vertices (%.1f MB), %zu "
@@ -185,6 +191,8 @@ bool parse_args(int argc, char** argv, Args* a) {
       a->trace = value;
     } else if (flag == "--trail") {
       a->trail_s = std::atof(value.c_str());
+    } else if (flag == "--png") {
+      a->png = value;
     } else if (flag == "--backend") {
       if (!parse_frame_backend(value, &a->backend)) return false;
     } else {
@@ -229,7 +237,8 @@ int run(const Args& args) {
       kGridSide, kGridSide, timeline.header().network.node_count(), timeline.vehicle_count(),
       frame_backend_name(o.backend), args.trail_s, plan.count, kFromS, lp ? lp : "unset");
   s = whole_frame_rows(timeline, fonts, o, plan);
-  if (s.ok() && o.backend == FrameBackend::kGl) s = stage_rows(timeline, fonts, o, plan, dir);
+  if (s.ok() && o.backend == FrameBackend::kGl)
+    s = stage_rows(timeline, fonts, o, plan, dir, args.png);
   std::filesystem::remove_all(dir);
   return s.ok() ? 0 : fail(s);
 }
@@ -242,7 +251,7 @@ int main(int argc, char** argv) {
   if (!loopscope::parse_args(argc, argv, &args)) {
     std::fprintf(stderr,
                  "usage: city_frames_bench [--frames N] [--trace PATH] [--trail S] "
-                 "[--backend gl|cairo]\n");
+                 "[--backend gl|cairo] [--png PATH]\n");
     return 2;
   }
   return loopscope::run(args);
