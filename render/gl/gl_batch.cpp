@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include "render/gl/gl_trail_strip.h"
 
 namespace loopscope {
 
@@ -11,6 +14,10 @@ namespace {
 // a pixel, and the rest is slack for rounding. Every pixel of the quad is shaded, so the
 // fringe is kept small: thin strokes are mostly fringe.
 constexpr double kFringe = 0.6;
+// A trail's strip turns at a mitre (its quads meeting on the bisector) by at most this much:
+// the mitre's corner then lies within 4% of the half width of the round join's. It turns
+// by more at a round join: the strip ends there and a disc covers the corner.
+const double kCosMaxMitreTurn = std::cos(std::numbers::pi / 6.0);
 
 class BatchBuilder {
  public:
@@ -20,6 +27,8 @@ class BatchBuilder {
   void fill_convex(const std::vector<Point>& points, Color color, bool feather);
   void rect(const RectShape& r);
   void circle(const CircleShape& c);
+  // commands[first, last): a run of trail pieces (strip_run_end), as one strip.
+  void trail_run(const std::vector<DrawCommand>& commands, size_t first, size_t last);
   void push_clip(const Rect& rect);
   void pop_clip();
   void finish_range();
@@ -32,6 +41,10 @@ class BatchBuilder {
   void segment(Px a, Px b, double half_width, bool round, Color color, double dash_on,
                double dash_off, double dash_offset);
   void circle_quad(Px c, double radius, double ring_half_width, Color color);
+  void trail_strip(const std::vector<StripPoint>& p, double half_width);
+  void strip_quad(const StripPoint& a, Px a_offset, const StripPoint& b, Px b_offset,
+                  double half_width);
+  void strip_cap(const StripPoint& end, Px normal, Px outwards, double half_width);
   // Corners with their (u, v) in the shape's frame.
   void quad(const Px corners[4], const Px local[4], const GlVertex& shared);
   void vertex(Px at, const GlVertex& shared, float coverage);
@@ -42,6 +55,12 @@ class BatchBuilder {
   GlBatch* out_;
   double scale_;
   std::vector<Clip> clips_;
+  // A trail run's buffers, reused from run to run.
+  std::vector<Point> run_points_;
+  std::vector<Color> run_colors_;
+  std::vector<StripPoint> strip_, kept_;
+  std::vector<Px> normal_;
+  std::vector<double> length_;
 };
 
 void BatchBuilder::vertex(Px at, const GlVertex& shared, float coverage) {
@@ -216,6 +235,129 @@ void BatchBuilder::circle(const CircleShape& c) {
   }
 }
 
+Color strip_colour(const StripPoint& p) {
+  const auto channel = [](double v) {
+    return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
+  };
+  return Color{channel(p.r), channel(p.g), channel(p.b), 255};
+}
+
+// One quad of a strip, from a to b; the offsets reach from a and b to the quad's left
+// corners (right: the opposite) at a distance of one across the segment.
+void BatchBuilder::strip_quad(const StripPoint& a, Px a_offset, const StripPoint& b, Px b_offset,
+                              double half_width) {
+  const double e = half_width + kFringe;
+  GlVertex va = shape_vertex(GlShapeKind::kStrip, strip_colour(a));
+  GlVertex vb = shape_vertex(GlShapeKind::kStrip, strip_colour(b));
+  va.b = vb.b = static_cast<float>(half_width);
+  const auto corner = [&](const StripPoint& p, Px offset, double side, GlVertex v) {
+    v.x = static_cast<float>(p.x + side * e * offset.x);
+    v.y = static_cast<float>(p.y + side * e * offset.y);
+    v.v = static_cast<float>(side * e);
+    out_->vertices.push_back(v);
+  };
+  corner(a, a_offset, 1, va);
+  corner(b, b_offset, 1, vb);
+  corner(b, b_offset, -1, vb);
+  corner(a, a_offset, 1, va);
+  corner(b, b_offset, -1, vb);
+  corner(a, a_offset, -1, va);
+}
+
+// The round cap at a strip's end: the half of a disc beyond it, a quad whose inner edge is
+// the strip's end edge, corner for corner (so no pixel of the two is drawn twice).
+void BatchBuilder::strip_cap(const StripPoint& end, Px normal, Px outwards, double half_width) {
+  GlVertex v = shape_vertex(GlShapeKind::kCircle, strip_colour(end));
+  v.a = static_cast<float>(half_width);
+  const double e = half_width + kFringe;
+  const auto corner = [&](double side, double out) {
+    GlVertex c = v;
+    c.x = static_cast<float>(end.x + side * e * normal.x + out * e * outwards.x);
+    c.y = static_cast<float>(end.y + side * e * normal.y + out * e * outwards.y);
+    c.u = static_cast<float>(side * e * normal.x + out * e * outwards.x);
+    c.v = static_cast<float>(side * e * normal.y + out * e * outwards.y);
+    out_->vertices.push_back(c);
+  };
+  corner(1, 0);
+  corner(1, 1);
+  corner(-1, 1);
+  corner(1, 0);
+  corner(-1, 1);
+  corner(-1, 0);
+}
+
+void BatchBuilder::trail_strip(const std::vector<StripPoint>& p, double half_width) {
+  const size_t n = p.size();
+  const auto disc_at = [&](const StripPoint& q) {
+    circle_quad({q.x, q.y}, half_width, 0.0, strip_colour(q));
+  };
+  if (n < 2) {
+    disc_at(p[0]);
+    return;
+  }
+  std::vector<Px>& normal = normal_;
+  std::vector<double>& length = length_;
+  normal.resize(n - 1);
+  length.resize(n - 1);
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const double dx = p[k + 1].x - p[k].x, dy = p[k + 1].y - p[k].y;
+    length[k] = std::hypot(dx, dy);
+    normal[k] = length[k] > 0 ? Px{-dy / length[k], dx / length[k]} : Px{0, 0};
+  }
+  // Point k (between segments k - 1 and k) is a mitre when the turn is small and both
+  // segments are long enough for the mitre's inner corner to stay within them (its
+  // corners lie e * tan(turn / 2) along from the point).
+  const double e = half_width + kFringe;
+  const auto mitred = [&](size_t k) {
+    if (k == 0 || k + 1 >= n || length[k - 1] <= 0 || length[k] <= 0) return false;
+    const Px& a = normal[k - 1];
+    const Px& b = normal[k];
+    const double cos_turn = a.x * b.x + a.y * b.y;
+    const double tan_half_turn = std::abs(a.x * b.y - a.y * b.x) / (1.0 + cos_turn);
+    return cos_turn >= kCosMaxMitreTurn && std::min(length[k - 1], length[k]) >= e * tan_half_turn;
+  };
+  const auto mitre = [&](size_t k) {  // reaches one across both segments
+    const Px& a = normal[k - 1];
+    const Px& b = normal[k];
+    const double d = 1.0 + a.x * b.x + a.y * b.y;
+    return Px{(a.x + b.x) / d, (a.y + b.y) / d};
+  };
+  // The caps: half discs beyond the end segments, or whole discs where those have no length.
+  if (length[0] > 0) {
+    strip_cap(p[0], normal[0], {-normal[0].y, normal[0].x}, half_width);
+  } else {
+    disc_at(p[0]);
+  }
+  for (size_t k = 0; k + 1 < n; ++k) {
+    if (length[k] > 0) {
+      strip_quad(p[k], mitred(k) ? mitre(k) : normal[k], p[k + 1],
+                 mitred(k + 1) ? mitre(k + 1) : normal[k], half_width);
+    }
+    if (k + 2 < n && !mitred(k + 1)) disc_at(p[k + 1]);  // a round join
+  }
+  if (length[n - 2] > 0) {
+    strip_cap(p[n - 1], normal[n - 2], {normal[n - 2].y, -normal[n - 2].x}, half_width);
+  } else {
+    disc_at(p[n - 1]);
+  }
+}
+
+void BatchBuilder::trail_run(const std::vector<DrawCommand>& commands, size_t first, size_t last) {
+  run_points_.clear();
+  run_colors_.clear();
+  for (size_t i = first; i < last; ++i) {
+    const PathShape& piece = std::get<PathShape>(commands[i]);
+    if (i == first) run_points_.push_back({piece.points[0].x * scale_, piece.points[0].y * scale_});
+    run_points_.push_back({piece.points[1].x * scale_, piece.points[1].y * scale_});
+    run_colors_.push_back(piece.stroke.color);
+  }
+  const PathShape& head = std::get<PathShape>(commands[first]);
+  const double half_width = 0.5 * head.stroke.width * scale_;
+  trail_strip_points(run_points_, run_colors_, half_width, &strip_);
+  simplify_strip(strip_, kStripTolerancePx, kStripColourTolerance, &kept_);
+  trail_strip(kept_, half_width);
+}
+
 void BatchBuilder::finish_range() {
   GlDrawRange& last = out_->ranges.back();
   last.count = out_->vertices.size() - last.first;
@@ -259,9 +401,36 @@ void BatchBuilder::pop_clip() {
   out_->ranges.push_back(range);
 }
 
+// A piece of a trail (render/scene/scene_draw_list.cpp append_trail): one opaque,
+// solid, round-capped line under kStripPieceMaxPx long.
+const PathShape* trail_piece(const DrawCommand& command, double scale) {
+  const auto* p = std::get_if<PathShape>(&command);
+  if (!p || p->points.size() != 2 || p->closed || p->fill.visible()) return nullptr;
+  const Stroke& s = p->stroke;
+  if (!s.round_caps || !s.dash.empty() || s.color.a != 255 || s.width <= 0.0) return nullptr;
+  const double length =
+      std::hypot(p->points[1].x - p->points[0].x, p->points[1].y - p->points[0].y);
+  return length * scale < kStripPieceMaxPx ? p : nullptr;
+}
+
+// The end of the run of trail pieces from commands[first]: each starting where the one
+// before ends, all of one width. first + 1 or less: no run.
+size_t strip_run_end(const std::vector<DrawCommand>& commands, size_t first, double scale) {
+  const PathShape* prev = trail_piece(commands[first], scale);
+  if (!prev) return first;
+  size_t end = first + 1;
+  for (; end < commands.size(); ++end) {
+    const PathShape* p = trail_piece(commands[end], scale);
+    if (!p || p->points[0] != prev->points[1] || p->stroke.width != prev->stroke.width) break;
+    prev = p;
+  }
+  return end;
+}
+
 }  // namespace
 
-void build_gl_batch(const DrawList& list, double scale, GlBatch* out) {
+void build_gl_batch(const DrawList& list, double scale, GlBatch* out,
+                    const GlBatchOptions& options) {
   out->width = std::max(1, static_cast<int>(std::lround(list.width * scale)));
   out->height = std::max(1, static_cast<int>(std::lround(list.height * scale)));
   out->background = list.background;
@@ -269,7 +438,16 @@ void build_gl_batch(const DrawList& list, double scale, GlBatch* out) {
   out->ranges.assign(1, GlDrawRange{});
   out->skipped_text = 0;
   BatchBuilder b(out, scale);
-  for (const DrawCommand& command : list.commands) {
+  for (size_t i = 0; i < list.commands.size(); ++i) {
+    if (options.trail_strips) {
+      const size_t end = strip_run_end(list.commands, i, scale);
+      if (end >= i + 2) {
+        b.trail_run(list.commands, i, end);
+        i = end - 1;
+        continue;
+      }
+    }
+    const DrawCommand& command = list.commands[i];
     if (const auto* p = std::get_if<PathShape>(&command)) {
       if (p->closed && p->fill.visible()) {
         // An opaque outline at least a pixel wide hides the fill's edge: no rim needed.

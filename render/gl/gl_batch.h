@@ -8,6 +8,8 @@
 //
 // What GL draws differently from Cairo, all invisible for the network scenes:
 //  - Text is not drawn (the frame renderer draws it with Cairo over the GL image).
+//  - A trail at city zoom (pieces under a pixel) is one strip with its colour interpolated
+//    along it, not its pieces one by one (gl_trail_strip.h).
 //  - A polyline is drawn segment by segment: round caps make round joins exactly, butt
 //    caps leave a notch on the outside of a corner (Cairo mitres it), and a translucent
 //    stroke is blended twice where segments meet.
@@ -32,6 +34,8 @@ enum class GlShapeKind : uint8_t {
   kRoundSegment = 2,  // the same with round caps (a capsule)
   kCircle = 3,        // (u, v): from the centre; radius `a`; a ring of half width `b`, or a
                       // filled disc when b is 0
+  kStrip = 4,         // v: across a trail's strip (gl_trail_strip.h) from its middle; half
+                      // width `b`; the colour interpolated between the vertices
 };
 
 struct GlVertex {
@@ -59,8 +63,15 @@ struct GlBatch {
   size_t skipped_text = 0;  // text shapes left for Cairo
 };
 
+struct GlBatchOptions {
+  // Runs of chained, opaque, round-capped pieces under kStripPieceMaxPx long (trails at
+  // city zoom) as one strip each (gl_trail_strip.h); false: every piece on its own.
+  bool trail_strips = true;
+};
+
 // Fills *out from `list` at `scale` pixels a point (the image is round(width * scale) x
 // round(height * scale) pixels, as CairoCanvas makes it). Reuses out's buffers.
-void build_gl_batch(const DrawList& list, double scale, GlBatch* out);
+void build_gl_batch(const DrawList& list, double scale, GlBatch* out,
+                    const GlBatchOptions& options = GlBatchOptions());
 
 }  // namespace loopscope

@@ -90,12 +90,14 @@ out vec2 v_local;
 flat out vec3 v_shape;
 flat out vec3 v_dash;
 flat out vec4 v_color;
+out vec4 v_smooth_color;  // a strip's, interpolated along it
 void main() {
   gl_Position = vec4(2.0 * pos.x / viewport.x - 1.0, 2.0 * pos.y / viewport.y - 1.0, 0.0, 1.0);
   v_local = local;
   v_shape = vec3(ab, kind);
   v_dash = dash;
   v_color = vec4(color.rgb * color.a, color.a);  // premultiplied
+  v_smooth_color = v_color;
 }
 )";
 
@@ -107,6 +109,7 @@ in vec2 v_local;
 flat in vec3 v_shape;
 flat in vec3 v_dash;
 flat in vec4 v_color;
+in vec4 v_smooth_color;
 out vec4 frag;
 float box(float lo, float hi, float c) {
   return clamp(min(hi, c + 0.5) - max(lo, c - 0.5), 0.0, 1.0);
@@ -140,14 +143,17 @@ void main() {
         coverage = box(-hw, hw, min(capsule(s, p, lo0, hi0), capsule(s, p, lo1, hi1)));
       }
     }
-  } else {
+  } else if (kind < 3.5) {
     float dist = length(v_local);
     float r = v_shape.x;
     float w = v_shape.y;
     coverage = w > 0.0 ? box(r - w, r + w, dist) : box(-r, r, dist);
+  } else {
+    coverage = box(-v_shape.y, v_shape.y, v_local.y);  // a strip: across only
   }
   if (coverage <= 0.0) discard;
-  frag = v_color * coverage;  // premultiplied, for ONE, ONE_MINUS_SRC_ALPHA
+  // premultiplied, for ONE, ONE_MINUS_SRC_ALPHA
+  frag = (kind < 3.5 ? v_color : v_smooth_color) * coverage;
 }
 )";
 

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <vector>
+
 namespace loopscope {
 namespace {
 
@@ -10,6 +14,22 @@ DrawList page(double w, double h) {
   l.width = w;
   l.height = h;
   return l;
+}
+
+// A trail as render/scene/scene_draw_list.cpp draws it: `pieces` pieces of `step` points
+// along x from (10, 10), each a round-capped line of `width`, lighter from piece to piece.
+void add_trail(DrawList* l, int pieces, double step, double width, uint8_t alpha = 255) {
+  for (int k = 0; k < pieces; ++k) {
+    const auto c = static_cast<uint8_t>(k * 200 / pieces);
+    l->add(line_shape({10 + step * k, 10}, {10 + step * (k + 1), 10},
+                      solid_stroke(Color{c, 100, 50, alpha}, width, true)));
+  }
+}
+
+bool same_vertices(const GlBatch& a, const GlBatch& b) {
+  return a.vertices.size() == b.vertices.size() &&
+         std::memcmp(a.vertices.data(), b.vertices.data(), a.vertices.size() * sizeof(GlVertex)) ==
+             0;
 }
 
 TEST(GlBatch, OneQuadPerSegmentCircleAndRectangleFillWithItsPixelGeometry) {
@@ -135,6 +155,127 @@ TEST(GlBatch, AnOutlinedFillNeedsNoRim) {
   EXPECT_FLOAT_EQ(b.vertices[0].x, 10.0f);
   EXPECT_FLOAT_EQ(b.vertices[0].y, 10.0f);
   EXPECT_EQ(b.vertices[3].kind, static_cast<float>(GlShapeKind::kRoundSegment));
+}
+
+TEST(GlBatch, ATrailOfSubPixelPiecesIsOneStripWithAHalfDiscAtEachEnd) {
+  DrawList l = page(100, 50);
+  for (int k = 0; k < 16; ++k) {  // 16 pieces of 0.3 px in one colour, along x
+    l.add(line_shape({10 + 0.3 * k, 10}, {10 + 0.3 * (k + 1), 10},
+                     solid_stroke(Color::rgb(0x0072B2), 6.0, true)));
+  }
+  GlBatch strip, pieces;
+  build_gl_batch(l, 1.0, &strip);
+  GlBatchOptions one_by_one;
+  one_by_one.trail_strips = false;
+  build_gl_batch(l, 1.0, &pieces, one_by_one);
+  EXPECT_EQ(pieces.vertices.size(), 16u * 6u);
+  // A half disc, one quad along the whole trail (every point between lies on it), a half
+  // disc.
+  ASSERT_EQ(strip.vertices.size(), 3u * 6u);
+  EXPECT_EQ(strip.vertices[0].kind, static_cast<float>(GlShapeKind::kCircle));
+  EXPECT_FLOAT_EQ(strip.vertices[0].a, 3.0f) << "the cap: a disc of the half width";
+  for (size_t k = 0; k < 6; ++k) {  // its half behind the start, the other's beyond the end
+    EXPECT_LE(strip.vertices[k].x, 10.0f);
+    EXPECT_GE(strip.vertices[12 + k].x, static_cast<float>(10 + 0.3 * 16));
+  }
+  const GlVertex& start = strip.vertices[6];
+  const GlVertex& end = strip.vertices[7];
+  EXPECT_EQ(start.kind, static_cast<float>(GlShapeKind::kStrip));
+  EXPECT_FLOAT_EQ(start.b, 3.0f);
+  EXPECT_FLOAT_EQ(start.x, 10.0f);
+  EXPECT_FLOAT_EQ(end.x, static_cast<float>(10 + 0.3 * 16));
+  EXPECT_FLOAT_EQ(std::abs(start.v), 3.0f + 0.6f) << "across: the half width and the fringe";
+  EXPECT_EQ(strip.vertices[12].kind, static_cast<float>(GlShapeKind::kCircle));
+}
+
+TEST(GlBatch, AFadingStripCarriesItsColourAtEachPoint) {
+  DrawList l = page(100, 50);
+  add_trail(&l, 16, 0.3, 6.0);  // red from 0 to 187, oldest first
+  GlBatch b;
+  build_gl_batch(l, 1.0, &b);
+  ASSERT_GE(b.vertices.size(), 3u * 6u);
+  EXPECT_LT(b.vertices.size(), 16u * 6u / 2);
+  EXPECT_LT(b.vertices[0].r, b.vertices[b.vertices.size() - 1].r) << "tail disc paler";
+  EXPECT_EQ(b.vertices[b.vertices.size() - 1].r, 187) << "the head: the newest piece's";
+  for (size_t q = 1; q + 1 < b.vertices.size() / 6; ++q) {
+    const GlVertex& start = b.vertices[6 * q];
+    if (start.kind != static_cast<float>(GlShapeKind::kStrip)) continue;
+    EXPECT_LE(start.r, b.vertices[6 * q + 1].r) << "the colour runs along each quad";
+  }
+}
+
+TEST(GlBatch, PiecesOfAPixelOrMoreAreBatchedAsBeforeOneByOne) {
+  // The paper's network and the golden frames: trail pieces of several pixels.
+  DrawList l = page(100, 50);
+  add_trail(&l, 8, 2.0, 3.0);
+  add_trail(&l, 8, 1.0, 3.0);  // exactly a pixel: not under it
+  GlBatch a, b;
+  build_gl_batch(l, 1.0, &a);
+  GlBatchOptions one_by_one;
+  one_by_one.trail_strips = false;
+  build_gl_batch(l, 1.0, &b, one_by_one);
+  EXPECT_EQ(a.vertices.size(), 16u * 6u);
+  EXPECT_TRUE(same_vertices(a, b));
+}
+
+TEST(GlBatch, OnlyOpaqueSolidRoundCappedChainedPiecesOfOneWidthJoinAStrip) {
+  GlBatchOptions one_by_one;
+  one_by_one.trail_strips = false;
+  const auto unchanged = [&](const DrawList& l) {
+    GlBatch a, b;
+    build_gl_batch(l, 1.0, &a);
+    build_gl_batch(l, 1.0, &b, one_by_one);
+    return same_vertices(a, b);
+  };
+  DrawList translucent = page(50, 50);
+  add_trail(&translucent, 8, 0.3, 3.0, 128);
+  EXPECT_TRUE(unchanged(translucent)) << "translucent pieces blend where they overlap";
+  DrawList gaps = page(50, 50);
+  for (int k = 0; k < 8; ++k) {
+    gaps.add(line_shape({10.0 + k, 10}, {10.5 + k, 10}, solid_stroke(Color::rgb(0), 3.0, true)));
+  }
+  EXPECT_TRUE(unchanged(gaps)) << "pieces that do not meet";
+  DrawList widths = page(50, 50);
+  for (int k = 0; k < 8; ++k) {
+    widths.add(line_shape({10 + 0.3 * k, 10}, {10 + 0.3 * (k + 1), 10},
+                          solid_stroke(Color::rgb(0), 2.0 + k, true)));
+  }
+  EXPECT_TRUE(unchanged(widths)) << "pieces of different widths";
+  DrawList butt = page(50, 50);
+  for (int k = 0; k < 8; ++k) {
+    butt.add(line_shape({10 + 0.3 * k, 10}, {10 + 0.3 * (k + 1), 10},
+                        solid_stroke(Color::rgb(0), 3.0, false)));
+  }
+  EXPECT_TRUE(unchanged(butt)) << "butt caps";
+}
+
+TEST(GlBatch, AStripTurnsAtAMitreWhereItBendsALittleAndAtADiscWhereItTurnsACorner) {
+  DrawList l = page(100, 100);
+  const Stroke s = solid_stroke(Color::rgb(0x0072B2), 4.0, true);
+  // 10 px right in pieces of 0.5 px, then 10 px bending 20 degrees down, then 10 px down.
+  Point at{10, 10};
+  const auto leg = [&](double dx, double dy) {
+    for (int k = 0; k < 20; ++k) {
+      const Point next{at.x + dx * 0.5, at.y + dy * 0.5};
+      l.add(line_shape(at, next, s));
+      at = next;
+    }
+  };
+  leg(1, 0);
+  leg(std::cos(0.349), std::sin(0.349));
+  leg(0, 1);
+  GlBatch b;
+  build_gl_batch(l, 1.0, &b);
+  // Disc, quad, quad (a mitre between them), disc at the corner, quad, disc.
+  ASSERT_EQ(b.vertices.size(), 6u * 6u);
+  const GlShapeKind kinds[6] = {GlShapeKind::kCircle, GlShapeKind::kStrip, GlShapeKind::kStrip,
+                                GlShapeKind::kCircle, GlShapeKind::kStrip, GlShapeKind::kCircle};
+  for (size_t q = 0; q < 6; ++q) EXPECT_EQ(b.vertices[6 * q].kind, static_cast<float>(kinds[q]));
+  // The mitre: the first quad's end corners are the second's start corners, exactly.
+  EXPECT_EQ(b.vertices[6 + 1].x, b.vertices[12 + 0].x);
+  EXPECT_EQ(b.vertices[6 + 1].y, b.vertices[12 + 0].y);
+  EXPECT_EQ(b.vertices[6 + 2].x, b.vertices[12 + 5].x);
+  EXPECT_EQ(b.vertices[6 + 2].y, b.vertices[12 + 5].y);
 }
 
 }  // namespace

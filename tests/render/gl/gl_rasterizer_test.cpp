@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
+#include <vector>
+
 #include "render/cairo/cairo_canvas.h"
 #include "render/draw/font.h"
 #include "tests/render/golden_image.h"
@@ -95,6 +99,103 @@ TEST_F(GlRasterizerTest, AgreesWithCairoWithinTolerance) {
   // Both anti-alias by coverage, GL with a box filter, Cairo exactly: edges differ a little.
   EXPECT_LT(d.max_channel_rms, 6.0);
   EXPECT_LT(d.bad_fraction, 0.005);
+}
+
+// A trail at city zoom: pieces of 0.3 px, 5 px wide (as at 1080p), oldest first, fading
+// from `faded` towards the vehicle's colour: 8 px right, 6 px down, then back up over itself
+// (a vehicle turning back), in 64 x 48 pixels. *line: the same path as one polyline.
+DrawList city_trail(Color faded, DrawList* line) {
+  DrawList l;
+  l.width = 64;
+  l.height = 48;
+  const Color head = Color::rgb(0x0072B2);
+  std::vector<Point> points{{20, 20}};
+  const auto leg = [&](double dx, double dy, int n) {
+    for (int k = 0; k < n; ++k) points.push_back({points.back().x + dx, points.back().y + dy});
+  };
+  leg(0.3, 0, 27);
+  leg(0, 0.3, 20);
+  leg(0, -0.3, 12);
+  const size_t n = points.size() - 1;
+  for (size_t k = 0; k < n; ++k) {
+    const double f = static_cast<double>(k) / static_cast<double>(n - 1);
+    const auto mix = [f](uint8_t a, uint8_t b) {
+      return static_cast<uint8_t>(std::lround(a + f * (b - a)));
+    };
+    const Color c{mix(faded.r, head.r), mix(faded.g, head.g), mix(faded.b, head.b), 255};
+    l.add(line_shape(points[k], points[k + 1], solid_stroke(c, 5.0, true)));
+  }
+  *line = l;
+  line->commands.clear();
+  PathShape p;
+  p.points = points;
+  p.stroke = solid_stroke(head, 5.0, true);
+  line->add(p);
+  return l;
+}
+
+struct TrailImages {
+  RgbaImage strip, pieces;
+  size_t strip_vertices = 0, pieces_vertices = 0;
+};
+
+TrailImages draw_trail(GlRasterizer& gl, const DrawList& list) {
+  TrailImages t;
+  GlBatchOptions one_by_one;
+  one_by_one.trail_strips = false;
+  GlBatch batch;
+  build_gl_batch(list, 1.0, &batch);
+  t.strip_vertices = batch.vertices.size();
+  EXPECT_TRUE(gl.draw(batch, &t.strip).ok());
+  build_gl_batch(list, 1.0, &batch, one_by_one);
+  t.pieces_vertices = batch.vertices.size();
+  EXPECT_TRUE(gl.draw(batch, &t.pieces).ok());
+  return t;
+}
+
+// How much of the pixel the trail covers, from its green (the trail's is 0x72, white's 255).
+double coverage(const RgbaImage& image, int x, int y) {
+  return (255.0 - image.at(x, y)[1]) / (255.0 - 0x72);
+}
+
+TEST_F(GlRasterizerTest, ATrailsStripCoversWhatItsPathCoversAndItsPiecesCoverAtLeastThat) {
+  DrawList line;
+  const TrailImages t = draw_trail(*gl_, city_trail(Color::rgb(0x0072B2), &line));
+  EXPECT_LT(t.strip_vertices * 4, t.pieces_vertices);
+  // The exact coverage of the path: Cairo's stroke of it as one polyline. The strip is as
+  // close to it as GL is to Cairo (docs/rendering.md "Golden images"; where the trail turns
+  // back over itself its two strips blend their fringes twice), and closer than the pieces.
+  FontSet fonts;
+  ASSERT_TRUE(load_font_set(std::string(LOOPSCOPE_ASSET_DIR) + "/fonts", &fonts).ok());
+  CairoCanvas cairo(fonts);
+  cairo.rasterize(line, 1.0);
+  const testing::ImageDifference d = testing::compare_images(t.strip, cairo.rgba(), 64);
+  ASSERT_TRUE(d.same_size);
+  EXPECT_LT(d.max_channel_rms, 6.0);
+  EXPECT_LT(d.bad_fraction, 0.01);
+  const testing::ImageDifference pieces = testing::compare_images(t.pieces, cairo.rgba(), 64);
+  EXPECT_LT(d.max_channel_rms, pieces.max_channel_rms);
+  EXPECT_LE(d.bad_pixels, pieces.bad_pixels);
+  // The pieces blend their overlapping fringes again and again, so they cover the same
+  // pixels and the edge ones more: never less than the strip.
+  for (int y = 0; y < t.strip.height; ++y) {
+    for (int x = 0; x < t.strip.width; ++x) {
+      EXPECT_EQ(coverage(t.strip, x, y) > 0, coverage(t.pieces, x, y) > 0) << x << ", " << y;
+      EXPECT_GE(coverage(t.pieces, x, y), coverage(t.strip, x, y) - 0.02) << x << ", " << y;
+    }
+  }
+}
+
+TEST_F(GlRasterizerTest, AFadingTrailsStripIsItsPiecesWithinTheGlToCairoTolerance) {
+  DrawList line;
+  const TrailImages t = draw_trail(*gl_, city_trail(Color::rgb(0xE0EEF8), &line));
+  EXPECT_LT(t.strip_vertices * 2, t.pieces_vertices);
+  const testing::ImageDifference d = testing::compare_images(t.strip, t.pieces, 64);
+  ASSERT_TRUE(d.same_size);
+  // The pieces' compounded fringes and their colour steps against the strip's exact edge
+  // and interpolated colour: as GL and Cairo differ (docs/rendering.md "Golden images").
+  EXPECT_LT(d.max_channel_rms, 6.0);
+  EXPECT_LT(d.bad_fraction, 0.01);
 }
 
 TEST_F(GlRasterizerTest, SameListTwiceGivesTheSameBytes) {
