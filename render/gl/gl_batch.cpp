@@ -408,9 +408,9 @@ const PathShape* trail_piece(const DrawCommand& command, double scale) {
   if (!p || p->points.size() != 2 || p->closed || p->fill.visible()) return nullptr;
   const Stroke& s = p->stroke;
   if (!s.round_caps || !s.dash.empty() || s.color.a != 255 || s.width <= 0.0) return nullptr;
-  const double length =
-      std::hypot(p->points[1].x - p->points[0].x, p->points[1].y - p->points[0].y);
-  return length * scale < kStripPieceMaxPx ? p : nullptr;
+  const double dx = (p->points[1].x - p->points[0].x) * scale;
+  const double dy = (p->points[1].y - p->points[0].y) * scale;
+  return dx * dx + dy * dy < kStripPieceMaxPx * kStripPieceMaxPx ? p : nullptr;
 }
 
 // The end of the run of trail pieces from commands[first]: each starting where the one

@@ -40,7 +40,8 @@ bool segment_fits(const std::vector<StripPoint>& p, size_t a, size_t c, double t
     const StripPoint& q = p[i];
     const double t =
         length2 > 0 ? std::clamp(((q.x - A.x) * dx + (q.y - A.y) * dy) / length2, 0.0, 1.0) : 0.0;
-    if (std::hypot(q.x - (A.x + t * dx), q.y - (A.y + t * dy)) > tolerance_px) return false;
+    const double ex = q.x - (A.x + t * dx), ey = q.y - (A.y + t * dy);
+    if (ex * ex + ey * ey > tolerance_px * tolerance_px) return false;
     if (std::abs(q.r - (A.r + t * (B.r - A.r))) > colour_tolerance ||
         std::abs(q.g - (A.g + t * (B.g - A.g))) > colour_tolerance ||
         std::abs(q.b - (A.b + t * (B.b - A.b))) > colour_tolerance) {
