@@ -103,6 +103,7 @@ void BatchBuilder::segment(Px a, Px b, double half_width, bool round, Color colo
   v.dash_on = static_cast<float>(dash_on);
   v.dash_off = static_cast<float>(dash_off);
   v.dash_offset = static_cast<float>(dash_offset);
+  if (v.dash_on > 0) out_->ranges.back().dashed = true;
   const double ux = len > 0 ? dx / len : 1.0, uy = len > 0 ? dy / len : 0.0;
   // Butt caps end at the segment's ends: only the filter's half pixel lies beyond them.
   const double e_along = (round ? half_width : 0.0) + kFringe;

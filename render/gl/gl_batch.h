@@ -52,6 +52,7 @@ struct GlVertex {
 struct GlDrawRange {
   size_t first = 0, count = 0;
   bool clipped = false;
+  bool dashed = false;  // some vertex has dashes (the shader without them is cheaper)
   int clip_x = 0, clip_y = 0, clip_width = 0, clip_height = 0;  // pixels, y downwards
 };
 

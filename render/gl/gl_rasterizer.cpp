@@ -104,7 +104,10 @@ void main() {
 // Coverage is the box filter of the shape: the length of [lo, hi] inside the pixel's
 // one-pixel window about c, across (and along, for butt caps) the stroke. The pixel's
 // position in the shape's frame comes interpolated (v_local), so this is all per pixel.
-constexpr const char* kFragmentShader = R"(#version 330 core
+// Compiled twice, with DASHES and without: llvmpipe shades every branch of a pixel block
+// under a mask, so the dashes' arithmetic costs every pixel of every shape (at city scale
+// an eighth of a frame's time) unless the range has no dashes (GlDrawRange::dashed).
+constexpr const char* kFragmentShader = R"(
 in vec2 v_local;
 flat in vec3 v_shape;
 flat in vec3 v_dash;
@@ -128,9 +131,12 @@ void main() {
     float p = v_local.y;
     float len = v_shape.x;
     float hw = v_shape.y;
+#ifdef DASHES
     if (v_dash.x <= 0.0) {
+#endif
       coverage = kind < 1.5 ? box(0.0, len, s) * box(-hw, hw, p)
                             : box(-hw, hw, capsule(s, p, 0.0, len));
+#ifdef DASHES
     } else {
       // The dashes nearest s (the one it is in or follows, and the next) within [0, len].
       float period = v_dash.x + v_dash.y;
@@ -143,6 +149,7 @@ void main() {
         coverage = box(-hw, hw, min(capsule(s, p, lo0, hi0), capsule(s, p, lo1, hi1)));
       }
     }
+#endif
   } else if (kind < 3.5) {
     float dist = length(v_local);
     float r = v_shape.x;
@@ -161,8 +168,10 @@ void main() {
 
 struct GlRasterizer::Impl {
   GlApi gl;
-  GLuint program = 0, vao = 0, vbo = 0, fbo = 0, colour = 0;
-  GLint viewport_uniform = -1;
+  // [0]: without dashes, [1]: with (kFragmentShader).
+  GLuint programs[2] = {0, 0};
+  GLint viewport_uniforms[2] = {-1, -1};
+  GLuint vao = 0, vbo = 0, fbo = 0, colour = 0;
   int fbo_width = 0, fbo_height = 0;
   int max_side = 0;
   GlBatch batch;  // reused between frames
@@ -180,7 +189,9 @@ struct GlRasterizer::Impl {
     if (fbo) gl.DeleteFramebuffers(1, &fbo);
     if (vbo) gl.DeleteBuffers(1, &vbo);
     if (vao) gl.DeleteVertexArrays(1, &vao);
-    if (program) gl.DeleteProgram(program);
+    for (GLuint program : programs) {
+      if (program) gl.DeleteProgram(program);
+    }
   }
 
   Status compile(GLenum type, const char* source, GLuint* out);
@@ -191,7 +202,8 @@ struct GlRasterizer::Impl {
   // The framebuffer's pixels as straight RGBA; `background` says whether any can be
   // translucent.
   Status read_back(int width, int height, Color background, RgbaImage* out);
-  Status build_program();
+  Status build_program(bool dashes, GLuint* program, GLint* viewport_uniform);
+  Status build_programs();
   Status ensure_framebuffer(int width, int height);
   Status check(const char* what);
 };
@@ -222,28 +234,39 @@ Status GlRasterizer::Impl::compile(GLenum type, const char* source, GLuint* out)
   return Status::Ok();
 }
 
-Status GlRasterizer::Impl::build_program() {
+Status GlRasterizer::Impl::build_program(bool dashes, GLuint* program, GLint* viewport_uniform) {
   GLuint vs = 0, fs = 0;
   if (Status s = compile(GL_VERTEX_SHADER, kVertexShader, &vs); !s.ok()) return s;
-  if (Status s = compile(GL_FRAGMENT_SHADER, kFragmentShader, &fs); !s.ok()) {
+  const std::string fragment =
+      std::string("#version 330 core\n") + (dashes ? "#define DASHES\n" : "") + kFragmentShader;
+  if (Status s = compile(GL_FRAGMENT_SHADER, fragment.c_str(), &fs); !s.ok()) {
     gl.DeleteShader(vs);
     return s;
   }
-  program = gl.CreateProgram();
-  gl.AttachShader(program, vs);
-  gl.AttachShader(program, fs);
-  gl.LinkProgram(program);
+  *program = gl.CreateProgram();
+  gl.AttachShader(*program, vs);
+  gl.AttachShader(*program, fs);
+  gl.LinkProgram(*program);
   gl.DeleteShader(vs);
   gl.DeleteShader(fs);
   GLint ok = 0;
-  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+  gl.GetProgramiv(*program, GL_LINK_STATUS, &ok);
   if (!ok) {
     char log[2048] = "";
-    gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
+    gl.GetProgramInfoLog(*program, sizeof log, nullptr, log);
     return Status::IoError(std::string("OpenGL: the shaders do not link: ") + log);
   }
-  viewport_uniform = gl.GetUniformLocation(program, "viewport");
+  *viewport_uniform = gl.GetUniformLocation(*program, "viewport");
+  return Status::Ok();
+}
 
+Status GlRasterizer::Impl::build_programs() {
+  for (int dashes = 0; dashes < 2; ++dashes) {
+    if (Status s = build_program(dashes == 1, &programs[dashes], &viewport_uniforms[dashes]);
+        !s.ok()) {
+      return s;
+    }
+  }
   gl.GenVertexArrays(1, &vao);
   gl.BindVertexArray(vao);
   gl.GenBuffers(1, &vbo);
@@ -288,7 +311,7 @@ Status GlRasterizer::create(GlContext& context, std::unique_ptr<GlRasterizer>* o
   std::unique_ptr<GlRasterizer> r(new GlRasterizer());
   Impl& d = *r->impl_;
   if (Status s = d.gl.load(context); !s.ok()) return s;
-  if (Status s = d.build_program(); !s.ok()) return s;
+  if (Status s = d.build_programs(); !s.ok()) return s;
   GLint renderbuffer = 0, viewport[2] = {0, 0};
   d.gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
   d.gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
@@ -323,8 +346,12 @@ void GlRasterizer::Impl::draw_ranges(const GlBatch& b, bool clear) {
     gl.Clear(GL_COLOR_BUFFER_BIT);
   }
 
-  gl.UseProgram(program);
-  gl.Uniform2f(viewport_uniform, static_cast<float>(b.width), static_cast<float>(b.height));
+  for (int dashes = 0; dashes < 2; ++dashes) {
+    gl.UseProgram(programs[dashes]);
+    gl.Uniform2f(viewport_uniforms[dashes], static_cast<float>(b.width),
+                 static_cast<float>(b.height));
+  }
+  int in_use = 1;
   gl.BindVertexArray(vao);
   gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
   gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(b.vertices.size() * sizeof(GlVertex)),
@@ -339,6 +366,11 @@ void GlRasterizer::Impl::draw_ranges(const GlBatch& b, bool clear) {
       gl.Scissor(range.clip_x, range.clip_y, range.clip_width, range.clip_height);
     } else {
       gl.Disable(GL_SCISSOR_TEST);
+    }
+    const int wanted = range.dashed ? 1 : 0;
+    if (wanted != in_use) {
+      gl.UseProgram(programs[wanted]);
+      in_use = wanted;
     }
     gl.DrawArrays(GL_TRIANGLES, static_cast<GLint>(range.first), static_cast<GLsizei>(range.count));
   }

@@ -198,6 +198,35 @@ TEST_F(GlRasterizerTest, AFadingTrailsStripIsItsPiecesWithinTheGlToCairoToleranc
   EXPECT_LT(d.bad_fraction, 0.01);
 }
 
+TEST_F(GlRasterizerTest, TheShaderWithoutDashesDrawsTheSameBytesAsTheOneWith) {
+  // The sampler's undashed shapes and a city trail's strip, alone (a range without dashes)
+  // and with a dashed line off the image (the same range, drawn by the shader with dashes).
+  DrawList plain = sampler();
+  std::erase_if(plain.commands, [](const DrawCommand& c) {
+    const auto* p = std::get_if<PathShape>(&c);
+    return p && !p->stroke.dash.empty();
+  });
+  DrawList line;
+  for (const DrawCommand& c : city_trail(Color::rgb(0xE0EEF8), &line).commands) plain.add(c);
+  DrawList dashed = plain;
+  PathShape off;
+  off.points = {{-50, -50}, {-20, -50}};
+  off.stroke = solid_stroke(Color::rgb(0), 2);
+  off.stroke.dash = {3, 2};
+  dashed.add(off);
+  GlBatch a, b;
+  build_gl_batch(plain, 2.0, &a);
+  build_gl_batch(dashed, 2.0, &b);
+  ASSERT_EQ(a.ranges.size(), 1u);
+  ASSERT_EQ(b.ranges.size(), 1u);
+  EXPECT_FALSE(a.ranges[0].dashed);
+  EXPECT_TRUE(b.ranges[0].dashed);
+  RgbaImage without, with;
+  ASSERT_TRUE(gl_->draw(a, &without).ok());
+  ASSERT_TRUE(gl_->draw(b, &with).ok());
+  EXPECT_TRUE(without == with);
+}
+
 TEST_F(GlRasterizerTest, SameListTwiceGivesTheSameBytes) {
   RgbaImage a, b;
   ASSERT_TRUE(gl_->rasterize(sampler(), 1.5, &a).ok());
