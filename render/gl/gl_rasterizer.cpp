@@ -123,41 +123,38 @@ float capsule(float s, float p, float lo, float hi) {
 }
 void main() {
   float kind = v_shape.z;
-  float coverage;
-  if (kind < 0.5) {
-    coverage = v_local.x;
-  } else if (kind < 2.5) {
-    float s = v_local.x;
-    float p = v_local.y;
-    float len = v_shape.x;
-    float hw = v_shape.y;
+  float s = v_local.x;
+  float p = v_local.y;
+  float a = v_shape.x;  // a segment's length, a circle's radius
+  float b = v_shape.y;  // a segment's or strip's half width, a ring's
+  // Every kind but a fill is factor * box(lo, hi, x), chosen without branches: llvmpipe
+  // shades every branch of a pixel block anyway, so one box for all costs least. A
+  // segment: across (x = p) times along (butt caps), or the distance to the segment
+  // (round caps); a circle: the distance to its centre (the capsule of no length); a
+  // strip: across.
+  bool circle = kind > 2.5 && kind < 3.5;
+  bool ring = circle && b > 0.0;
+  float x = kind < 1.5 || kind > 3.5 ? p : capsule(s, p, 0.0, kind < 2.5 ? a : 0.0);
+  float lo = ring ? a - b : (circle ? -a : -b);
+  float hi = ring ? a + b : (circle ? a : b);
+  float factor = kind < 1.5 ? box(0.0, a, s) : 1.0;
+  float coverage = kind < 0.5 ? v_local.x : factor * box(lo, hi, x);
 #ifdef DASHES
-    if (v_dash.x <= 0.0) {
-#endif
-      coverage = kind < 1.5 ? box(0.0, len, s) * box(-hw, hw, p)
-                            : box(-hw, hw, capsule(s, p, 0.0, len));
-#ifdef DASHES
+  if (kind > 0.5 && kind < 2.5 && v_dash.x > 0.0) {
+    // The dashes nearest s (the one it is in or follows, and the next) within [0, len].
+    float len = a;
+    float hw = b;
+    float period = v_dash.x + v_dash.y;
+    float start = floor((v_dash.z + s) / period) * period - v_dash.z;
+    float lo0 = max(start, 0.0), hi0 = min(start + v_dash.x, len);
+    float lo1 = max(start + period, 0.0), hi1 = min(start + period + v_dash.x, len);
+    if (kind < 1.5) {
+      coverage = min(box(lo0, hi0, s) + box(lo1, hi1, s), 1.0) * box(-hw, hw, p);
     } else {
-      // The dashes nearest s (the one it is in or follows, and the next) within [0, len].
-      float period = v_dash.x + v_dash.y;
-      float start = floor((v_dash.z + s) / period) * period - v_dash.z;
-      float lo0 = max(start, 0.0), hi0 = min(start + v_dash.x, len);
-      float lo1 = max(start + period, 0.0), hi1 = min(start + period + v_dash.x, len);
-      if (kind < 1.5) {
-        coverage = min(box(lo0, hi0, s) + box(lo1, hi1, s), 1.0) * box(-hw, hw, p);
-      } else {
-        coverage = box(-hw, hw, min(capsule(s, p, lo0, hi0), capsule(s, p, lo1, hi1)));
-      }
+      coverage = box(-hw, hw, min(capsule(s, p, lo0, hi0), capsule(s, p, lo1, hi1)));
     }
-#endif
-  } else if (kind < 3.5) {
-    float dist = length(v_local);
-    float r = v_shape.x;
-    float w = v_shape.y;
-    coverage = w > 0.0 ? box(r - w, r + w, dist) : box(-r, r, dist);
-  } else {
-    coverage = box(-v_shape.y, v_shape.y, v_local.y);  // a strip: across only
   }
+#endif
   if (coverage <= 0.0) discard;
   // premultiplied, for ONE, ONE_MINUS_SRC_ALPHA
   frag = (kind < 3.5 ? v_color : v_smooth_color) * coverage;
