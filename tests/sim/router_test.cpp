@@ -278,6 +278,15 @@ TEST(Router, LandmarksGiveDijkstrasAnswersWithNoThroughNodes) {
   expect_same_answers(g, 5, 400, 20);
 }
 
+// A network whose first `zones` nodes are zone centroids (no through traffic), as TNTP
+// numbers them.
+Network with_zones(std::string name, std::vector<Node> nodes, std::vector<Arc> arcs, int zones) {
+  NetworkExtras extras;
+  extras.no_through.assign(nodes.size(), 0);
+  for (int z = 0; z < zones; ++z) extras.no_through[static_cast<size_t>(z)] = 1;
+  return Network(std::move(name), std::move(nodes), std::move(arcs), extras);
+}
+
 // As TNTP sets are made: zone centroids 0..39 (no through traffic) tied to a few road nodes by
 // near-free connectors, which would be shortcuts if they could be passed.
 Network zones_with_connectors() {
@@ -296,10 +305,7 @@ Network zones_with_connectors() {
       arcs.push_back({v, z, 0.01});
     }
   }
-  NetworkExtras extras;
-  extras.no_through.assign(nodes.size(), 0);
-  for (int z = 0; z < zones; ++z) extras.no_through[z] = 1;
-  return Network("zones", nodes, arcs, extras);
+  return with_zones("zones", std::move(nodes), std::move(arcs), zones);
 }
 
 TEST(Router, LandmarksGiveDijkstrasAnswersWithCentroidConnectors) {
@@ -351,10 +357,7 @@ Network grid_with_free_connectors() {
       arcs.push_back({v, z, 0.0});
     }
   }
-  NetworkExtras extras;
-  extras.no_through.assign(nodes.size(), 0);
-  for (int z = 0; z < zones; ++z) extras.no_through[z] = 1;
-  return Network("grid zones", nodes, arcs, extras);
+  return with_zones("grid zones", std::move(nodes), std::move(arcs), zones);
 }
 
 TEST(Router, ZoneToZoneQueriesAreExactAndBoundedThroughTheConnectors) {
