@@ -287,7 +287,9 @@ void Router::relax_astar(int u, double du) {
   const uint32_t stamp = stamp_;
   for (int a = network_.first_out(u); a < network_.first_out(u + 1); ++a) {
     const int v = network_.head(a);
-    if (excluded_stamp_[v] == stamp) continue;
+    // The source keeps no predecessor, as in Dijkstra (settled first, never updated): a
+    // zero-time arc back into it (a zone's free connectors) would otherwise be a tie.
+    if (excluded_stamp_[v] == stamp || v == source_) continue;
     const double nd = du + network_.travel(a);
     if (seen_stamp_[v] != stamp) {
       const double h = lower_bound(v);

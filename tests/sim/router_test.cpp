@@ -388,6 +388,22 @@ TEST(Router, ZoneToZoneQueriesAreExactAndBoundedThroughTheConnectors) {
   EXPECT_LT(settled_alt * 7, settled_plain) << settled_alt << " settled, against " << settled_plain;
 }
 
+TEST(Router, AZeroTimeArcBackIntoTheSourceIsNoTie) {
+  // Zone 0 tied to road node 1 by free connectors both ways; 1 -> 2 -> 3. Relaxing 1 finds
+  // 0 again at time 0, its own distance: the source must keep no predecessor (the sanitizer
+  // suite caught a read of the predecessor's distance at index -1 here).
+  const Network g =
+      with_zones("free", std::vector<Node>(4),
+                 {{0, 1, 0.0}, {1, 0, 0.0}, {1, 2, 1.0}, {2, 1, 1.0}, {2, 3, 1.0}, {3, 2, 1.0}}, 1);
+  const Landmarks landmarks(g, g.node_count());
+  Router plain(g), alt(g, &landmarks);
+  std::vector<int> a, b;
+  ASSERT_TRUE(plain.shortest_path(0, 3, {}, &a));
+  ASSERT_TRUE(alt.shortest_path(0, 3, {}, &b));
+  EXPECT_EQ(a, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(b, a);
+}
+
 TEST(Router, ALandmarkAtAZoneBoundsNoTripFromAnotherZone) {
   // Zones L (0), s (1) and d (4); road nodes X (2) and Y (3). L ties to X, s to X and Y, d to Y.
   // L reaches s (a route may end at a zone) but never d (it would have to pass s), while s
