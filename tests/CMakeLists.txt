@@ -21,7 +21,11 @@ function(loopscope_add_tests name dir)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main loopscope_options
                                         loopscope_test_paths)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Mesa's shader cache off: tests write nothing to ~/.cache, and no cache-writer thread is
+  # still running when a sanitizer build's leak check stops the process at exit (it crashed
+  # LeakSanitizer's tracer after a GL test had passed).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endfunction()
 
 loopscope_add_tests(base_tests sim/base loopscope_base)
