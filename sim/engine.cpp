@@ -367,10 +367,14 @@ void Engine::Impl::schedule_start() {
   for (size_t i = 0; i < vehicles.size(); ++i) {
     schedule(vehicles[i].depart_s, Kind::kDepart, static_cast<int>(i));
   }
-  departure_order.resize(vehicles.size());
-  for (size_t i = 0; i < vehicles.size(); ++i) departure_order[i] = static_cast<int>(i);
-  std::stable_sort(departure_order.begin(), departure_order.end(),
-                   [&](int a, int b) { return vehicles[a].depart_s < vehicles[b].depart_s; });
+  // Only planning ahead reads the departure order, and only on two or more route threads.
+  departure_order.clear();
+  if (route_threads >= 2) {
+    departure_order.resize(vehicles.size());
+    for (size_t i = 0; i < vehicles.size(); ++i) departure_order[i] = static_cast<int>(i);
+    std::stable_sort(departure_order.begin(), departure_order.end(),
+                     [&](int a, int b) { return vehicles[a].depart_s < vehicles[b].depart_s; });
+  }
   departed = planned_ahead = 0;
   for (size_t k = 0; k < scenario->false_reports.size(); ++k) {
     schedule(scenario->false_reports[k].t, Kind::kFalseReport, static_cast<int>(k));
