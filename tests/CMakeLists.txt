@@ -28,7 +28,8 @@ function(loopscope_add_tests name dir)
                        PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endfunction()
 
-loopscope_add_tests(base_tests sim/base loopscope_base)
+find_package(ZLIB REQUIRED)  # gzip files read back and made by hand in the tests
+loopscope_add_tests(base_tests sim/base loopscope_base ZLIB::ZLIB)
 loopscope_add_tests(sim_tests sim loopscope_sim loopscope_sim_io)  # fixtures from the generator
 loopscope_add_tests(sim_io_tests sim/io loopscope_sim_io)
 loopscope_add_tests(sweep_tests sim/sweep loopscope_sweep loopscope_sim_io)
@@ -36,7 +37,6 @@ loopscope_add_tests(replay_tests replay loopscope_replay)
 
 # The golden-image harness and the shared render fixtures (tests/render/*.h) serve every
 # render test binary.
-find_package(ZLIB REQUIRED)
 add_library(render_test_support STATIC render/golden_image.cpp)
 target_link_libraries(render_test_support PUBLIC loopscope_png GTest::gtest
                                           PRIVATE loopscope_options loopscope_test_paths)

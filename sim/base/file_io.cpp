@@ -6,10 +6,13 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <system_error>
+#include <thread>
 #include <utility>
 
 #include <zlib.h>
@@ -167,18 +170,37 @@ FileCompression compression_for_path(const std::string& path) {
                                                                          : FileCompression::kNone;
 }
 
+// kGzip mode: one deflate stream. Each full buffer is compressed and written on a thread of
+// its own while the caller fills the next one (compressing a city trace takes as long as
+// running the simulation), and the last one on the caller's thread. The stream sees the same
+// buffers in the same order either way, so the bytes do not depend on the thread.
 struct AtomicFile::Gzip {
   z_stream stream{};
-  std::string out;
   bool ready = false;
+  std::string out;  // compressed bytes not yet written
+
+  // The thread's hand-off: one buffer waiting at most, so the file holds about two buffers'
+  // worth of memory.
+  std::thread worker;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::string waiting;
+  bool has_waiting = false;
+  bool busy = false;  // the worker is compressing a buffer it took
+  bool stopping = false;
+  int fd = -1;    // the temporary file (AtomicFile::open)
+  int error = 0;  // the worker's first failure, read once it is idle
+
   Gzip() {
     // 15 + 16: a gzip header and trailer around the deflate data.
     ready = deflateInit2(&stream, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8,
                          Z_DEFAULT_STRATEGY) == Z_OK;
   }
   ~Gzip() {
+    stop();
     if (ready) deflateEnd(&stream);
   }
+
   // Compresses `in` (all of it) into `out`; with `last`, ends the member. False on a zlib error.
   bool deflate_all(std::string_view in, bool last) {
     if (!ready) return false;
@@ -196,6 +218,59 @@ struct AtomicFile::Gzip {
     } while (stream.avail_out == 0 || (last && rc != Z_STREAM_END));
     return true;
   }
+  // Compresses `in` and writes what comes out to fd: 0 or the errno.
+  int compress_and_write(std::string_view in, bool last) {
+    if (!deflate_all(in, last)) return EIO;
+    const int err = write_all(fd, out);
+    out.clear();
+    return err;
+  }
+
+  // Hands a full buffer to the worker (started on the first), waiting while it still has one
+  // queued. `*buffer` is left empty.
+  void hand_off(std::string* buffer) {
+    std::unique_lock lock(mutex);
+    if (!worker.joinable()) worker = std::thread([this] { run(); });
+    changed.wait(lock, [&] { return !has_waiting; });
+    waiting.swap(*buffer);
+    buffer->clear();
+    has_waiting = true;
+    changed.notify_all();
+  }
+  // Waits until the worker has written all it was given; its first error, or 0.
+  int idle() {
+    std::unique_lock lock(mutex);
+    changed.wait(lock, [&] { return !has_waiting && !busy; });
+    return error;
+  }
+  void stop() {
+    {
+      std::lock_guard lock(mutex);
+      stopping = true;
+    }
+    changed.notify_all();
+    if (worker.joinable()) worker.join();
+  }
+  void run() {
+    std::string taken;
+    std::unique_lock lock(mutex);
+    for (;;) {
+      changed.wait(lock, [&] { return has_waiting || stopping; });
+      if (stopping) return;  // finished (nothing waits) or discarded (the file is dropped)
+      taken.swap(waiting);
+      has_waiting = false;
+      busy = true;
+      changed.notify_all();
+      const bool skip = error != 0;  // after a failure the file is lost anyway
+      lock.unlock();
+      const int err = skip ? 0 : compress_and_write(taken, /*last=*/false);
+      taken.clear();
+      lock.lock();
+      if (err != 0 && error == 0) error = err;
+      busy = false;
+      changed.notify_all();
+    }
+  }
 };
 
 AtomicFile::AtomicFile(std::string path, FileCompression compression)
@@ -208,6 +283,7 @@ AtomicFile::~AtomicFile() { discard(); }
 Status AtomicFile::open() {
   fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd_ < 0) return write_error(path_, last_error());
+  if (gzip_) gzip_->fd = fd_;
   return Status::Ok();
 }
 
@@ -220,9 +296,14 @@ void AtomicFile::write(std::string_view bytes) {
 void AtomicFile::drain(bool last) {
   if (gzip_ && fd_ >= 0 && error_ == 0) {
     // buffer_ holds at most about kFlushBytes, well under zlib's 4 GiB avail_in.
-    if (!gzip_->deflate_all(buffer_, last)) error_ = EIO;
+    if (!last) {
+      gzip_->hand_off(&buffer_);
+      return;
+    }
+    error_ = gzip_->idle();
+    if (error_ == 0) error_ = gzip_->compress_and_write(buffer_, /*last=*/true);
     buffer_.clear();
-    std::swap(buffer_, gzip_->out);
+    return;
   }
   if (fd_ >= 0 && error_ == 0 && !buffer_.empty()) error_ = write_all(fd_, buffer_);
   buffer_.clear();
@@ -251,6 +332,7 @@ Status AtomicFile::commit() {
 
 void AtomicFile::discard() {
   if (fd_ < 0 && !finished_) return;
+  if (gzip_) gzip_->stop();  // it may still be writing to fd_
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
   finished_ = false;

@@ -59,8 +59,9 @@ enum class FileCompression { kNone, kGzip };
 FileCompression compression_for_path(const std::string& path);
 
 // A file written piece by piece: the bytes are buffered and go to the temporary file
-// (compressed first in kGzip mode); the first failed write is kept and reported by
-// commit(). Not thread-safe.
+// (compressed first in kGzip mode, on a thread of the file's own while the next buffer
+// fills); the first failed write is kept and reported by commit(). Not thread-safe: one
+// caller thread.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path, FileCompression compression = FileCompression::kNone);

@@ -353,6 +353,13 @@ TEST(FullDisk, RunTraceReportsItAndLeavesNoFile) {
   EXPECT_NE(r.err.find("cannot write " + trace.string() + ": File too large"), std::string::npos)
       << r.err;
   EXPECT_TRUE(files_in(dir).empty());
+  // A gzip trace of 7 MB of lines: whole buffers fail on the compressing thread.
+  const fs::path gz = dir / "t.jsonl.gz";
+  r = run_with_file_limit(16, "run --config 4 --vehicles 500 --trace " + gz.string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot write " + gz.string() + ": File too large"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(files_in(dir).empty());
   r = run_loopscope("run --config 4 --trace /proc/loopscope_no/t.jsonl");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("cannot write /proc/loopscope_no/t.jsonl: No such file or directory"),

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <zlib.h>
+
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "tests/sim/base/folder_test.h"
 
@@ -81,6 +84,100 @@ TEST_F(FileIo, AnUnfinishedFileLeavesNothingBehind) {
   EXPECT_EQ(EntryCount(), 0u);
   AtomicFile discarded(Path("out2"));
   ASSERT_TRUE(discarded.open().ok());
+  discarded.discard();
+  EXPECT_EQ(EntryCount(), 0u);
+  EXPECT_FALSE(discarded.commit().ok());
+}
+
+// Pieces of `size` bytes of numbered text lines, each distinct.
+std::vector<std::string> TextPieces(int count, size_t size) {
+  std::vector<std::string> pieces;
+  for (int k = 0; k < count; ++k) {
+    std::string piece;
+    for (int line = 0; piece.size() < size; ++line) {
+      piece += "{\"piece\":" + std::to_string(k) + ",\"line\":" + std::to_string(line) + "}\n";
+    }
+    piece.resize(size);
+    pieces.push_back(std::move(piece));
+  }
+  return pieces;
+}
+
+// One gzip member of `pieces`, deflated one piece at a time on this thread, as the file's
+// stream sees them when each piece is a whole buffer (1 MiB).
+std::string GzipOnOneThread(const std::vector<std::string>& pieces) {
+  z_stream z{};
+  EXPECT_EQ(deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY),
+            Z_OK);
+  std::string out;
+  const auto deflate_piece = [&](std::string_view in, int flush) {
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
+    z.avail_in = static_cast<uInt>(in.size());
+    int rc = Z_OK;
+    do {
+      char chunk[1 << 16];
+      z.next_out = reinterpret_cast<Bytef*>(chunk);
+      z.avail_out = sizeof chunk;
+      rc = deflate(&z, flush);
+      out.append(chunk, sizeof chunk - z.avail_out);
+    } while (z.avail_out == 0 || (flush == Z_FINISH && rc != Z_STREAM_END));
+  };
+  for (const std::string& piece : pieces) deflate_piece(piece, Z_NO_FLUSH);
+  deflate_piece("", Z_FINISH);
+  deflateEnd(&z);
+  return out;
+}
+
+std::string Gunzip(const std::string& path) {
+  gzFile in = gzopen(path.c_str(), "rb");
+  EXPECT_NE(in, nullptr);
+  std::string text;
+  char buf[1 << 16];
+  for (int got; (got = gzread(in, buf, sizeof buf)) > 0;)
+    text.append(buf, static_cast<size_t>(got));
+  gzclose(in);
+  return text;
+}
+
+TEST_F(FileIo, AGzipFileOfManyBuffersHasTheBytesOfOneThreadsStream) {
+  // Whole buffers go to the compressing thread while the next fills: the same stream in the
+  // same order as compressing them here one after the other.
+  const std::vector<std::string> pieces = TextPieces(6, size_t{1} << 20);
+  AtomicFile file(Path("t.jsonl.gz"), FileCompression::kGzip);
+  ASSERT_TRUE(file.open().ok());
+  std::string all;
+  for (const std::string& piece : pieces) {
+    file.write(piece);
+    all += piece;
+  }
+  ASSERT_TRUE(file.commit().ok());
+  EXPECT_TRUE(Slurp(Path("t.jsonl.gz")) == GzipOnOneThread(pieces));
+  EXPECT_TRUE(Gunzip(Path("t.jsonl.gz")) == all);
+  EXPECT_EQ(file.bytes_written(), static_cast<int64_t>(all.size()));
+}
+
+TEST_F(FileIo, AGzipFileWrittenInRaggedPiecesReadsBackInOrder) {
+  AtomicFile file(Path("t.gz"), FileCompression::kGzip);
+  ASSERT_TRUE(file.open().ok());
+  std::string all;
+  for (const std::string& piece : TextPieces(40, 123457)) {  // buffers end inside pieces
+    file.write(piece);
+    all += piece;
+  }
+  ASSERT_TRUE(file.commit().ok());
+  EXPECT_TRUE(Gunzip(Path("t.gz")) == all);
+}
+
+TEST_F(FileIo, AnUnfinishedGzipFileWithBuffersInFlightLeavesNothingBehind) {
+  {
+    AtomicFile file(Path("t.gz"), FileCompression::kGzip);
+    ASSERT_TRUE(file.open().ok());
+    for (const std::string& piece : TextPieces(5, size_t{1} << 20)) file.write(piece);
+  }
+  EXPECT_EQ(EntryCount(), 0u);
+  AtomicFile discarded(Path("u.gz"), FileCompression::kGzip);
+  ASSERT_TRUE(discarded.open().ok());
+  for (const std::string& piece : TextPieces(3, size_t{1} << 20)) discarded.write(piece);
   discarded.discard();
   EXPECT_EQ(EntryCount(), 0u);
   EXPECT_FALSE(discarded.commit().ok());
