@@ -73,8 +73,15 @@ class TimelineBuilder {
     const TraceHeader& h = t_.header_;
     const size_t n = h.scenario.vehicles.size();
     blocked_at_.assign(n, {});
-    known_.assign(n, {});
-    for (VehicleMemory& m : known_) m.reset(h.config.mechanisms.memory.capacity);
+    // Only a capacity's evictions need each vehicle's O_i replayed as the engine keeps it;
+    // without one a learn or a forget is the change itself.
+    const int capacity = h.config.mechanisms.memory.capacity;
+    if (capacity > 0) {
+      known_.assign(n, {});
+      for (VehicleMemory& m : known_) m.reset(capacity);
+    }
+    shared_broadcasts_ = !h.receive_events && capacity <= 0;
+    if (shared_broadcasts_) t_.broadcasts_received_.assign(n, 0);
     remembers_.assign(n, 0);
     hears_.assign(n, 0);
     for (size_t i = 0; i < n; ++i) {
@@ -94,8 +101,10 @@ class TimelineBuilder {
       // Without receive lines (only the paper's channel allows that), every unfinished vehicle
       // with comm but the sender receives a report (docs/model.md, "Rules": Delivery); with
       // them, their receive lines say who.
-      if (!h.receive_events && e.type != EventType::kRefute) {
-        for (int j = 0; j < static_cast<int>(known_.size()); ++j) {
+      if (shared_broadcasts_ && e.type != EventType::kRefute) {
+        t_.broadcasts_.push_back({e.t, e.node, e.vehicle});
+      } else if (!h.receive_events && e.type != EventType::kRefute) {
+        for (int j = 0; j < static_cast<int>(remembers_.size()); ++j) {
           if (j != e.vehicle && !finished_[static_cast<size_t>(j)] && h.traces_vehicle(j) &&
               hears_[static_cast<size_t>(j)]) {
             remember(j, e.node, e.t);
@@ -144,6 +153,9 @@ class TimelineBuilder {
       case EventType::kFinish:
         t_.finishes_.push_back(e.t);
         finished_[static_cast<size_t>(i)] = 1;
+        if (shared_broadcasts_ && receives_broadcasts(i)) {
+          t_.broadcasts_received_[static_cast<size_t>(i)] = broadcast_count();
+        }
         push(i, e.t, kInf, last.from, e.node, VehiclePhase::kFinished);
         break;
       case EventType::kReroute:
@@ -155,7 +167,12 @@ class TimelineBuilder {
         remember(i, e.node, e.t);
         break;
       case EventType::kForget:
-        if (known_[static_cast<size_t>(i)].forget(e.node)) memory_.push({e.t, e.node, false}, i);
+        // Without a capacity's copy of O_i the drop is recorded as it stands (memory_at drops
+        // only what is there, as forget() would).
+        if (known_.empty() ? remembers_[static_cast<size_t>(i)] != 0
+                           : known_[static_cast<size_t>(i)].forget(e.node)) {
+          memory_.push(Timeline::MemoryChange(e.t, e.node, false, broadcast_count()), i);
+        }
         break;
       default:  // the messages (above), obstacle windows, lost and rejected reports
         break;
@@ -164,6 +181,13 @@ class TimelineBuilder {
 
   void finish() {
     const size_t n = open_.size();
+    if (shared_broadcasts_) {  // those still on the road heard every report
+      for (size_t i = 0; i < n; ++i) {
+        if (!finished_[i] && receives_broadcasts(static_cast<int>(i))) {
+          t_.broadcasts_received_[i] = broadcast_count();
+        }
+      }
+    }
     for (size_t i = 0; i < n; ++i) segments_.push(open_[i], static_cast<int>(i));
     segments_.group_into(n, &t_.segments_, &t_.segment_begin_);
     plans_.group_into(n, &t_.plans_, &t_.plan_begin_);
@@ -197,10 +221,18 @@ class TimelineBuilder {
   // lines of the trace.
   void remember(int i, int node, double t) {
     if (!remembers_[static_cast<size_t>(i)]) return;
-    const int evicted = known_[static_cast<size_t>(i)].learn(node, t, 1.0, -1);
-    memory_.push({t, node, true}, i);
-    if (evicted >= 0) memory_.push({t, evicted, false}, i);
+    const int evicted =
+        known_.empty() ? -1 : known_[static_cast<size_t>(i)].learn(node, t, 1.0, -1);
+    memory_.push(Timeline::MemoryChange(t, node, true, broadcast_count()), i);
+    if (evicted >= 0) memory_.push(Timeline::MemoryChange(t, evicted, false, broadcast_count()), i);
   }
+  // Who gets a report without a receive line (docs/model.md, "Rules": Delivery): every
+  // unfinished vehicle with comm and memory whose lines are traced, but the sender.
+  bool receives_broadcasts(int i) const {
+    return remembers_[static_cast<size_t>(i)] && hears_[static_cast<size_t>(i)] &&
+           t_.header_.traces_vehicle(i);
+  }
+  uint32_t broadcast_count() const { return static_cast<uint32_t>(t_.broadcasts_.size()); }
   void blocked_change(double t, int delta) {
     const int now = (t_.blocked_n_.empty() ? 0 : t_.blocked_n_.back()) + delta;
     t_.blocked_t_.push_back(t);
@@ -214,7 +246,8 @@ class TimelineBuilder {
   Staging<Timeline::MemoryChange> memory_;
   Staging<double> reroutes_;
   std::vector<std::vector<int>> blocked_at_;
-  std::vector<VehicleMemory> known_;     // O_i so far
+  std::vector<VehicleMemory> known_;     // O_i so far, with a capacity only
+  bool shared_broadcasts_ = false;       // Timeline::Broadcast
   std::vector<char> remembers_, hears_;  // per vehicle: its configuration's memory and comm
   std::vector<char> finished_;
 };
@@ -297,24 +330,47 @@ std::span<const int> Timeline::route_at(int vehicle, double t) const {
   return std::span<const int>(route_nodes_).subspan(p.begin + offset, p.size - offset);
 }
 
+void Timeline::apply_memory_change(double t, int node, bool learned,
+                                   std::vector<MemoryEntry>* out) const {
+  auto at = std::lower_bound(out->begin(), out->end(), node,
+                             [](const MemoryEntry& e, int n) { return e.node < n; });
+  const bool there = at != out->end() && at->node == node;
+  if (learned && there) {
+    at->learned_s = t;
+  } else if (learned) {
+    out->insert(at, {node, t});
+  } else if (there) {
+    out->erase(at);
+  }
+}
+
 void Timeline::memory_entries_at(int vehicle, double t, std::vector<MemoryEntry>* out) const {
   const auto first = memory_.begin() + static_cast<std::ptrdiff_t>(memory_begin_[vehicle]);
   const auto last = memory_.begin() + static_cast<std::ptrdiff_t>(memory_begin_[vehicle + 1]);
   auto end =
       std::upper_bound(first, last, t, [](double x, const MemoryChange& a) { return x < a.t; });
-  out->clear();
-  for (auto it = first; it != end; ++it) {
-    auto at = std::lower_bound(out->begin(), out->end(), it->node,
-                               [](const MemoryEntry& e, int node) { return e.node < node; });
-    const bool there = at != out->end() && at->node == it->node;
-    if (it->learned && there) {
-      at->learned_s = it->t;
-    } else if (it->learned) {
-      out->insert(at, {it->node, it->t});
-    } else if (there) {
-      out->erase(at);
-    }
+  // The shared reports it received up to t, merged with its own changes in trace order.
+  size_t heard = 0;
+  if (!broadcasts_received_.empty()) {
+    const auto b_end = broadcasts_.begin() + broadcasts_received_[static_cast<size_t>(vehicle)];
+    heard =
+        static_cast<size_t>(std::upper_bound(broadcasts_.begin(), b_end, t,
+                                             [](double x, const Broadcast& b) { return x < b.t; }) -
+                            broadcasts_.begin());
   }
+  out->clear();
+  size_t k = 0;
+  const auto hear_upto = [&](size_t stop) {
+    for (; k < stop; ++k) {
+      const Broadcast& b = broadcasts_[k];
+      if (b.sender != vehicle) apply_memory_change(b.t, b.node, true, out);
+    }
+  };
+  for (auto it = first; it != end; ++it) {
+    hear_upto(std::min<size_t>(heard, it->broadcasts_before));
+    apply_memory_change(it->t, it->node, it->learned != 0, out);
+  }
+  hear_upto(heard);
 }
 
 void Timeline::memory_at(int vehicle, double t, std::vector<int>* out) const {

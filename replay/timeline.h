@@ -4,7 +4,8 @@
 // handful of binary searches away (replay/state.h puts them together).
 //
 // Built in one streaming pass over the trace; memory grows with the vehicles, segments,
-// route changes and memory insertions, never with the text.
+// route changes and memory insertions, never with the text. Reports that reach every
+// hearing vehicle (a trace without receive lines) are kept once for all of them.
 
 #include <cstdint>
 #include <functional>
@@ -105,10 +106,29 @@ class Timeline {
   };
   // A change of O_i: learned (new or again) or dropped (forget, or a capacity's eviction).
   struct MemoryChange {
+    MemoryChange(double t_, int node_, bool learned_, uint32_t broadcasts_before_)
+        : t(t_),
+          node(node_),
+          learned(learned_ ? 1 : 0),
+          broadcasts_before(broadcasts_before_ & 0x7fffffffu) {}
+    MemoryChange() = default;
+    double t = 0.0;
+    int node = -1;
+    uint32_t learned : 1 = 0;
+    // With shared broadcasts (below): how many came before it in the trace, which orders
+    // the vehicle's own changes among them exactly (ties in t included). 16 bytes in all;
+    // 2^31 reports would take 32 GiB as Broadcasts first.
+    uint32_t broadcasts_before : 31 = 0;
+  };
+  // A report every hearing vehicle but its sender received (a trace without receive lines,
+  // so only the paper's channel, and no memory capacity): kept once, not once per vehicle,
+  // so a city trace of 100,000 vehicles and hundreds of reports does not need gigabytes.
+  struct Broadcast {
     double t;
     int node;
-    bool learned;
+    int sender;
   };
+  void apply_memory_change(double t, int node, bool learned, std::vector<MemoryEntry>* out) const;
   std::string path_;
   TraceHeader header_;
   std::optional<TraceSummary> summary_;
@@ -123,6 +143,10 @@ class Timeline {
   std::vector<size_t> plan_begin_;
   std::vector<MemoryChange> memory_;
   std::vector<size_t> memory_begin_;
+  std::vector<Broadcast> broadcasts_;  // in trace order
+  // Per vehicle: how many of broadcasts_ it received (those before it finished; 0 when it
+  // does not hear or remember, or its lines are not traced). Empty: no shared broadcasts.
+  std::vector<uint32_t> broadcasts_received_;
   std::vector<double> vehicle_reroutes_;  // t of each recalculation
   std::vector<size_t> vehicle_reroute_begin_;
   std::vector<int> route_nodes_;

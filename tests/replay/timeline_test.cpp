@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/config.h"
 #include "tests/replay/replay_test_support.h"
 
 namespace loopscope {
@@ -97,6 +98,48 @@ TEST(Timeline, AVehicleWithoutMemoryKnowsNothingAndLoadErrorsPassThrough) {
   EXPECT_FALSE(bad.ok());
   EXPECT_NE(bad.message().find("move_no_arc.jsonl:9: move: no arc 1->3"), std::string::npos)
       << bad.message();
+}
+
+// Without receive lines a report is kept once for all who heard it, and each vehicle's own
+// learns and forgets are ordered among the reports; with them, each receive is the vehicle's
+// own change. Both must give every vehicle the same memory at every moment (expiry makes
+// forget lines, the confirmation policy reports again what is known).
+TEST(Timeline, ReportsKeptOnceGiveEveryVehicleTheMemoryItsReceiveLinesGive) {
+  Scenario s = testing::paper_draw(60, 12, Pattern::kLeftRight, 0);
+  // Departures spread out, so that later reports find earlier vehicles finished (they hear
+  // no more) and others not yet on the road (they do).
+  for (size_t k = 0; k < s.vehicles.size(); ++k)
+    s.vehicles[k].depart_s = 4.0 * static_cast<double>(k);
+  for (MemoryPolicy policy : {MemoryPolicy::kPersistent, MemoryPolicy::kConfirmation}) {
+    SCOPED_TRACE(static_cast<int>(policy));
+    Config c = config_by_id(6);
+    c.mechanisms.memory.policy = policy;
+    c.mechanisms.memory.delta_s = 20.0;
+    const std::string with = testing::scratch_path("shared_with.jsonl");
+    const std::string without = testing::scratch_path("shared_without.jsonl");
+    testing::write_trace(testing::default_network(), s, c, with, /*receive_events=*/true);
+    testing::write_trace(testing::default_network(), s, c, without, /*receive_events=*/false);
+    Timeline a, b;
+    ASSERT_TRUE(Timeline::load(with, &a).ok());
+    ASSERT_TRUE(Timeline::load(without, &b).ok());
+    ASSERT_GT(a.counters_at(a.end_s()).messages, 5);
+    std::vector<Timeline::MemoryEntry> ma, mb;
+    int compared = 0, known = 0;
+    for (double t = 0.0; t <= a.end_s() + 1.0; t += 0.25) {
+      for (int i = 0; i < a.vehicle_count(); ++i) {
+        a.memory_entries_at(i, t, &ma);
+        b.memory_entries_at(i, t, &mb);
+        ASSERT_EQ(ma.size(), mb.size()) << "vehicle " << i << " t " << t;
+        for (size_t k = 0; k < ma.size(); ++k) {
+          EXPECT_EQ(ma[k].node, mb[k].node);
+          EXPECT_EQ(ma[k].learned_s, mb[k].learned_s);
+        }
+        ++compared;
+        known += ma.empty() ? 0 : 1;
+      }
+    }
+    EXPECT_GT(known, compared / 10);  // most of the comparisons are of memories that hold
+  }
 }
 
 }  // namespace
