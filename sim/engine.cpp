@@ -206,6 +206,7 @@ struct Engine::Impl {
 
   void prefetch_recalculations(int message, double t);
   void plan_departures_ahead();
+  void plan_free_flow_ahead(size_t first);
 
   bool defers(const Vehicle& v) const { return deferred_learning && v.comm && v.remembers; }
   bool shares(const Vehicle& v) const { return shared_memory && defers(v); }
@@ -461,7 +462,9 @@ RunMetrics Engine::Impl::results() {
   if (!all_finished) finish_at_horizon(config->horizon_s);
   result.end_s = all_finished ? last_event_t : config->horizon_s;
   result.vehicles.reserve(vehicles.size());
-  for (Vehicle& v : vehicles) {
+  for (size_t i = 0; i < vehicles.size(); ++i) {
+    if (i % kDeparturesAhead == 0) plan_free_flow_ahead(i);
+    Vehicle& v = vehicles[i];
     const double free_flow =
         v.free_flow_s >= 0 ? v.free_flow_s : free_flow_s(v.source, v.destination);
     v.metrics.detour_s = v.metrics.travel_s - free_flow;
@@ -561,6 +564,21 @@ void Engine::Impl::plan_departures_ahead() {
     prefetched.push_back({v.source, v.destination, {}});
   }
   planned_ahead = end;
+  routes.prefetch(prefetched, route_threads);
+}
+
+// The free-flow times results() has still to find (vehicles whose first plan avoided what
+// they knew), for the next kDeparturesAhead vehicles from `first`: independent queries with
+// nothing excluded, found on the route threads; the cache answers exactly, so the times are
+// the same on any number of threads.
+void Engine::Impl::plan_free_flow_ahead(size_t first) {
+  if (route_threads < 2) return;
+  prefetched.clear();
+  const size_t end = std::min(vehicles.size(), first + kDeparturesAhead);
+  for (size_t k = first; k < end; ++k) {
+    const Vehicle& v = vehicles[k];
+    if (v.free_flow_s < 0) prefetched.push_back({v.source, v.destination, {}});
+  }
   routes.prefetch(prefetched, route_threads);
 }
 

@@ -355,8 +355,8 @@ TEST_F(EngineOnDefaultNetwork, MemoryReducesLoopsOnThePaperScenario) {
 
 TEST(Engine, ACityRunGivesTheSameEventsOnAnyNumberOfRouteThreads) {
   // 2,500 nodes: the engine plans with landmarks and trees, learns reports in batches and
-  // plans a report's recalculations and the next 256 departures' first plans ahead on the
-  // route threads.
+  // plans a report's recalculations, the next 256 departures' first plans and the free-flow
+  // times at the end ahead on the route threads.
   GridGeneratorOptions grid;
   grid.columns = grid.rows = 50;
   const Network g = generate_grid_network(grid);
@@ -385,6 +385,12 @@ TEST(Engine, ACityRunGivesTheSameEventsOnAnyNumberOfRouteThreads) {
       ASSERT_EQ(a.events[k].excluded, b.events[k].excluded) << k;
     }
     EXPECT_EQ(ma.mean_travel_s, mb.mean_travel_s);
+    // Detours need each vehicle's free-flow time, which the end of a run finds ahead on the
+    // route threads for those whose first plan avoided something.
+    ASSERT_EQ(ma.vehicles.size(), mb.vehicles.size());
+    for (size_t v = 0; v < ma.vehicles.size(); ++v) {
+      ASSERT_EQ(ma.vehicles[v].detour_s, mb.vehicles[v].detour_s) << "vehicle " << v;
+    }
     reroutes += static_cast<int>(a.of(EventType::kReroute).size());
   }
   EXPECT_GT(reroutes, 100) << "too few recalculations to prove much";
