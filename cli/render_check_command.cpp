@@ -4,10 +4,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "cli/command_line.h"
 #include "cli/exit_code.h"
 #include "cli/frame_job.h"
 #include "cli/render_command.h"
@@ -169,9 +169,7 @@ int render_check_command(const RenderCheckOptions& o) {
   if (Status s = job_of(m, dir, &job); !s.ok()) return fail(s.prefixed(o.manifest + ": "));
   if (Status s = check_source(m, job, o.manifest); !s.ok()) return fail(s);
   if (Status s = check_frame_list(m, job, o.manifest); !s.ok()) return fail(s);
-  const int workers = o.threads > 0
-                          ? o.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = threads_or_cores(o.threads);
   int bad = -1;
   RgbaImage actual;
   Sha256Digest got{};

@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <iostream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -261,11 +260,6 @@ void fill_sequence_job(const RenderFramesOptions& o, const SequenceData& d, cons
   job->options_json = sequence_options_json(o, d.story);
 }
 
-int worker_count(int threads) {
-  return threads > 0 ? threads
-                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
 }  // namespace
 
 Status render_frames_job(const RenderFramesOptions& o, const std::string& command, bool story,
@@ -301,7 +295,7 @@ int render_frames_command(const RenderFramesOptions& o) {
   ProgressLine progress(!o.quiet);
   FrameDigests digests(job.count());
   const Status s = write_frame_pngs(
-      d.timeline, d.fonts, d.options, d.plan, worker_count(o.threads), o.out,
+      d.timeline, d.fonts, d.options, d.plan, threads_or_cores(o.threads), o.out,
       [&](int done, int total) { progress.update(done, total); }, &digests);
   if (!s.ok()) return fail(s);
   if (Status m = write_job_manifest(job, digests.digests(), o.out); !m.ok()) return fail(m);
@@ -331,7 +325,7 @@ int render_video_command(const RenderVideoOptions& v) {
   FrameVideoResult result;
   FrameDigests digests(job.count());
   const Status s = write_source_video(
-      job.count(), worker_count(o.threads), job.make_source, video, o.out,
+      job.count(), threads_or_cores(o.threads), job.make_source, video, o.out,
       [&](int done, int total) { progress.update(done, total); }, &result, &digests);
   if (!s.ok()) return fail(s);
   std::cout << "wrote " << o.out << ": " << result.frames << " frames, " << d.options.frame.width

@@ -6,7 +6,6 @@
 #include <functional>
 #include <iostream>
 #include <memory>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -473,9 +472,7 @@ int render_loop_command(const RenderLoopOptions& o) {
   }
   FrameJob job;
   if (Status s = render_loop_job(o, folder_of(o.out), true, &job); !s.ok()) return fail(s);
-  const int workers = o.threads > 0
-                          ? o.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = threads_or_cores(o.threads);
   const VideoOptions video = loop_video_options(o, job);
   ProgressLine progress(!o.quiet);
   const auto on_progress = [&](int done, int total) { progress.update(done, total); };

@@ -1,5 +1,6 @@
 #include "cli/replay_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -7,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/command_line.h"
 #include "cli/exit_code.h"
 #include "replay/clip.h"
 #include "replay/loop_finder.h"
@@ -322,6 +324,7 @@ int loops(const ReplayCommandOptions& o) {
 int verify(const ReplayCommandOptions& o) {
   VerifyOptions options;
   options.rerun = !o.no_rerun;
+  options.threads = threads_or_cores(o.threads);
   VerifyReport r;
   if (Status s = verify_trace(o.trace, options, &r); !s.ok()) return fail(s);
   print_warnings(r.warnings);
@@ -584,6 +587,11 @@ CLI::App* add_replay_command(CLI::App& app, ReplayCommandOptions* o) {
                          "from the header; exit 1 unless both match",
                          o);
   o->verify->add_flag("--no-rerun", o->no_rerun, "Only recompute the summary's metrics");
+  o->verify
+      ->add_option("--threads", o->threads,
+                   "Threads that plan the re-run's recalculations (its events are the same on "
+                   "any number); 0: one per core")
+      ->check(number_range(0, 256));
   o->clip = subcommand(replay, "clip",
                        "Write a smaller valid trace for a time window and/or some vehicles", o);
   o->clip->footer(kClipHelp);

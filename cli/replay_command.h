@@ -18,6 +18,7 @@ struct ReplayCommandOptions {
   double from = 0.0;                                    // events, clip
   double to = std::numeric_limits<double>::infinity();  // events, clip
   bool no_rerun = false;                                // verify
+  int threads = 0;                                      // verify's re-run (0: one per core)
   std::string output;                                   // clip
   std::vector<int> vehicles;                            // clip
   std::string other;                                    // diff: the second trace

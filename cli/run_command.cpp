@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -182,9 +181,7 @@ int run_command(const RunCommandOptions& o) {
     configs.push_back(draw.config(std::stoi(o.config)));
   }
 
-  const int threads = o.threads > 0
-                          ? o.threads
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = threads_or_cores(o.threads);
   Engine engine(network, threads);
   std::vector<RunMetrics> runs;
   for (const Config& c : configs) {

@@ -208,7 +208,7 @@ Status verify_trace(const std::string& path, const VerifyOptions& options, Verif
   RunMetrics rerun;
   if (options.rerun) {
     if (can_rerun(h, &report->rerun_note)) {
-      Engine engine(h.network);
+      Engine engine(h.network, std::max(1, options.threads));
       rerun = engine.run(h.scenario, h.config, &sink);
       sink.finish();
       report->rerun_done = reader.status().ok();

@@ -18,6 +18,7 @@ namespace loopscope {
 struct VerifyOptions {
   bool rerun = true;           // false: the metric check only
   size_t max_mismatches = 20;  // listed per check (all are counted)
+  int threads = 1;             // the re-run's route threads (its events are the same on any)
 };
 
 struct VerifyReport {

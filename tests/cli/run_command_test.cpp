@@ -114,8 +114,12 @@ TEST(RunCommand, OdTripsComeFromTheTripTableAndReplayVerifiesThem) {
   const auto two = run_loopscope(args + " --threads 2");
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_EQ(one.out, two.out) << "the same results on any number of route threads";
-  const auto verify = run_loopscope("replay verify " + trace.string());
-  EXPECT_EQ(verify.exit_code, 0) << verify.out << verify.err;
+  for (const char* threads : {"", " --threads 1", " --threads 3"}) {  // the re-run's
+    const auto verify = run_loopscope("replay verify " + trace.string() + threads);
+    EXPECT_EQ(verify.exit_code, 0) << threads << verify.out << verify.err;
+    EXPECT_NE(verify.out.find("re-run: ok"), std::string::npos) << threads << verify.out;
+  }
+  EXPECT_EQ(run_loopscope("replay verify " + trace.string() + " --threads 300").exit_code, 2);
 }
 
 TEST(RunCommand, BadArgumentsAreUsageErrorsWithExitTwo) {
