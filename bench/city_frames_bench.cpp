@@ -165,10 +165,10 @@ Status stage_rows(const Timeline& timeline, const FontSet& fonts, const FrameSeq
     }
     if (i == 0) {
       std::printf(
-          "frame 0: base %zu shapes; over it %zu shapes, %zu GL vertices (%.1f MB), %zu "
-          "text shapes\n",
+          "frame 0: base %zu shapes; over it %zu shapes, %zu GL vertices (%.1f MB) in %zu draw "
+          "calls, %zu text shapes\n",
           layers.base->commands.size(), layers.shapes.commands.size(), batch.vertices.size(),
-          static_cast<double>(batch.vertices.size() * sizeof(GlVertex)) / 1e6,
+          static_cast<double>(batch.vertices.size() * sizeof(GlVertex)) / 1e6, batch.ranges.size(),
           layers.text.commands.size());
     }
   }

@@ -36,6 +36,7 @@ namespace {
   X(PFNGLGENBUFFERSPROC, GenBuffers)                           \
   X(PFNGLBINDBUFFERPROC, BindBuffer)                           \
   X(PFNGLBUFFERDATAPROC, BufferData)                           \
+  X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                     \
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                     \
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)         \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray) \
@@ -169,6 +170,7 @@ struct GlRasterizer::Impl {
   GLuint programs[2] = {0, 0};
   GLint viewport_uniforms[2] = {-1, -1};
   GLuint vao = 0, vbo = 0, fbo = 0, colour = 0;
+  size_t vbo_capacity = 0;  // bytes of vertex storage the buffer has
   int fbo_width = 0, fbo_height = 0;
   int max_side = 0;
   GlBatch batch;  // reused between frames
@@ -351,8 +353,17 @@ void GlRasterizer::Impl::draw_ranges(const GlBatch& b, bool clear) {
   int in_use = 1;
   gl.BindVertexArray(vao);
   gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
-  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(b.vertices.size() * sizeof(GlVertex)),
-                b.vertices.data(), GL_STREAM_DRAW);
+  // The buffer's storage is kept and grown, never made anew per frame: at city scale a frame
+  // has ~25 MB of vertices, and fresh storage of that size (llvmpipe zeroes and faults it in)
+  // cost a tenth of the frame's time.
+  const size_t bytes = b.vertices.size() * sizeof(GlVertex);
+  if (bytes > vbo_capacity) {
+    vbo_capacity = std::max(bytes, vbo_capacity + vbo_capacity / 2);
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vbo_capacity), nullptr, GL_STREAM_DRAW);
+  }
+  if (bytes > 0) {
+    gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), b.vertices.data());
+  }
   gl.Enable(GL_BLEND);
   gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   for (const GlDrawRange& range : b.ranges) {

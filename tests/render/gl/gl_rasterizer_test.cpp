@@ -11,6 +11,7 @@
 
 #include "render/cairo/cairo_canvas.h"
 #include "render/draw/font.h"
+#include "render/draw/palette.h"
 #include "tests/render/golden_image.h"
 
 namespace loopscope {
@@ -232,6 +233,38 @@ TEST_F(GlRasterizerTest, SameListTwiceGivesTheSameBytes) {
   ASSERT_TRUE(gl_->rasterize(sampler(), 1.5, &a).ok());
   ASSERT_TRUE(gl_->rasterize(sampler(), 1.5, &b).ok());
   EXPECT_TRUE(a == b);
+}
+
+// The vertex buffer is kept between frames and grown when a frame needs more: a frame after
+// a larger one, and a larger one after that, draw what a rasterizer of their own draws.
+TEST_F(GlRasterizerTest, AFrameDrawsTheSameAfterLargerAndSmallerOnes) {
+  DrawList many;
+  many.width = 200;
+  many.height = 120;
+  for (int k = 0; k < 4000; ++k) {  // ~100,000 vertices: past any first buffer
+    const double x = (k * 37) % 190, y = (k * 53) % 110;
+    many.add(line_shape({x, y}, {x + 9, y + 7}, solid_stroke(series_color(k), 1.5, true)));
+  }
+  const DrawList few = sampler();
+  RgbaImage few_alone, many_alone;
+  {
+    std::unique_ptr<GlRasterizer> fresh;
+    ASSERT_TRUE(GlRasterizer::create(*context_, &fresh).ok());
+    ASSERT_TRUE(fresh->rasterize(few, 1.0, &few_alone).ok());
+    std::unique_ptr<GlRasterizer> other;
+    ASSERT_TRUE(GlRasterizer::create(*context_, &other).ok());
+    ASSERT_TRUE(other->rasterize(many, 1.0, &many_alone).ok());
+  }
+  ASSERT_FALSE(few_alone == many_alone);
+  RgbaImage image;
+  for (int round = 0; round < 2; ++round) {
+    ASSERT_TRUE(gl_->rasterize(few, 1.0, &image).ok());
+    EXPECT_TRUE(image == few_alone) << "round " << round;
+    ASSERT_TRUE(gl_->rasterize(many, 1.0, &image).ok());
+    EXPECT_TRUE(image == many_alone) << "round " << round;
+  }
+  ASSERT_TRUE(gl_->rasterize(few, 1.0, &image).ok());
+  EXPECT_TRUE(image == few_alone) << "after the larger frames";
 }
 
 TEST_F(GlRasterizerTest, TransparentBackgroundComesOutAsStraightAlpha) {
