@@ -144,8 +144,11 @@ int network_info_command(const NetworkCommandOptions& o) {
     std::cout << "  components " << components.count() << ", the largest " << largest
               << " nodes (trips are drawn inside it)\n";
   }
-  if (!g.projection().empty()) {
-    std::cout << "  projected from " << g.projection().from << " to " << g.projection().to << "\n";
+  if (const NetworkProjection& p = g.projection(); p.from == p.to && !p.empty()) {
+    // A projected crs in metres is taken as it is: nothing was projected.
+    std::cout << "  coordinates in metres of " << p.to << ", as the file gives them\n";
+  } else if (!p.empty()) {
+    std::cout << "  projected from " << p.from << " to " << p.to << "\n";
   }
   std::cout << "  west boundary " << west.size() << " nodes, east boundary " << east.size()
             << " nodes\n"
