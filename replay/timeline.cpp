@@ -105,8 +105,7 @@ class TimelineBuilder {
         t_.broadcasts_.push_back({e.t, e.node, e.vehicle});
       } else if (!h.receive_events && e.type != EventType::kRefute) {
         for (int j = 0; j < static_cast<int>(remembers_.size()); ++j) {
-          if (j != e.vehicle && !finished_[static_cast<size_t>(j)] && h.traces_vehicle(j) &&
-              hears_[static_cast<size_t>(j)]) {
+          if (j != e.vehicle && !finished_[static_cast<size_t>(j)] && receives_broadcasts(j)) {
             remember(j, e.node, e.t);
           }
         }
