@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <thread>
 
 #include "sim/base/number_text.h"
 
@@ -195,11 +194,6 @@ int parse_loopscope_args(CLI::App& app, int argc, char** argv) {
     return 2;  // every usage error exits 2
   }
   return -1;
-}
-
-int threads_or_cores(int requested) {
-  return requested > 0 ? requested
-                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 }  // namespace loopscope

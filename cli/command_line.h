@@ -31,9 +31,6 @@ std::string unknown_word_message(CLI::App& app, int argc, char** argv);
 // shortest text that reads back as them ("1 to 100", not "1.000000 to 100.000000").
 CLI::Validator number_range(double lo, double hi);
 
-// What a --threads option asks for: `requested`, or one per core when it is 0.
-int threads_or_cores(int requested);
-
 // The candidate nearest to `word` (by edit distance, transpositions counting one) if it is
 // near enough to be a likely typo, else "".
 std::string nearest_word(std::string_view word, const std::vector<std::string>& candidates);

@@ -16,6 +16,7 @@
 #include "render/png/png_io.h"
 #include "render/video/video_decoder.h"
 #include "sim/base/number_text.h"
+#include "sim/base/thread_count.h"
 
 namespace loopscope {
 

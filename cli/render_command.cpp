@@ -30,6 +30,7 @@
 #include "sim/base/file_io.h"
 #include "sim/base/json_text.h"
 #include "sim/base/sha256.h"
+#include "sim/base/thread_count.h"
 
 namespace loopscope {
 

@@ -30,6 +30,7 @@
 #include "sim/base/file_io.h"
 #include "sim/base/json_text.h"
 #include "sim/base/number_text.h"
+#include "sim/base/thread_count.h"
 #include "sim/scenario.h"
 
 namespace loopscope {

@@ -19,6 +19,7 @@
 #include "replay/verify.h"
 #include "sim/base/json_text.h"
 #include "sim/base/number_text.h"
+#include "sim/base/thread_count.h"
 #include "sim/io/trace_format.h"
 #include "sim/node_names.h"
 #include "sim/vehicle_phase.h"

@@ -13,6 +13,7 @@
 
 #include "replay/clip.h"
 #include "sim/base/file_io.h"
+#include "sim/base/thread_count.h"
 #include "sim/engine.h"
 #include "sim/io/trace_format.h"
 #include "sim/io/trace_writer.h"

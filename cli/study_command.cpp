@@ -13,6 +13,7 @@
 #include "cli/render_module_loader.h"
 #include "sim/base/file_io.h"
 #include "sim/base/output_folder.h"
+#include "sim/base/thread_count.h"
 #include "sim/io/network_files.h"
 #include "sim/sweep/runner.h"
 #include "sim/sweep/study.h"
@@ -125,7 +126,7 @@ int study_command(const StudyCommandOptions& o) {
   if (!s.ok()) return report_failure("study", s);
   if (!o.quiet) {
     const int threads =
-        sweep_thread_count(o.threads, static_cast<int64_t>(spec.values.size()) * spec.trials);
+        threads_for_items(o.threads, static_cast<int64_t>(spec.values.size()) * spec.trials);
     std::printf("study: %lld runs on %d thread%s in %.2f s\nwrote %s/study.csv, %s/summary.md\n",
                 static_cast<long long>(spec.run_count()), threads, threads == 1 ? "" : "s", seconds,
                 out.c_str(), out.c_str());

@@ -22,6 +22,7 @@
 #include "cli/seed_option.h"
 #include "sim/base/file_io.h"
 #include "sim/base/input_limits.h"
+#include "sim/base/thread_count.h"
 #include "sim/io/network_files.h"
 #include "sim/sweep/checkpoint.h"
 #include "sim/sweep/output.h"
@@ -274,7 +275,7 @@ void print_summary(const SweepCommandOptions& o, const SweepPlan& plan,
                    const SweepWriteReport& report, const SweepTables& tables, double seconds) {
   const SweepGrid& grid = plan.grid;
   const ShardSpec& shard = plan.run.shard;
-  const int threads = sweep_thread_count(o.threads, shard.cells_in(grid.cell_count()));
+  const int threads = threads_for_items(o.threads, shard.cells_in(grid.cell_count()));
   std::printf(
       "sweep: %lld runs (%s%lld cells x %zu configurations) on %d thread%s in %s (%.0f runs/s)\n",
       static_cast<long long>(report.runs),

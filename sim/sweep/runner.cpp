@@ -5,6 +5,7 @@
 #include <optional>
 #include <thread>
 
+#include "sim/base/thread_count.h"
 #include "sim/config.h"
 #include "sim/engine.h"
 #include "sim/scenario.h"
@@ -75,13 +76,6 @@ class OrderedDelivery {
 
 }  // namespace
 
-int sweep_thread_count(int requested, int64_t cells) {
-  int threads = requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency());
-  if (threads < 1) threads = 1;
-  if (cells < threads) threads = static_cast<int>(cells < 1 ? 1 : cells);
-  return threads;
-}
-
 Status check_sweep_cells(const Network& network, const SweepGrid& grid, uint64_t seed) {
   Scenario scratch;
   for (int64_t c = 0; c < grid.cell_count(); ++c) {
@@ -148,7 +142,7 @@ Status run_sweep(const Network& network, const SweepGrid& grid, const SweepRunOp
     }
   };
 
-  const int threads = sweep_thread_count(options.threads, work);
+  const int threads = threads_for_items(options.threads, work);
   if (threads == 1) {
     worker();
   } else {

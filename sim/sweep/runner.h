@@ -66,7 +66,4 @@ Status check_sweep_cells(const Network& network, const SweepGrid& grid, uint64_t
 Status run_sweep(const Network& network, const SweepGrid& grid, const SweepRunOptions& options,
                  const CellSink& sink);
 
-// The thread count run_sweep uses for `options` and `cells` cells of work.
-int sweep_thread_count(int requested, int64_t cells);
-
 }  // namespace loopscope
