@@ -205,7 +205,7 @@ struct Engine::Impl {
   size_t departed = 0, planned_ahead = 0;
 
   void prefetch_recalculations(int message, double t);
-  void plan_departures_ahead();
+  void plan_departures_ahead(double t);
   void plan_free_flow_ahead(size_t first);
 
   bool defers(const Vehicle& v) const { return deferred_learning && v.comm && v.remembers; }
@@ -549,19 +549,27 @@ void Engine::Impl::sample(double t, const StateSampler& sampler) {
 }
 
 // The first plans of the next departures, found on the route threads (RouteCache::prefetch)
-// before each vehicle asks for its own. A guess: a vehicle that remembers and leaves after
-// the first report will avoid what it knows, so only plans that exclude nothing are found
-// ahead, for vehicles that remember nothing or while nothing has been reported; a wrong guess
-// costs a search, never a different path (the cache answers exactly).
-void Engine::Impl::plan_departures_ahead() {
+// before each vehicle asks for its own. A guess: each avoids what it would avoid if it left
+// now (gather at `t`; with deferred learning a vehicle that has not left already hears every
+// report). A report sent before it leaves changes its plan, and then the guess costs a
+// search, never a different path (the cache answers exactly). Plans with costs (soft memory,
+// partial blockages) are left to the vehicle: the cache does not hold them.
+void Engine::Impl::plan_departures_ahead(double t) {
   const size_t position = departed++;
   if (route_threads < 2 || position < planned_ahead) return;
   const size_t end = std::min(departure_order.size(), position + kDeparturesAhead);
   prefetched.clear();
   for (size_t k = position; k < end; ++k) {
-    const Vehicle& v = vehicles[static_cast<size_t>(departure_order[k])];
-    if (v.remembers && messages > 0) continue;
-    prefetched.push_back({v.source, v.destination, {}});
+    const int j = departure_order[k];
+    const Vehicle& v = vehicles[static_cast<size_t>(j)];
+    if (!v.remembers || messages == 0) {
+      prefetched.push_back({v.source, v.destination, {}});
+      continue;
+    }
+    gather(j, v.source, -1, t);
+    if (query.has_costs()) continue;
+    prefetched.push_back({v.source, v.destination,
+                          std::vector<int>(query.excluded().begin(), query.excluded().end())});
   }
   planned_ahead = end;
   routes.prefetch(prefetched, route_threads);
@@ -583,7 +591,7 @@ void Engine::Impl::plan_free_flow_ahead(size_t first) {
 }
 
 void Engine::Impl::depart(int i, double t) {
-  plan_departures_ahead();
+  plan_departures_ahead(t);
   Vehicle& v = vehicles[i];
   v.status = VehiclePhase::kAtNode;
   // The first plan avoids what the vehicle already knows; if nothing avoids it, it

@@ -355,8 +355,9 @@ TEST_F(EngineOnDefaultNetwork, MemoryReducesLoopsOnThePaperScenario) {
 
 TEST(Engine, ACityRunGivesTheSameEventsOnAnyNumberOfRouteThreads) {
   // 2,500 nodes: the engine plans with landmarks and trees, learns reports in batches and
-  // plans a report's recalculations, the next 256 departures' first plans and the free-flow
-  // times at the end ahead on the route threads.
+  // plans a report's recalculations, the next 256 departures' first plans (those leaving
+  // after reports with what they would avoid now) and the free-flow times at the end ahead
+  // on the route threads.
   GridGeneratorOptions grid;
   grid.columns = grid.rows = 50;
   const Network g = generate_grid_network(grid);
@@ -364,10 +365,11 @@ TEST(Engine, ACityRunGivesTheSameEventsOnAnyNumberOfRouteThreads) {
   spec.vehicles = 400;
   spec.obstacles = 150;
   spec.pattern = Pattern::kRandom;
+  spec.max_depart_s = 600;  // many leave after the first reports
   Scenario s;
   ASSERT_TRUE(generate_scenario(g, spec, 5, &s).ok());
   Engine one(g, 1), three(g, 3);
-  int reroutes = 0;
+  int reroutes = 0, late_departures = 0;
   for (int id : {4, 6}) {
     Config c = config_by_id(id);
     c.horizon_s = 3000;
@@ -392,8 +394,16 @@ TEST(Engine, ACityRunGivesTheSameEventsOnAnyNumberOfRouteThreads) {
       ASSERT_EQ(ma.vehicles[v].detour_s, mb.vehicles[v].detour_s) << "vehicle " << v;
     }
     reroutes += static_cast<int>(a.of(EventType::kReroute).size());
+    if (id == 6) {  // departures that avoid what they heard: planned ahead with exclusions
+      double first_report = -1;
+      for (const auto& r : a.events) {
+        if (first_report < 0 && r.event.type == EventType::kBroadcast) first_report = r.event.t;
+        if (first_report >= 0 && r.event.type == EventType::kDepart) ++late_departures;
+      }
+    }
   }
   EXPECT_GT(reroutes, 100) << "too few recalculations to prove much";
+  EXPECT_GT(late_departures, 100) << "too few departures after a report to prove much";
 }
 
 // Every field of every event as text (doubles in hex: exact), so two runs compare whole.
