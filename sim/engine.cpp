@@ -197,6 +197,8 @@ struct Engine::Impl {
   std::vector<VehicleMemory::Entry> shared_entries;  // a shared O_i's entries, for a plan
   std::vector<VehicleMemory::Learned> batch;
   std::vector<RouteCache::Query> prefetched;
+  std::vector<RouteCache::Query> avoiding_ahead;  // plan_departures_ahead's second round
+  std::vector<int> peeked;
   // Departures in (time, index) order, and how many have left and been planned ahead: the
   // first plans of the next kDeparturesAhead are found on the route threads in one go
   // (plan_departures_ahead).
@@ -289,6 +291,9 @@ struct Engine::Impl {
   void gather(int i, int start, int cause, double t);
   void memory_plan_entries(const Vehicle& v, int cause);
   bool plan(int start, int destination);
+  bool first_plan(int i);
+  // Whether `route` passes a node of `excluded` (ascending).
+  static bool passes_any(const std::vector<int>& route, std::span<const int> excluded);
   bool recalculate(int i, int start, int cause, RerouteReason reason, double t);
   void finish_at_horizon(double horizon);
   double free_flow_s(int source, int destination);
@@ -549,36 +554,50 @@ void Engine::Impl::sample(double t, const StateSampler& sampler) {
 }
 
 // The first plans of the next departures, found on the route threads (RouteCache::prefetch)
-// before each vehicle asks for its own. A guess: each avoids what it would avoid if it left
-// now (gather at `t`; with deferred learning a vehicle that has not left already hears every
-// report). A report sent before it leaves changes its plan, and then the guess costs a
-// search, never a different path (the cache answers exactly). Plans with costs (soft memory,
-// partial blockages) are left to the vehicle: the cache does not hold them.
+// before each vehicle asks for its own (first_plan): their free-flow routes, then the plans
+// of those whose free-flow route passes what they avoid. A guess: each avoids what it would
+// avoid if it left now (gather at `t`; with deferred learning a vehicle that has not left
+// already hears every report). A report sent before it leaves changes its plan, and then
+// the guess costs a search, never a different path (the cache answers exactly). Plans with
+// costs (soft memory, partial blockages) are left to the vehicle: the cache does not hold
+// them.
 void Engine::Impl::plan_departures_ahead(double t) {
   const size_t position = departed++;
   if (route_threads < 2 || position < planned_ahead) return;
   const size_t end = std::min(departure_order.size(), position + kDeparturesAhead);
   prefetched.clear();
+  avoiding_ahead.clear();
   for (size_t k = position; k < end; ++k) {
     const int j = departure_order[k];
     const Vehicle& v = vehicles[static_cast<size_t>(j)];
-    if (!v.remembers || messages == 0) {
-      prefetched.push_back({v.source, v.destination, {}});
-      continue;
+    if (v.remembers && messages > 0) {
+      gather(j, v.source, -1, t);
+      if (query.has_costs()) continue;
+      if (!query.excluded().empty()) {
+        avoiding_ahead.push_back(
+            {v.source, v.destination,
+             std::vector<int>(query.excluded().begin(), query.excluded().end())});
+      }
     }
-    gather(j, v.source, -1, t);
-    if (query.has_costs()) continue;
-    prefetched.push_back({v.source, v.destination,
-                          std::vector<int>(query.excluded().begin(), query.excluded().end())});
+    prefetched.push_back({v.source, v.destination, {}});
   }
   planned_ahead = end;
   routes.prefetch(prefetched, route_threads);
+  prefetched.clear();
+  for (RouteCache::Query& q : avoiding_ahead) {
+    bool reached = false;
+    if (!routes.peek(q.s, q.d, {}, &peeked, &reached) ||
+        (reached && passes_any(peeked, q.excluded))) {
+      prefetched.push_back(std::move(q));
+    }
+  }
+  routes.prefetch(prefetched, route_threads);
 }
 
-// The free-flow times results() has still to find (vehicles whose first plan avoided what
-// they knew), for the next kDeparturesAhead vehicles from `first`: independent queries with
-// nothing excluded, found on the route threads; the cache answers exactly, so the times are
-// the same on any number of threads.
+// The free-flow times results() has still to find (vehicles whose first plan had costs:
+// first_plan found the others'), for the next kDeparturesAhead vehicles from `first`: independent
+// queries with nothing excluded, found on the route threads; the cache answers exactly, so the
+// times are the same on any number of threads.
 void Engine::Impl::plan_free_flow_ahead(size_t first) {
   if (route_threads < 2) return;
   prefetched.clear();
@@ -597,7 +616,7 @@ void Engine::Impl::depart(int i, double t) {
   // The first plan avoids what the vehicle already knows; if nothing avoids it, it
   // plans with no exclusions. Neither is counted as a recalculation.
   gather(i, v.source, -1, t);
-  bool found = plan(v.source, v.destination);
+  bool found = query.has_costs() ? plan(v.source, v.destination) : first_plan(i);
   if (!found && (!query.excluded().empty() || query.has_costs())) {
     query.begin(v.source, v.destination);
     found = plan(v.source, v.destination);
@@ -1010,6 +1029,25 @@ void Engine::Impl::memory_plan_entries(const Vehicle& v, int cause) {
   for (const VehicleMemory::Entry& e : shared_entries) {
     if (e.node != cause) plan_entries.push_back(&e);
   }
+}
+
+// A first plan that costs nothing extra (query.has_costs() is false): the vehicle's
+// free-flow route first, which its detour needs anyway (free_flow_s), and which is also the
+// plan when it passes no node the vehicle avoids: a shortest path that stays inside a part of
+// the network is that part's shortest path, tie for tie (docs/model.md, "Routing"). Only a
+// free-flow route through an avoided node costs a second search.
+bool Engine::Impl::first_plan(int i) {
+  Vehicle& v = vehicles[i];
+  const bool reached = routes.shortest_path(v.source, v.destination, {}, &path);
+  if (reached) v.free_flow_s = path_time_s(path);
+  if (!reached || query.excluded().empty() || !passes_any(path, query.excluded())) return reached;
+  return plan(v.source, v.destination);
+}
+
+bool Engine::Impl::passes_any(const std::vector<int>& route, std::span<const int> excluded) {
+  return std::any_of(route.begin(), route.end(), [&](int node) {
+    return std::binary_search(excluded.begin(), excluded.end(), node);
+  });
 }
 
 bool Engine::Impl::plan(int start, int destination) {

@@ -38,6 +38,23 @@ bool RouteCache::shortest_path(int s, int d, std::span<const int> excluded,
   return found;
 }
 
+bool RouteCache::peek(int s, int d, std::span<const int> excluded, std::vector<int>* path,
+                      bool* found) {
+  make_key(s, d, excluded, &key_);
+  if (key_.size() == 2) {
+    if (const auto tree = trees_.find(s); tree != trees_.end()) {
+      path_in_tree(tree->second, d, path);
+      *found = !path->empty();
+      return true;
+    }
+  }
+  const auto it = entries_.find(key_);
+  if (it == entries_.end()) return false;
+  *path = it->second.path;
+  *found = it->second.found;
+  return true;
+}
+
 void RouteCache::make_key(int s, int d, std::span<const int> excluded,
                           std::vector<int>* key) const {
   key->clear();
@@ -109,12 +126,16 @@ bool RouteCache::path_from_tree(int s, int d, std::vector<int>* path) {
     router_->shortest_path_tree(s, &tree->second);
     tree_nodes_ += n;
   }
-  const std::vector<int>& pred = tree->second;
+  path_in_tree(tree->second, d, path);
+  return true;
+}
+
+// The path to d in a tree of predecessors; empty when the tree does not reach d.
+void RouteCache::path_in_tree(const std::vector<int>& pred, int d, std::vector<int>* path) {
   path->clear();
-  if (pred[static_cast<size_t>(d)] == Router::kUnreached) return true;  // no route: empty path
+  if (pred[static_cast<size_t>(d)] == Router::kUnreached) return;
   for (int v = d; v != -1; v = pred[static_cast<size_t>(v)]) path->push_back(v);
   std::reverse(path->begin(), path->end());
-  return true;
 }
 
 }  // namespace loopscope

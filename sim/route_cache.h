@@ -45,6 +45,11 @@ class RouteCache {
   // give, on any number of threads. Does nothing with one thread.
   void prefetch(std::span<const Query> queries, int threads);
 
+  // The answer when the cache holds it (a kept path, or a tree already built for a query with
+  // nothing excluded), without asking the router or counting a query; false when it does not.
+  // *found: whether d is reached.
+  bool peek(int s, int d, std::span<const int> excluded, std::vector<int>* path, bool* found);
+
   size_t hits() const { return hits_; }
   size_t misses() const { return misses_; }
 
@@ -58,6 +63,7 @@ class RouteCache {
   };
 
   bool path_from_tree(int s, int d, std::vector<int>* path);
+  static void path_in_tree(const std::vector<int>& pred, int d, std::vector<int>* path);
   bool will_use_tree(int s) const;
   void make_key(int s, int d, std::span<const int> excluded, std::vector<int>* key) const;
 

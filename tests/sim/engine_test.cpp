@@ -13,6 +13,7 @@
 
 #include "sim/io/grid_generator.h"
 #include "sim/io/network_generator.h"
+#include "sim/router.h"
 #include "tests/sim/test_support.h"
 
 namespace loopscope {
@@ -404,6 +405,52 @@ TEST(Engine, ACityRunGivesTheSameEventsOnAnyNumberOfRouteThreads) {
   }
   EXPECT_GT(reroutes, 100) << "too few recalculations to prove much";
   EXPECT_GT(late_departures, 100) << "too few departures after a report to prove much";
+}
+
+TEST(Engine, AFirstPlanIsTheRouterAnswerAvoidingWhatTheVehicleHeardBeforeLeaving) {
+  // A vehicle that remembers plans its first route from its free-flow route when that passes
+  // nothing it heard of, and asks again only when it does: either way the plan must be plain
+  // Dijkstra's answer with those nodes excluded (Config 6 hears every report, even before it
+  // leaves; the receive lines say which). On 1 and 2 route threads (planned ahead or not).
+  GridGeneratorOptions grid;
+  grid.columns = grid.rows = 40;
+  const Network g = generate_grid_network(grid);
+  ScenarioSpec spec;
+  spec.vehicles = 300;
+  spec.obstacles = 120;
+  spec.pattern = Pattern::kRandom;
+  spec.max_depart_s = 600;
+  Scenario s;
+  ASSERT_TRUE(generate_scenario(g, spec, 11, &s).ok());
+  Config c = config_by_id(6);
+  c.horizon_s = 3000;
+  Router dijkstra(g);  // no landmarks: the reference
+  for (int threads : {1, 2}) {
+    Engine engine(g, threads);
+    RecordingSink sink;
+    engine.run(s, c, &sink);
+    std::map<int, std::set<int>> heard;  // by vehicle
+    int free_route_kept = 0, asked_again = 0;
+    std::vector<int> expected, free_route;
+    for (const testing::RecordedEvent& r : sink.events) {
+      const Event& e = r.event;
+      if (e.type == EventType::kReceive) heard[e.vehicle].insert(e.node);
+      if (e.type != EventType::kDepart) continue;
+      const int source = r.route.front(), destination = r.route.back();
+      std::vector<int> excluded;
+      for (int node : heard[e.vehicle]) {
+        if (node != source && node != destination) excluded.push_back(node);
+      }
+      ASSERT_TRUE(dijkstra.shortest_path(source, destination, excluded, &expected));
+      EXPECT_EQ(r.route, expected) << "vehicle " << e.vehicle << " on " << threads << " threads";
+      if (excluded.empty()) continue;
+      ASSERT_TRUE(dijkstra.shortest_path(source, destination, {}, &free_route));
+      ++(free_route == expected ? free_route_kept : asked_again);
+    }
+    // Both ways of finding a first plan were taken often enough to prove something.
+    EXPECT_GT(free_route_kept, 20);
+    EXPECT_GT(asked_again, 20);
+  }
 }
 
 // Every field of every event as text (doubles in hex: exact), so two runs compare whole.

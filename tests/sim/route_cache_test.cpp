@@ -46,6 +46,31 @@ TEST(RouteCache, StartAndDestinationInTheExclusionSetGiveTheSameAnswer) {
   EXPECT_EQ(cache.hits(), 1u);  // one key for both
 }
 
+TEST(RouteCache, PeekGivesOnlyWhatItHoldsAndAsksNothing) {
+  const Network g = generate_network();
+  Router plain(g), cached_router(g);
+  RouteCache cache(&cached_router);
+  std::vector<int> peeked, expected;
+  bool found = false;
+  const std::vector<int> excluded{40};
+  EXPECT_FALSE(cache.peek(0, 85, excluded, &peeked, &found));  // not asked yet
+  ASSERT_TRUE(cache.shortest_path(0, 85, excluded, &expected));
+  ASSERT_TRUE(cache.peek(0, 85, excluded, &peeked, &found));
+  EXPECT_TRUE(found);
+  EXPECT_EQ(peeked, expected);
+  EXPECT_FALSE(cache.peek(0, 85, {}, &peeked, &found));  // another query
+  // A source asked often enough gets a tree: peek answers every destination from it.
+  for (int k = 0; k < RouteCache::kTreeAfterQueries; ++k)
+    cache.shortest_path(3, 10 + k, {}, &expected);
+  for (int d : {2, 50, 85}) {
+    ASSERT_TRUE(cache.peek(3, d, {}, &peeked, &found)) << d;
+    ASSERT_TRUE(plain.shortest_path(3, d, {}, &expected));
+    EXPECT_EQ(peeked, expected) << d;
+  }
+  EXPECT_EQ(cache.hits() + cache.misses(),
+            1u + RouteCache::kTreeAfterQueries);  // peeks not counted
+}
+
 TEST(RouteCache, FreeQueriesFromTreesAndPrefetchedQueriesAnswerAsTheRouterDoes) {
   const Network g = generate_network();
   Router plain(g), cached_router(g);

@@ -204,6 +204,37 @@ TEST(Router, LandmarksGiveDijkstrasAnswersWhenRoutesTie) {
   expect_same_answers(Network("grid", nodes, arcs), 99, 500, 40);
 }
 
+// What the engine's first plans rely on (docs/model.md, "Routing"): excluding nodes that the
+// free-flow route does not pass leaves that route the answer, tie for tie, with either search.
+TEST(Router, ExcludingNodesOffTheFreeRouteKeepsItEvenWhenRoutesTie) {
+  for (uint64_t seed = 21; seed <= 24; ++seed) {
+    const Network g = random_network(seed, 300, /*integer_times=*/true);
+    const Landmarks landmarks(g);
+    Router plain(g), alt(g, &landmarks);
+    Lcg rng{seed};
+    std::vector<int> free_route, avoiding, with_landmarks;
+    int tested = 0;
+    for (int q = 0; q < 300; ++q) {
+      const int s = rng.below(g.node_count()), d = rng.below(g.node_count());
+      if (!plain.shortest_path(s, d, {}, &free_route)) continue;
+      std::vector<int> excluded;
+      for (int k = 0; k < 60; ++k) {
+        const int v = rng.below(g.node_count());
+        if (std::find(free_route.begin(), free_route.end(), v) == free_route.end()) {
+          excluded.push_back(v);
+        }
+      }
+      std::sort(excluded.begin(), excluded.end());
+      ASSERT_TRUE(plain.shortest_path(s, d, excluded, &avoiding));
+      ASSERT_TRUE(alt.shortest_path(s, d, excluded, &with_landmarks));
+      EXPECT_EQ(avoiding, free_route) << s << " -> " << d;
+      EXPECT_EQ(with_landmarks, free_route) << s << " -> " << d;
+      ++tested;
+    }
+    EXPECT_GT(tested, 100);
+  }
+}
+
 TEST(Router, LandmarksGiveDijkstrasAnswersOnTheDefaultNetwork) {
   expect_same_answers(generate_network(), 86, 3000, 20);
 }
