@@ -1,7 +1,9 @@
 // The router on a city network: plain Dijkstra against A* with landmarks (sim/landmarks.h),
 // on Berlin-Center (../shared/networks/tntp/berlin-center_*, 12,981 nodes, 28,376 links)
-// with 500 excluded nodes per query, as the simulator asks at city scale. Counters:
-// settled nodes a query. Skips, saying why, when the shared networks are absent.
+// and on a generated 320 x 320 grid (102,400 nodes: its landmark rows are far larger than
+// the cache), with 500 excluded nodes per query, as the simulator asks at city scale.
+// Counters: settled nodes a query. The Berlin cases skip, saying why, when the shared
+// networks are absent.
 //
 //   build/bench/router_bench [--benchmark_filter=...]
 
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/io/grid_generator.h"
 #include "sim/io/network_files.h"
 #include "sim/landmarks.h"
 #include "sim/rng.h"
@@ -31,6 +34,29 @@ struct City {
   std::string error;
 };
 
+void draw_queries(City* c) {
+  Rng rng(14);
+  const int n = c->network.node_count();
+  for (int q = 0; q < 256; ++q) {
+    Query query{rng.uniform_int(0, n - 1), rng.uniform_int(0, n - 1), {}};
+    for (int k = 0; k < 500; ++k) query.excluded.push_back(rng.uniform_int(0, n - 1));
+    c->queries.push_back(std::move(query));
+  }
+}
+
+const City& grid() {
+  static const City city = [] {
+    City c;
+    GridGeneratorOptions options;
+    options.columns = options.rows = 320;
+    c.network = generate_grid_network(options);
+    c.landmarks = Landmarks(c.network);
+    draw_queries(&c);
+    return c;
+  }();
+  return city;
+}
+
 const City& berlin() {
   static const City city = [] {
     City c;
@@ -43,20 +69,13 @@ const City& berlin() {
     c.landmarks = Landmarks(c.network);
     c.landmarks32 = Landmarks(c.network, 32);
     c.landmarks64 = Landmarks(c.network, 64);
-    Rng rng(14);
-    const int n = c.network.node_count();
-    for (int q = 0; q < 256; ++q) {
-      Query query{rng.uniform_int(0, n - 1), rng.uniform_int(0, n - 1), {}};
-      for (int k = 0; k < 500; ++k) query.excluded.push_back(rng.uniform_int(0, n - 1));
-      c.queries.push_back(std::move(query));
-    }
+    draw_queries(&c);
     return c;
   }();
   return city;
 }
 
-void run_queries(benchmark::State& state, int landmarks) {
-  const City& c = berlin();
+void run_queries(benchmark::State& state, const City& c, int landmarks) {
   if (!c.error.empty()) {
     state.SkipWithError(("no Berlin-Center network: " + c.error).c_str());
     return;
@@ -78,12 +97,17 @@ void run_queries(benchmark::State& state, int landmarks) {
   state.counters["settled"] = static_cast<double>(settled) / static_cast<double>(queries);
 }
 
-void BM_BerlinDijkstra500Excluded(benchmark::State& state) { run_queries(state, 0); }
+void BM_BerlinDijkstra500Excluded(benchmark::State& state) { run_queries(state, berlin(), 0); }
 void BM_BerlinLandmarks500Excluded(benchmark::State& state) {
-  run_queries(state, static_cast<int>(state.range(0)));
+  run_queries(state, berlin(), static_cast<int>(state.range(0)));
 }
 BENCHMARK(BM_BerlinDijkstra500Excluded)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BerlinLandmarks500Excluded)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
+
+void BM_GridDijkstra500Excluded(benchmark::State& state) { run_queries(state, grid(), 0); }
+void BM_GridLandmarks500Excluded(benchmark::State& state) { run_queries(state, grid(), 16); }
+BENCHMARK(BM_GridDijkstra500Excluded)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GridLandmarks500Excluded)->Unit(benchmark::kMicrosecond);
 
 void BM_BerlinLandmarkPreprocessing(benchmark::State& state) {
   const City& c = berlin();

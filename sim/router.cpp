@@ -247,6 +247,13 @@ const Router::NodeBounds& Router::node_bounds(int v) {
   return b;
 }
 
+// One line of each row: the processor fetches the next line along (16 doubles are two), and
+// asking for both was no faster on either benchmark network.
+void Router::prefetch_bounds(int v) const {
+  __builtin_prefetch(landmarks_->from_row(v));
+  __builtin_prefetch(landmarks_->to_row(v));
+}
+
 double Router::shrunk(double bound) { return bound == kInf ? kInf : bound * (1.0 - kBoundShrink); }
 
 // The potential of the first phase: half the bound to d less half the bound from s (Ikeda's
@@ -285,6 +292,11 @@ void Router::meet(int v) {
 
 void Router::relax_astar(int u, double du) {
   const uint32_t stamp = stamp_;
+  // The neighbours' landmark rows, asked for together before the first is needed: on a city
+  // network they are not in cache, and one load after another would wait for each in turn.
+  for (int a = network_.first_out(u); a < network_.first_out(u + 1); ++a) {
+    prefetch_bounds(network_.head(a));
+  }
   for (int a = network_.first_out(u); a < network_.first_out(u + 1); ++a) {
     const int v = network_.head(a);
     // The source keeps no predecessor, as in Dijkstra (settled first, never updated): a
@@ -327,6 +339,7 @@ void Router::settle_backward() {
   back_settled_stamp_[v] = stamp;
   ++last_settled_;
   if (v != target_ && !passable(v)) return;
+  for (int a = r.first_in[v]; a < r.first_in[v + 1]; ++a) prefetch_bounds(r.tail[a]);
   for (int a = r.first_in[v]; a < r.first_in[v + 1]; ++a) {
     const int u = r.tail[a];
     if (excluded_stamp_[u] == stamp) continue;

@@ -82,6 +82,7 @@ class Router {
   void choose_landmarks(int s, int d);
   void end_times(int e, bool into_d, std::vector<double>* out) const;
   const NodeBounds& node_bounds(int v);
+  void prefetch_bounds(int v) const;  // node_bounds(v)'s landmark rows, towards the cache
   double potential(int v);
   double lower_bound(int v);  // the forward search's; +infinity: v cannot reach d
   // A*: the two phases (router.cpp says how they fit).
