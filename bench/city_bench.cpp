@@ -11,7 +11,8 @@
 //  - first plan: N vehicles' first routes (no exclusions), over the threads, landmarks
 //    shared;
 //  - whole runs: Configs 4 and 6 with R vehicles (--run-vehicles; od trips from the trip
-//    table where the network has one, else random) and 500 obstacles, horizon --horizon S
+//    table where the network has one, else random) and 500 obstacles on --threads route
+//    threads (as `run --threads`; default 2), horizon --horizon S
 //    (25,000 s: Config 6 finishes over 90% of Berlin-Center's 100,000 trips by then): the
 //    time, the share of trips finished and the peak RSS.
 // A plain program, not Google Benchmark: each step runs once or a fixed number of times.
@@ -179,7 +180,8 @@ void first_plan_step(const std::string& name, const Network& g, const Landmarks&
       static_cast<double>(nodes.load()) / vehicles, peak_rss_mib());
 }
 
-void run_step(const std::string& name, const Network& g, int vehicles, double horizon_s) {
+void run_step(const std::string& name, const Network& g, int vehicles, double horizon_s,
+              int threads) {
   ScenarioSpec spec;
   spec.vehicles = vehicles;
   spec.obstacles = 500;
@@ -192,7 +194,7 @@ void run_step(const std::string& name, const Network& g, int vehicles, double ho
   }
   std::printf("%-14s draw (%s)        %8.3f s  (%d vehicles, 500 obstacles)\n", name.c_str(),
               pattern_name(spec.pattern), seconds_since(start), vehicles);
-  Engine engine(g);
+  Engine engine(g, threads);  // as `run --threads` plans ahead
   for (int id : {4, 6}) {
     Config config = config_by_id(id);
     config.horizon_s = horizon_s;
@@ -222,7 +224,7 @@ void city(const std::string& name, const std::string& path, const Args& args) {
               seconds_since(start), landmarks.count(), peak_rss_mib());
   router_step(name, g, landmarks, args.queries);
   first_plan_step(name, g, landmarks, args.vehicles, args.threads);
-  if (args.run_vehicles > 0) run_step(name, g, args.run_vehicles, args.horizon_s);
+  if (args.run_vehicles > 0) run_step(name, g, args.run_vehicles, args.horizon_s, args.threads);
 }
 
 Args parse(int argc, char** argv) {
