@@ -7,8 +7,8 @@
 
 namespace loopscope {
 
-RouteCache::RouteCache(Router* router, size_t max_entries)
-    : router_(router), max_entries_(max_entries) {}
+RouteCache::RouteCache(Router* router, size_t max_entries, size_t max_tree_nodes)
+    : router_(router), max_entries_(max_entries), max_tree_nodes_(max_tree_nodes) {}
 
 size_t RouteCache::KeyHash::operator()(const std::vector<int>& key) const {
   uint64_t h = 0x9e3779b97f4a7c15ULL;
@@ -108,7 +108,16 @@ void RouteCache::prefetch(std::span<const Query> queries, int threads) {
 bool RouteCache::will_use_tree(int s) const {
   if (trees_.count(s) > 0) return true;
   const auto asked = free_queries_.find(s);
-  return asked != free_queries_.end() && asked->second + 1 >= kTreeAfterQueries;
+  return asked != free_queries_.end() && asked->second + 1 >= kTreeAfterQueries && room_for_tree();
+}
+
+// Whether one more tree fits in max_tree_nodes_. The trees kept are never dropped for another:
+// once more sources had been asked often than trees fit, emptying all of them made every
+// such source build its tree again on its next query, a search of the whole network each
+// time (on a 102,400-node grid, a second 100,000-vehicle run on one engine took 75 s instead
+// of 44 s).
+bool RouteCache::room_for_tree() const {
+  return tree_nodes_ + router_->node_count() <= max_tree_nodes_;
 }
 
 // Answers from s's tree, building it on the kTreeAfterQueries-th query from s; false: ask the
@@ -116,15 +125,10 @@ bool RouteCache::will_use_tree(int s) const {
 bool RouteCache::path_from_tree(int s, int d, std::vector<int>* path) {
   auto tree = trees_.find(s);
   if (tree == trees_.end()) {
-    if (++free_queries_[s] < kTreeAfterQueries) return false;
-    const size_t n = router_->node_count();
-    if (tree_nodes_ + n > kMaxTreeNodes) {
-      trees_.clear();
-      tree_nodes_ = 0;
-    }
+    if (++free_queries_[s] < kTreeAfterQueries || !room_for_tree()) return false;
     tree = trees_.emplace(s, std::vector<int>()).first;
     router_->shortest_path_tree(s, &tree->second);
-    tree_nodes_ += n;
+    tree_nodes_ += router_->node_count();
   }
   path_in_tree(tree->second, d, path);
   return true;

@@ -20,7 +20,9 @@ class RouteCache {
  public:
   // "router" must outlive the cache. At most `max_entries` paths are kept; when full
   // the cache is emptied (results never change, only the time to get them).
-  explicit RouteCache(Router* router, size_t max_entries = 1 << 16);
+  // `max_tree_nodes`: kMaxTreeNodes (below), or less for a test.
+  explicit RouteCache(Router* router, size_t max_entries = 1 << 16,
+                      size_t max_tree_nodes = kMaxTreeNodes);
 
   // Same contract as Router::shortest_path. REQUIRES: `excluded` is ascending.
   bool shortest_path(int s, int d, std::span<const int> excluded, std::vector<int>* path);
@@ -30,7 +32,8 @@ class RouteCache {
   // source has been asked kTreeAfterQueries times: a city's vehicles start from few zones,
   // and one search from a zone answers every destination; a tree costs a search of the whole
   // network, so a source asked once or twice (random trips) keeps asking the router. Trees
-  // are kept up to `kMaxTreeNodes` entries in all.
+  // are kept up to `max_tree_nodes` entries in all; once they are full, other sources ask
+  // the router.
   static constexpr int kTreeAfterQueries = 8;
   static constexpr size_t kMaxTreeNodes = size_t{1} << 25;
 
@@ -65,6 +68,7 @@ class RouteCache {
   bool path_from_tree(int s, int d, std::vector<int>* path);
   static void path_in_tree(const std::vector<int>& pred, int d, std::vector<int>* path);
   bool will_use_tree(int s) const;
+  bool room_for_tree() const;
   void make_key(int s, int d, std::span<const int> excluded, std::vector<int>* key) const;
 
   Router* router_;
@@ -73,6 +77,7 @@ class RouteCache {
   size_t tree_nodes_ = 0;
   std::vector<std::unique_ptr<Router>> helpers_;  // prefetch's routers, one per extra thread
   size_t max_entries_;
+  size_t max_tree_nodes_;
   std::unordered_map<std::vector<int>, Entry, KeyHash> entries_;
   std::vector<int> key_;  // reused lookup key: s, d, excluded...
   size_t hits_ = 0, misses_ = 0;

@@ -71,6 +71,27 @@ TEST(RouteCache, PeekGivesOnlyWhatItHoldsAndAsksNothing) {
             1u + RouteCache::kTreeAfterQueries);  // peeks not counted
 }
 
+TEST(RouteCache, FullTreesStayAndOtherSourcesAskTheRouter) {
+  const Network g = generate_network();
+  Router plain(g), cached_router(g);
+  RouteCache cache(&cached_router, 1 << 16, 2 * static_cast<size_t>(g.node_count()));  // 2 trees
+  std::vector<int> a, b;
+  bool found = false;
+  for (int s : {0, 1, 2}) {
+    for (int k = 0; k < 2 * RouteCache::kTreeAfterQueries; ++k) {
+      const int d = 10 + k;
+      ASSERT_EQ(plain.shortest_path(s, d, {}, &a), cache.shortest_path(s, d, {}, &b));
+      ASSERT_EQ(a, b) << s << " -> " << d;
+    }
+  }
+  // Sources 0 and 1 have trees (every destination known); source 2 found no room and was
+  // answered by the router, query by query (only what it was asked is held).
+  EXPECT_TRUE(cache.peek(0, 80, {}, &b, &found));
+  EXPECT_TRUE(cache.peek(1, 80, {}, &b, &found));
+  EXPECT_FALSE(cache.peek(2, 80, {}, &b, &found));
+  EXPECT_TRUE(cache.peek(2, 10, {}, &b, &found));
+}
+
 TEST(RouteCache, FreeQueriesFromTreesAndPrefetchedQueriesAnswerAsTheRouterDoes) {
   const Network g = generate_network();
   Router plain(g), cached_router(g);
