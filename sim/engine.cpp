@@ -614,19 +614,15 @@ void Engine::Impl::depart(int i, double t) {
   Vehicle& v = vehicles[i];
   v.status = VehiclePhase::kAtNode;
   // The first plan avoids what the vehicle already knows; if nothing avoids it, it
-  // plans with no exclusions. Neither is counted as a recalculation.
+  // plans with no exclusions. Neither is counted as a recalculation. A plan without costs
+  // also gives the vehicle its free-flow time (first_plan).
   gather(i, v.source, -1, t);
   bool found = query.has_costs() ? plan(v.source, v.destination) : first_plan(i);
   if (!found && (!query.excluded().empty() || query.has_costs())) {
     query.begin(v.source, v.destination);
-    found = plan(v.source, v.destination);
+    found = first_plan(i);
   }
   assert(found && "a vehicle's destination must be reachable from its source");
-  const auto endpoint = [&](int node) { return node == v.source || node == v.destination; };
-  if (!query.has_costs() &&
-      std::all_of(query.excluded().begin(), query.excluded().end(), endpoint)) {
-    v.free_flow_s = path_time_s(path);  // what free_flow_s() would find again at the end
-  }
   set_route(i, path);
   v.next = 0;
   Event e = event(EventType::kDepart, t, i, v.source);
