@@ -108,7 +108,8 @@ void RouteCache::prefetch(std::span<const Query> queries, int threads) {
 bool RouteCache::will_use_tree(int s) const {
   if (trees_.count(s) > 0) return true;
   const auto asked = free_queries_.find(s);
-  return asked != free_queries_.end() && asked->second + 1 >= kTreeAfterQueries && room_for_tree();
+  const int before = asked == free_queries_.end() ? 0 : asked->second;
+  return before + 1 >= kTreeAfterQueries && room_for_tree();
 }
 
 // Whether one more tree fits in max_tree_nodes_. The trees kept are never dropped for another:
@@ -125,7 +126,9 @@ bool RouteCache::room_for_tree() const {
 bool RouteCache::path_from_tree(int s, int d, std::vector<int>* path) {
   auto tree = trees_.find(s);
   if (tree == trees_.end()) {
-    if (++free_queries_[s] < kTreeAfterQueries || !room_for_tree()) return false;
+    const bool build = will_use_tree(s);  // one rule for this and prefetch
+    ++free_queries_[s];
+    if (!build) return false;
     tree = trees_.emplace(s, std::vector<int>()).first;
     router_->shortest_path_tree(s, &tree->second);
     tree_nodes_ += router_->node_count();
