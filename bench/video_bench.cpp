@@ -37,6 +37,7 @@
 #include "render/frames/frame_video.h"
 #include "render/video/video_encoder.h"
 #include "replay/timeline.h"
+#include "sim/base/thread_count.h"
 #include "sim/engine.h"
 #include "sim/io/trace_writer.h"
 #include "sim/scenario.h"
@@ -51,10 +52,7 @@ namespace fs = std::filesystem;
 int g_frames = 120;  // --frames
 int g_workers = 0;   // --workers; 0: one per core, as `loopscope render video`
 
-int workers() {
-  return g_workers > 0 ? g_workers
-                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
+int workers() { return threads_or_cores(g_workers); }
 
 // What `loopscope render video` encodes with by default: libx264, veryfast, CRF 20.
 VideoOptions default_video() { return VideoOptions{}; }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstring>
 #include <functional>
-#include <thread>
 #include <vector>
 
 #include <png.h>
@@ -11,6 +10,7 @@
 
 #include "render/png/png_deflate.h"
 #include "sim/base/file_io.h"
+#include "sim/base/thread_count.h"
 
 namespace loopscope {
 
@@ -49,8 +49,7 @@ void encode_png(int width, int height, bool alpha, const RowSource& rows, unsign
                 std::string* out) {
   const size_t pixel_bytes = alpha ? 4 : 3;
   const size_t stride = static_cast<size_t>(width) * pixel_bytes + 1;
-  if (threads == 0)
-    threads = std::min(kMaxThreads, std::max(1u, std::thread::hardware_concurrency()));
+  if (threads == 0) threads = std::min(kMaxThreads, static_cast<unsigned>(core_count()));
   FilteredRows filtered;
   filtered.fill = [&](int y, uint8_t* line) {
     line[0] = 0;  // filter type 0: none

@@ -15,6 +15,7 @@ extern "C" {
 }
 
 #include "sim/base/file_io.h"
+#include "sim/base/thread_count.h"
 
 namespace loopscope {
 
@@ -293,8 +294,7 @@ Status VideoEncoder::add_frame(const RgbaImage& frame) {
         m.path + ": frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
         ", the video " + std::to_string(m.options.width) + "x" + std::to_string(m.options.height));
   }
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  convert_in_bands(frame, std::min(m.threads, cores), &m.converted);
+  convert_in_bands(frame, std::min(m.threads, core_count()), &m.converted);
   return add_frame(m.converted);
 }
 
