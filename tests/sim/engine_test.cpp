@@ -27,6 +27,22 @@ using testing::kLoopP;
 using testing::kLoopS;
 using testing::RecordingSink;
 
+Network square_grid(int side) {
+  GridGeneratorOptions grid;
+  grid.columns = grid.rows = side;
+  return generate_grid_network(grid);
+}
+
+// Random trips leaving over 600 s, so that many leave after the first reports.
+Status random_trips(const Network& g, int vehicles, int obstacles, uint64_t seed, Scenario* out) {
+  ScenarioSpec spec;
+  spec.vehicles = vehicles;
+  spec.obstacles = obstacles;
+  spec.pattern = Pattern::kRandom;
+  spec.max_depart_s = 600;
+  return generate_scenario(g, spec, seed, out);
+}
+
 Scenario loop_scenario() {
   Scenario s;
   s.vehicles = {{kLoopS, kLoopD, 0.0}};
@@ -359,16 +375,9 @@ TEST(Engine, ACityRunGivesTheSameEventsOnAnyNumberOfRouteThreads) {
   // plans a report's recalculations, the next 256 departures' first plans (those leaving
   // after reports with what they would avoid now) and the free-flow times at the end ahead
   // on the route threads.
-  GridGeneratorOptions grid;
-  grid.columns = grid.rows = 50;
-  const Network g = generate_grid_network(grid);
-  ScenarioSpec spec;
-  spec.vehicles = 400;
-  spec.obstacles = 150;
-  spec.pattern = Pattern::kRandom;
-  spec.max_depart_s = 600;  // many leave after the first reports
+  const Network g = square_grid(50);
   Scenario s;
-  ASSERT_TRUE(generate_scenario(g, spec, 5, &s).ok());
+  ASSERT_TRUE(random_trips(g, 400, 150, 5, &s).ok());
   Engine one(g, 1), three(g, 3);
   int reroutes = 0, late_departures = 0;
   for (int id : {4, 6}) {
@@ -412,16 +421,9 @@ TEST(Engine, AFirstPlanIsTheRouterAnswerAvoidingWhatTheVehicleHeardBeforeLeaving
   // nothing it heard of, and asks again only when it does: either way the plan must be plain
   // Dijkstra's answer with those nodes excluded (Config 6 hears every report, even before it
   // leaves; the receive lines say which). On 1 and 2 route threads (planned ahead or not).
-  GridGeneratorOptions grid;
-  grid.columns = grid.rows = 40;
-  const Network g = generate_grid_network(grid);
-  ScenarioSpec spec;
-  spec.vehicles = 300;
-  spec.obstacles = 120;
-  spec.pattern = Pattern::kRandom;
-  spec.max_depart_s = 600;
+  const Network g = square_grid(40);
   Scenario s;
-  ASSERT_TRUE(generate_scenario(g, spec, 11, &s).ok());
+  ASSERT_TRUE(random_trips(g, 300, 120, 11, &s).ok());
   Config c = config_by_id(6);
   c.horizon_s = 3000;
   Router dijkstra(g);  // no landmarks: the reference
