@@ -18,11 +18,24 @@
 
 namespace loopscope::testing {
 
+// This process's scratch folder, removed when the process ends: ctest runs every test in a
+// process of its own, and each would otherwise leave a folder in the build tree.
+inline const std::filesystem::path& scratch_dir() {
+  struct Folder {
+    std::filesystem::path path;
+    ~Folder() {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+  };
+  static const Folder folder{std::filesystem::path(LOOPSCOPE_TEST_BUILD_DIR) /
+                             ("replay_scratch_" + std::to_string(::getpid()))};
+  return folder.path;
+}
+
 inline std::string scratch_path(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(LOOPSCOPE_TEST_BUILD_DIR) /
-                                    ("replay_scratch_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  std::filesystem::create_directories(scratch_dir());
+  return (scratch_dir() / name).string();
 }
 
 inline std::string fixture(const std::string& name) {
