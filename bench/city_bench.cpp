@@ -91,7 +91,7 @@ void compare_routers(const std::string& label, const Network& g, const Landmarks
                      const std::vector<RouterQuery>& q) {
   Router plain(g), alt(g, &landmarks);
   std::vector<std::vector<int>> reference(q.size());
-  int64_t plain_settled = 0, alt_settled = 0;
+  int64_t plain_settled = 0, alt_settled = 0, alt_walked = 0;
   auto start = Clock::now();
   for (size_t k = 0; k < q.size(); ++k) {
     plain.shortest_path(q[k].s, q[k].d, q[k].excluded, &reference[k]);
@@ -104,15 +104,17 @@ void compare_routers(const std::string& label, const Network& g, const Landmarks
   for (size_t k = 0; k < q.size(); ++k) {
     alt.shortest_path(q[k].s, q[k].d, q[k].excluded, &path);
     alt_settled += alt.last_settled();
+    alt_walked += alt.last_walked();
     differ += path != reference[k];
   }
   const double alt_s = seconds_since(start);
   const double n = static_cast<double>(q.size());
   std::printf(
       "%-20s router, 500 excluded: Dijkstra %.0f settled %.3f ms; landmarks %.0f "
-      "settled %.3f ms; %.1fx fewer, %.1fx faster; %d paths differ\n",
+      "settled (and %.0f walked along chains) %.3f ms; %.1fx fewer, %.1fx faster; %d paths "
+      "differ\n",
       label.c_str(), static_cast<double>(plain_settled) / n, 1e3 * plain_s / n,
-      static_cast<double>(alt_settled) / n, 1e3 * alt_s / n,
+      static_cast<double>(alt_settled) / n, static_cast<double>(alt_walked) / n, 1e3 * alt_s / n,
       static_cast<double>(plain_settled) / static_cast<double>(alt_settled), plain_s / alt_s,
       differ);
 }

@@ -87,14 +87,16 @@ void run_queries(benchmark::State& state, const City& c, int landmarks) {
   Router router(c.network, lm);
   std::vector<int> path;
   size_t q = 0;
-  int64_t settled = 0, queries = 0;
+  int64_t settled = 0, walked = 0, queries = 0;
   for (auto _ : state) {
     const Query& query = c.queries[q++ % c.queries.size()];
     benchmark::DoNotOptimize(router.shortest_path(query.s, query.d, query.excluded, &path));
     settled += router.last_settled();
+    walked += router.last_walked();
     ++queries;
   }
   state.counters["settled"] = static_cast<double>(settled) / static_cast<double>(queries);
+  state.counters["walked"] = static_cast<double>(walked) / static_cast<double>(queries);
 }
 
 void BM_BerlinDijkstra500Excluded(benchmark::State& state) { run_queries(state, berlin(), 0); }

@@ -39,7 +39,55 @@ Router::Router(const Network& network, const Landmarks* landmarks)
     back_bound_.resize(network.node_count(), 0.0);
     bounds_stamp_.resize(network.node_count(), 0);
     bounds_.resize(network.node_count());
+    chain_ = chain_flags(network, landmarks_->reverse());
   }
+}
+
+// A node on a chain: passable, with exactly two passable neighbours (counting arcs both
+// ways), at most one arc to and one from each, none of them free. Entered from one, its only
+// way on is to the other, so the search walks it instead of settling it. Arcs to and from
+// no-through nodes (zones) do not count: a route passes none, so only the query's own end
+// among them is ever offered (relax_astar, settle_backward).
+std::vector<char> Router::chain_flags(const Network& network, const ReverseArcs& reverse) {
+  const std::vector<char>& no_through = network.no_through_flags();
+  const auto passable = [&](int v) { return no_through.empty() || !no_through[v]; };
+  std::vector<char> flags(static_cast<size_t>(network.node_count()), 0);
+  for (int v = 0; v < network.node_count(); ++v) {
+    if (!passable(v)) continue;
+    int neighbours[2] = {-1, -1}, count = 0;
+    bool chain = true;
+    // Each side's passable ends, at most two and no two alike (two arcs to one neighbour
+    // would be two ways on).
+    const auto take_side = [&](auto arcs) {
+      int ends[2] = {-1, -1}, n = 0;
+      arcs([&](int w, double travel) {
+        if (!passable(w)) return;
+        if (w == v || !(travel > 0.0) || n == 2 || w == ends[0]) {
+          chain = false;
+          return;
+        }
+        ends[n++] = w;
+        if (w == neighbours[0] || w == neighbours[1]) return;
+        if (count == 2) {
+          chain = false;
+        } else {
+          neighbours[count++] = w;
+        }
+      });
+    };
+    take_side([&](auto take) {
+      for (int a = network.first_out(v); a < network.first_out(v + 1); ++a) {
+        take(network.head(a), network.travel(a));
+      }
+    });
+    take_side([&](auto take) {
+      for (int a = reverse.first_in[v]; a < reverse.first_in[v + 1]; ++a) {
+        take(reverse.tail[a], reverse.travel[a]);
+      }
+    });
+    flags[static_cast<size_t>(v)] = chain && count == 2 ? 1 : 0;
+  }
+  return flags;
 }
 
 void Router::push(std::vector<HeapItem>& heap, HeapItem item) {
@@ -87,6 +135,7 @@ void Router::begin_query(int s, int d, std::span<const int> excluded) {
   heap_.clear();
   source_ = s;
   last_settled_ = 0;
+  last_walked_ = 0;
   seen_stamp_[s] = stamp_;
   dist_[s] = 0.0;
   pred_[s] = -1;
@@ -275,6 +324,11 @@ double Router::lower_bound(int v) {
   // landmarks' would join paths at it).
   if (v != source_ && !passable(v)) return 0.0;
   if (back_settled_stamp_[v] == stamp_) return shrunk(back_dist_[v]);
+  // The radius bounds a node because the search back would have put it in its heap before
+  // the node's shortest way on was proved; a chain node it only walks, so the radius bounds
+  // none of them. (The forward search puts one in its heap only when it leads from a zone
+  // source: relax_astar.)
+  if (walks(v)) return shrunk(node_bounds(v).to_d);
   if (back_radius_ == kInf) return kInf;  // the search back found every node that reaches d
   double best = node_bounds(v).to_d;
   if (best == kInf) return kInf;
@@ -290,42 +344,100 @@ void Router::meet(int v) {
   }
 }
 
-void Router::relax_astar(int u, double du) {
+bool Router::walks(int v) const { return chain_[v] && v != source_ && v != target_; }
+
+// Offers v the distance nd through u, as Dijkstra's relaxation of the arc (u, v) would; true
+// when v's distance fell (or v was first seen), so the arcs out of it need relaxing too. A
+// node the search walks (`walk`) is not put in the heap and needs no bound.
+bool Router::offer_forward(int u, int v, double nd, bool walk) {
+  const uint32_t stamp = stamp_;
+  if (seen_stamp_[v] != stamp) {
+    const double h = walk ? kInf : lower_bound(v);
+    seen_stamp_[v] = stamp;
+    bound_[v] = h;
+    dist_[v] = nd;
+    pred_[v] = u;
+    if (h != kInf) push(heap_, {nd + h, nd, v});
+    meet(v);
+    return true;
+  }
+  if (nd < dist_[v]) {
+    dist_[v] = nd;
+    pred_[v] = u;
+    settled_stamp_[v] = 0;  // settled too early (a rounding-level inconsistency): again
+    if (bound_[v] != kInf) push(heap_, {nd + bound_[v], nd, v});
+    meet(v);
+    return true;
+  }
+  if (nd == dist_[v] && pred_[v] != u) {
+    // Dijkstra's tie rule: the predecessor first in (dist, index) order, and only one
+    // Dijkstra would have settled before v.
+    const int p = pred_[v];
+    const double du = dist_[u];
+    const bool before_pred = du < dist_[p] || (du == dist_[p] && u < p);
+    const bool before_v = du < nd || u < v;
+    if (before_pred && before_v) pred_[v] = u;
+  }
+  return false;
+}
+
+// Relaxes u's out-arcs. A node that may not be passed is offered only when it is the
+// destination: Dijkstra would settle it, but never expand it, so it is no one's predecessor.
+// Along a chain (chain_flags) the relaxation goes on at once, node by node, to the chain's
+// far end, which is put in the heap: Dijkstra would settle the chain's nodes in turn, each
+// with one arc on, and reach the same distances and predecessors. Their distances are final
+// when they matter: a chain node is a tie's predecessor only at the distance it was walked
+// with (a shorter one would have come through the node it leads to).
+void Router::relax_astar(int u) {
   const uint32_t stamp = stamp_;
   // The neighbours' landmark rows, asked for together before the first is needed: on a city
   // network they are not in cache, and one load after another would wait for each in turn.
+  // (A chain's nodes need no bound.)
   for (int a = network_.first_out(u); a < network_.first_out(u + 1); ++a) {
-    prefetch_bounds(network_.head(a));
+    if (!chain_[network_.head(a)]) prefetch_bounds(network_.head(a));
   }
   for (int a = network_.first_out(u); a < network_.first_out(u + 1); ++a) {
-    const int v = network_.head(a);
+    int from = u, v = network_.head(a);
+    double nd = dist_[u] + network_.travel(a);
     // The source keeps no predecessor, as in Dijkstra (settled first, never updated): a
     // zero-time arc back into it (a zone's free connectors) would otherwise be a tie.
-    if (excluded_stamp_[v] == stamp || v == source_) continue;
-    const double nd = du + network_.travel(a);
-    if (seen_stamp_[v] != stamp) {
-      const double h = lower_bound(v);
-      seen_stamp_[v] = stamp;
-      bound_[v] = h;
-      dist_[v] = nd;
-      pred_[v] = u;
-      if (h != kInf) push(heap_, {nd + h, nd, v});
-      meet(v);
-    } else if (nd < dist_[v]) {
-      dist_[v] = nd;
-      pred_[v] = u;
-      settled_stamp_[v] = 0;  // settled too early (a rounding-level inconsistency): again
-      if (bound_[v] != kInf) push(heap_, {nd + bound_[v], nd, v});
-      meet(v);
-    } else if (nd == dist_[v] && pred_[v] != u) {
-      // Dijkstra's tie rule: the predecessor first in (dist, index) order, and only one
-      // Dijkstra would have settled before v.
-      const int p = pred_[v];
-      const bool before_pred = du < dist_[p] || (du == dist_[p] && u < p);
-      const bool before_v = du < nd || u < v;
-      if (before_pred && before_v) pred_[v] = u;
+    while (excluded_stamp_[v] != stamp && v != source_ && (passable(v) || v == target_)) {
+      // Entered from a zone (the source), a chain node has two ways on: settled as others.
+      const bool walk = walks(v) && passable(from);
+      if (!offer_forward(from, v, nd, walk) || !walk) break;
+      int on = -1;
+      for (int b = network_.first_out(v); b < network_.first_out(v + 1); ++b) {
+        const int w = network_.head(b);
+        if (passable(w)) {
+          if (w != from) on = b;
+        } else if (w == target_) {  // never excluded
+          offer_forward(v, w, dist_[v] + network_.travel(b), false);
+        }
+      }
+      if (on < 0) break;
+      ++last_walked_;
+      from = v;
+      nd = dist_[v] + network_.travel(on);
+      v = network_.head(on);
     }
   }
+}
+
+// Offers u the time nd to the destination, as the search back relaxes an arc into u; true
+// when u's time fell (or u was first seen). As offer_forward.
+bool Router::offer_backward(int u, double nd, bool walk) {
+  if (back_seen_stamp_[u] != stamp_) {
+    back_seen_stamp_[u] = stamp_;
+    const double p = walk ? kInf : potential(u);
+    back_bound_[u] = p == kInf ? kInf : -p;
+  } else if (!(nd < back_dist_[u])) {
+    return false;
+  }
+  back_dist_[u] = nd;
+  back_settled_stamp_[u] = 0;
+  if (back_bound_[u] != kInf) push(back_heap_, {nd + back_bound_[u], nd, u});
+  meet(u);
+  return true;
 }
 
 // One step of the search back from d along reversed arcs, an A* towards s, with the
@@ -339,22 +451,31 @@ void Router::settle_backward() {
   back_settled_stamp_[v] = stamp;
   ++last_settled_;
   if (v != target_ && !passable(v)) return;
-  for (int a = r.first_in[v]; a < r.first_in[v + 1]; ++a) prefetch_bounds(r.tail[a]);
   for (int a = r.first_in[v]; a < r.first_in[v + 1]; ++a) {
-    const int u = r.tail[a];
-    if (excluded_stamp_[u] == stamp) continue;
-    const double nd = item.dist + r.travel[a];
-    if (back_seen_stamp_[u] != stamp) {
-      back_seen_stamp_[u] = stamp;
-      const double p = potential(u);
-      back_bound_[u] = p == kInf ? kInf : -p;
-    } else if (!(nd < back_dist_[u])) {
-      continue;
+    if (!chain_[r.tail[a]]) prefetch_bounds(r.tail[a]);
+  }
+  for (int a = r.first_in[v]; a < r.first_in[v + 1]; ++a) {
+    int from = v, u = r.tail[a];
+    double nd = item.dist + r.travel[a];
+    // Zones and chains as the forward search has them (relax_astar).
+    while (excluded_stamp_[u] != stamp && (passable(u) || u == source_)) {
+      const bool walk = walks(u) && passable(from);
+      if (!offer_backward(u, nd, walk) || !walk) break;
+      int on = -1;
+      for (int b = r.first_in[u]; b < r.first_in[u + 1]; ++b) {
+        const int w = r.tail[b];
+        if (passable(w)) {
+          if (w != from) on = b;
+        } else if (w == source_) {  // never excluded
+          offer_backward(w, back_dist_[u] + r.travel[b], false);
+        }
+      }
+      if (on < 0) break;
+      ++last_walked_;
+      from = u;
+      nd = back_dist_[u] + r.travel[on];
+      u = r.tail[on];
     }
-    back_dist_[u] = nd;
-    back_settled_stamp_[u] = 0;
-    if (back_bound_[u] != kInf) push(back_heap_, {nd + back_bound_[u], nd, u});
-    meet(u);
   }
 }
 
@@ -364,7 +485,7 @@ void Router::settle_forward() {
   settled_stamp_[u] = stamp_;
   ++last_settled_;
   if (u == target_ || (u != source_ && !passable(u))) return;
-  relax_astar(u, dist_[u]);
+  relax_astar(u);
 }
 
 // Drops the entries at the top of a heap that a shorter distance or a settle made stale.
@@ -450,7 +571,7 @@ bool Router::astar(int s, int d) {
       continue;
     }
     if (u != s && !passable(u)) continue;
-    relax_astar(u, dist_[u]);
+    relax_astar(u);
   }
   return found;
 }

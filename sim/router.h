@@ -11,7 +11,9 @@
 //    and its radius as a bound outside it, and proves most unreachable destinations (the
 //    ball runs out) at once; then A* forward with the larger of those and the landmark
 //    bounds. The bounds hold with any exclusion set, and ties are broken by Dijkstra's own
-//    rule (below), so its paths are Dijkstra's.
+//    rule (below), so its paths are Dijkstra's. Both directions walk chains (a node with two
+//    neighbours, so one way on: a road's bends and minor joins) to their far end at once
+//    instead of settling each node; a quarter of Berlin-Center's nodes are such.
 // Nodes the network marks "no through traffic" (sim/network.h) are never passed: a route
 // may start or end at one, and both searches treat them alike.
 
@@ -54,6 +56,9 @@ class Router {
   // Nodes settled by the last query (a node settled again after a shorter distance was
   // found counts again): what the landmarks save.
   int64_t last_settled() const { return last_settled_; }
+  // Nodes the last A* query walked along chains instead of settling (router.cpp): two
+  // neighbours, so each has one way on. Plain Dijkstra walks none.
+  int64_t last_walked() const { return last_walked_; }
   bool uses_landmarks() const { return landmarks_ != nullptr; }
   size_t node_count() const { return static_cast<size_t>(network_.node_count()); }
   const Network& network() const { return network_; }
@@ -93,7 +98,11 @@ class Router {
   void settle_backward();
   void drop_stale();
   void meet(int v);
-  void relax_astar(int u, double du);
+  static std::vector<char> chain_flags(const Network& network, const ReverseArcs& reverse);
+  bool walks(int v) const;
+  bool offer_forward(int u, int v, double nd, bool walk);
+  bool offer_backward(int u, double nd, bool walk);
+  void relax_astar(int u);
   void write_path(int d, std::vector<int>* path) const;
 
   const Network& network_;
@@ -128,6 +137,8 @@ class Router {
   int source_ = 0;
   double last_distance_ = 0.0;
   int64_t last_settled_ = 0;
+  int64_t last_walked_ = 0;
+  std::vector<char> chain_;  // A*: chain_flags
 };
 
 }  // namespace loopscope

@@ -3,14 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include "sim/io/network_files.h"
 #include "sim/io/network_generator.h"
+#include "sim/io/osm_import.h"
 #include "sim/landmarks.h"
 
 namespace loopscope {
@@ -149,16 +151,17 @@ Network random_network(uint64_t seed, int n, bool integer_times) {
   return Network("random", std::move(nodes), std::move(arcs));
 }
 
-// Every query on `g` with `queries` random (s, d, exclusion) triples.
-void expect_same_answers(const Network& g, uint64_t seed, int queries, int max_excluded) {
+// Every query on `g` with `queries` random (s, d, exclusion) triples. Returns the nodes the
+// landmark search walked along chains (router.cpp), for tests that need it to.
+int64_t expect_same_answers(const Network& g, uint64_t seed, int queries, int max_excluded) {
   const Landmarks landmarks(g);
   Router plain(g), alt(g, &landmarks);
-  ASSERT_TRUE(alt.uses_landmarks());
-  ASSERT_FALSE(plain.uses_landmarks());
+  EXPECT_TRUE(alt.uses_landmarks());
+  EXPECT_FALSE(plain.uses_landmarks());
   Lcg rng{seed};
   std::vector<int> a, b;
   int found = 0;
-  int64_t settled_plain = 0, settled_alt = 0;
+  int64_t settled_plain = 0, settled_alt = 0, walked = 0;
   for (int q = 0; q < queries; ++q) {
     const int s = rng.below(g.node_count()), d = rng.below(g.node_count());
     std::vector<int> excluded;
@@ -166,17 +169,70 @@ void expect_same_answers(const Network& g, uint64_t seed, int queries, int max_e
     for (int k = 0; k < count; ++k) excluded.push_back(rng.below(g.node_count()));
     const bool fa = plain.shortest_path(s, d, excluded, &a);
     const bool fb = alt.shortest_path(s, d, excluded, &b);
-    ASSERT_EQ(fa, fb) << "query " << q << ": " << s << " -> " << d;
-    ASSERT_EQ(a, b) << "query " << q << ": " << s << " -> " << d;
+    walked += alt.last_walked();
+    EXPECT_EQ(plain.last_walked(), 0);
+    if (fa != fb || a != b) {
+      ADD_FAILURE() << "query " << q << ": " << s << " -> " << d << (fa ? " found" : " not found")
+                    << " by Dijkstra, " << (fb ? "found" : "not found") << " with landmarks";
+      return walked;
+    }
     if (fa) {
       ++found;
-      ASSERT_EQ(plain.last_distance(), alt.last_distance()) << "query " << q;
+      EXPECT_EQ(plain.last_distance(), alt.last_distance()) << "query " << q;
       settled_plain += plain.last_settled();
       settled_alt += alt.last_settled();
     }
   }
   EXPECT_GT(found, queries / 3) << "too few reachable queries to prove much";
   EXPECT_LT(settled_alt, settled_plain) << "the landmarks should save work";
+  return walked;
+}
+
+// `g` with every arc (both ways where it goes both ways) cut into a chain of 1-3 pieces through
+// new nodes, as road networks have them: a road's bends and its minor joins. Piece times are
+// whole numbers when `integer_times`, so routes along chains tie too.
+Network with_chains(const Network& g, uint64_t seed, bool integer_times) {
+  Lcg rng{seed};
+  std::vector<Node> nodes = g.nodes();
+  std::vector<Arc> arcs;
+  std::vector<char> done(static_cast<size_t>(g.arc_count()), 0);
+  const auto piece = [&] { return integer_times ? 1.0 + rng.below(3) : 0.2 + rng.unit() * 4; };
+  for (int u = 0; u < g.node_count(); ++u) {
+    for (int a = g.first_out(u); a < g.first_out(u + 1); ++a) {
+      if (done[static_cast<size_t>(a)]) continue;
+      done[static_cast<size_t>(a)] = 1;
+      const int v = g.head(a);
+      int back = -1;  // the arc (v, u), if there is one not yet cut
+      for (int b = g.first_out(v); b < g.first_out(v + 1); ++b) {
+        if (g.head(b) == u && !done[static_cast<size_t>(b)]) back = b;
+      }
+      if (back >= 0) done[static_cast<size_t>(back)] = 1;
+      const int pieces = 1 + rng.below(3);
+      std::vector<int> along{u};
+      for (int k = 1; k < pieces; ++k) {
+        along.push_back(static_cast<int>(nodes.size()));
+        nodes.push_back({"c" + std::to_string(nodes.size()), 0, 0});
+      }
+      along.push_back(v);
+      for (size_t k = 0; k + 1 < along.size(); ++k) {
+        arcs.push_back({along[k], along[k + 1], piece()});
+        if (back >= 0) arcs.push_back({along[k + 1], along[k], piece()});
+      }
+    }
+  }
+  return Network("chains", std::move(nodes), std::move(arcs));
+}
+
+// Chains are walked, not settled (router.cpp): with distinct times and with ties, from and to
+// nodes inside chains, and with chain nodes excluded.
+TEST(Router, LandmarksGiveDijkstrasAnswersAlongChains) {
+  int64_t walked = 0;
+  for (uint64_t seed = 31; seed <= 34; ++seed) {
+    const bool integer_times = seed % 2 == 0;
+    const Network g = with_chains(random_network(seed, 150, integer_times), seed, integer_times);
+    walked += expect_same_answers(g, seed * 5, 400, 40);
+  }
+  EXPECT_GT(walked, 10000) << "the chains should have been walked";
 }
 
 TEST(Router, LandmarksGiveDijkstrasAnswersOnRandomNetworksWithDistinctTimes) {
@@ -337,6 +393,78 @@ Network zones_with_connectors() {
     }
   }
   return with_zones("zones", std::move(nodes), std::move(arcs), zones);
+}
+
+// Chains (with_chains) with zone centroids 0..29 tied to them: connectors, free or not, on
+// chain nodes make those nodes chains with a side door, which only a trip from or to that
+// zone may use (router.cpp walks them and offers only the query's own zone).
+Network zones_on_chains(uint64_t seed, bool integer_times) {
+  const Network base =
+      with_chains(random_network(seed, 120, integer_times), seed + 1, integer_times);
+  const int zones = 30, n = base.node_count();
+  std::vector<Node> nodes;
+  std::vector<Arc> arcs;
+  for (int z = 0; z < zones; ++z) nodes.push_back({"z" + std::to_string(z), 0, 0});
+  for (const Node& v : base.nodes()) nodes.push_back(v);
+  for (const Arc& a : base.arcs()) arcs.push_back({a.from + zones, a.to + zones, a.travel_s});
+  Lcg rng{seed * 13};
+  for (int z = 0; z < zones; ++z) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = zones + rng.below(n);
+      const double t = k == 0 ? 0.0 : (integer_times ? 1.0 : 0.3 + rng.unit());
+      if (rng.below(4) != 0) arcs.push_back({z, v, t});
+      if (rng.below(4) != 0) arcs.push_back({v, z, t});
+    }
+  }
+  return with_zones("zones on chains", std::move(nodes), std::move(arcs), zones);
+}
+
+TEST(Router, LandmarksGiveDijkstrasAnswersWithZonesOnChains) {
+  int64_t walked = 0;
+  for (uint64_t seed = 51; seed <= 54; ++seed) {
+    const bool integer_times = seed % 2 == 1;
+    const Network g = zones_on_chains(seed, integer_times);
+    walked += expect_same_answers(g, seed, 400, 30);
+    // Every zone to every zone, with exclusions: the ends a chain's side door leads to.
+    const Landmarks landmarks(g);
+    Router plain(g), alt(g, &landmarks);
+    Lcg rng{seed};
+    std::vector<int> a, b;
+    for (int s = 0; s < 30; ++s) {
+      for (int d = 0; d < 30; ++d) {
+        std::vector<int> excluded;
+        for (int k = 0; k < 10; ++k) excluded.push_back(rng.below(g.node_count()));
+        const bool fa = plain.shortest_path(s, d, excluded, &a);
+        ASSERT_EQ(fa, alt.shortest_path(s, d, excluded, &b)) << s << " -> " << d;
+        ASSERT_EQ(a, b) << s << " -> " << d;
+        walked += alt.last_walked();
+      }
+    }
+  }
+  EXPECT_GT(walked, 10000) << "the chains should have been walked";
+}
+
+// Real road networks (../shared/networks: TNTP sets with zones, OpenStreetMap extracts as
+// `network import` simplifies them), up to 500 excluded nodes a query. Each is skipped when
+// absent, as in a clone without ../shared.
+TEST(Router, LandmarksGiveDijkstrasAnswersOnRealNetworks) {
+  const std::string shared = LOOPSCOPE_SHARED_NETWORKS;
+  int tested = 0;
+  for (const char* name :
+       {"tntp/SiouxFalls_net.tntp", "tntp/ChicagoSketch_net.tntp", "tntp/berlin-center_net.tntp",
+        "osm/aguascalientes.osm.pbf", "osm/West-Oakland.osm.bz2"}) {
+    const std::string path = shared + "/" + name;
+    if (!std::filesystem::exists(path)) continue;
+    Network g;
+    const Status loaded = std::string(name).starts_with("osm/")
+                              ? import_osm(path, OsmImportOptions{}, &g)
+                              : load_network(path, &g);
+    ASSERT_TRUE(loaded.ok()) << loaded.message();
+    SCOPED_TRACE(name);
+    expect_same_answers(g, 7, 300, std::min(500, g.node_count() / 20));
+    ++tested;
+  }
+  if (tested == 0) GTEST_SKIP() << "no networks in " << shared << " (a clone without ../shared)";
 }
 
 TEST(Router, LandmarksGiveDijkstrasAnswersWithCentroidConnectors) {
