@@ -90,32 +90,42 @@ std::vector<char> Router::chain_flags(const Network& network, const ReverseArcs&
   return flags;
 }
 
+// A 4-ary heap: half as deep as a binary one, and a node's four children share a cache line
+// or two. (key, node) orders items totally, so any heap pops them in the same order, and the
+// paths do not depend on its shape.
+constexpr size_t kHeapArity = 4;
+
 void Router::push(std::vector<HeapItem>& heap, HeapItem item) {
   heap.push_back(item);
   size_t i = heap.size() - 1;
   while (i > 0) {
-    const size_t parent = (i - 1) / 2;
-    if (!before(heap[i], heap[parent])) break;
-    std::swap(heap[i], heap[parent]);
+    const size_t parent = (i - 1) / kHeapArity;
+    if (!before(item, heap[parent])) break;
+    heap[i] = heap[parent];
     i = parent;
   }
+  heap[i] = item;
 }
 
 Router::HeapItem Router::pop(std::vector<HeapItem>& heap) {
   const HeapItem top = heap.front();
-  heap.front() = heap.back();
+  const HeapItem last = heap.back();
   heap.pop_back();
   const size_t n = heap.size();
+  if (n == 0) return top;
   size_t i = 0;
   for (;;) {
-    const size_t l = 2 * i + 1;
-    if (l >= n) break;
-    size_t best = l;
-    if (l + 1 < n && before(heap[l + 1], heap[l])) best = l + 1;
-    if (!before(heap[best], heap[i])) break;
-    std::swap(heap[i], heap[best]);
+    const size_t first = kHeapArity * i + 1;
+    if (first >= n) break;
+    size_t best = first;
+    for (size_t c = first + 1; c < std::min(first + kHeapArity, n); ++c) {
+      if (before(heap[c], heap[best])) best = c;
+    }
+    if (!before(heap[best], last)) break;
+    heap[i] = heap[best];
     i = best;
   }
+  heap[i] = last;
   return top;
 }
 
@@ -348,8 +358,9 @@ bool Router::walks(int v) const { return chain_[v] && v != source_ && v != targe
 
 // Offers v the distance nd through u, as Dijkstra's relaxation of the arc (u, v) would; true
 // when v's distance fell (or v was first seen), so the arcs out of it need relaxing too. A
-// node the search walks (`walk`) is not put in the heap and needs no bound.
-bool Router::offer_forward(int u, int v, double nd, bool walk) {
+// node the search walks (`walk`) is not put in the heap and needs no bound. Inline: it is the
+// search's inner loop, and a call per arc cost the grid's queries 5%.
+inline bool Router::offer_forward(int u, int v, double nd, bool walk) {
   const uint32_t stamp = stamp_;
   if (seen_stamp_[v] != stamp) {
     const double h = walk ? kInf : lower_bound(v);
@@ -425,7 +436,7 @@ void Router::relax_astar(int u) {
 
 // Offers u the time nd to the destination, as the search back relaxes an arc into u; true
 // when u's time fell (or u was first seen). As offer_forward.
-bool Router::offer_backward(int u, double nd, bool walk) {
+inline bool Router::offer_backward(int u, double nd, bool walk) {
   if (back_seen_stamp_[u] != stamp_) {
     back_seen_stamp_[u] = stamp_;
     const double p = walk ? kInf : potential(u);
