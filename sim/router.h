@@ -12,8 +12,9 @@
 //    ball runs out) at once; then A* forward with the larger of those and the landmark
 //    bounds. The bounds hold with any exclusion set, and ties are broken by Dijkstra's own
 //    rule (below), so its paths are Dijkstra's. Both directions walk chains (a node with two
-//    neighbours, so one way on: a road's bends and minor joins) to their far end at once
-//    instead of settling each node; a quarter of Berlin-Center's nodes are such.
+//    passable neighbours, so one way on: a road's bends and minor joins) to their far end at
+//    once instead of settling each node, and offer a zone only when it is the query's end:
+//    nearly half of Berlin-Center's nodes are walked so.
 // Nodes the network marks "no through traffic" (sim/network.h) are never passed: a route
 // may start or end at one, and both searches treat them alike.
 
