@@ -395,6 +395,37 @@ Network zones_with_connectors() {
   return with_zones("zones", std::move(nodes), std::move(arcs), zones);
 }
 
+// Work of the queries from every zone to every zone (zones are nodes 0..zones-1).
+struct ZoneQueries {
+  int64_t settled_plain = 0, settled_alt = 0, walked = 0;
+};
+
+// Those queries, `excluded` random nodes each, with landmarks against plain Dijkstra: same
+// found/not found, same path, same distance.
+ZoneQueries expect_same_zone_to_zone(const Network& g, int zones, int excluded, uint64_t seed) {
+  const Landmarks landmarks(g);
+  Router plain(g), alt(g, &landmarks);
+  Lcg rng{seed};
+  std::vector<int> a, b;
+  ZoneQueries work;
+  for (int s = 0; s < zones; ++s) {
+    for (int d = 0; d < zones; ++d) {
+      std::vector<int> avoid;
+      for (int k = 0; k < excluded; ++k) avoid.push_back(rng.below(g.node_count()));
+      const bool fa = plain.shortest_path(s, d, avoid, &a);
+      const bool fb = alt.shortest_path(s, d, avoid, &b);
+      if (fa != fb || a != b || (fa && plain.last_distance() != alt.last_distance())) {
+        ADD_FAILURE() << s << " -> " << d << ": the landmarks' answer is not Dijkstra's";
+        return work;
+      }
+      work.settled_plain += plain.last_settled();
+      work.settled_alt += alt.last_settled();
+      work.walked += alt.last_walked();
+    }
+  }
+  return work;
+}
+
 // Chains (with_chains) with zone centroids 0..29 tied to them: connectors, free or not, on
 // chain nodes make those nodes chains with a side door, which only a trip from or to that
 // zone may use (router.cpp walks them and offers only the query's own zone).
@@ -425,21 +456,8 @@ TEST(Router, LandmarksGiveDijkstrasAnswersWithZonesOnChains) {
     const bool integer_times = seed % 2 == 1;
     const Network g = zones_on_chains(seed, integer_times);
     walked += expect_same_answers(g, seed, 400, 30);
-    // Every zone to every zone, with exclusions: the ends a chain's side door leads to.
-    const Landmarks landmarks(g);
-    Router plain(g), alt(g, &landmarks);
-    Lcg rng{seed};
-    std::vector<int> a, b;
-    for (int s = 0; s < 30; ++s) {
-      for (int d = 0; d < 30; ++d) {
-        std::vector<int> excluded;
-        for (int k = 0; k < 10; ++k) excluded.push_back(rng.below(g.node_count()));
-        const bool fa = plain.shortest_path(s, d, excluded, &a);
-        ASSERT_EQ(fa, alt.shortest_path(s, d, excluded, &b)) << s << " -> " << d;
-        ASSERT_EQ(a, b) << s << " -> " << d;
-        walked += alt.last_walked();
-      }
-    }
+    // Every zone to every zone: the ends a chain's side door leads to.
+    walked += expect_same_zone_to_zone(g, 30, 10, seed).walked;
   }
   EXPECT_GT(walked, 10000) << "the chains should have been walked";
 }
@@ -522,29 +540,11 @@ Network grid_with_free_connectors() {
 TEST(Router, ZoneToZoneQueriesAreExactAndBoundedThroughTheConnectors) {
   // Trip tables join zones, so most of a city run's queries start and end at one. A bound
   // joins paths at its end, which a zone may not be; the router joins at the connectors
-  // instead (router.cpp, end_times): here that settles 8.7 times fewer nodes than Dijkstra;
-  // joining at no zone end settled 5.5 times fewer.
-  const Network g = grid_with_free_connectors();
-  const Landmarks landmarks(g);
-  Router plain(g), alt(g, &landmarks);
-  Lcg rng{5};
-  std::vector<int> a, b;
-  int64_t settled_plain = 0, settled_alt = 0;
-  for (int s = 0; s < 20; ++s) {
-    for (int d = 0; d < 20; ++d) {
-      std::vector<int> excluded;
-      for (int k = 0; k < 20; ++k) excluded.push_back(rng.below(g.node_count()));
-      const bool fa = plain.shortest_path(s, d, excluded, &a);
-      ASSERT_EQ(fa, alt.shortest_path(s, d, excluded, &b)) << s << " -> " << d;
-      ASSERT_EQ(a, b) << s << " -> " << d;
-      if (fa) {
-        ASSERT_EQ(plain.last_distance(), alt.last_distance()) << s << " -> " << d;
-      }
-      settled_plain += plain.last_settled();
-      settled_alt += alt.last_settled();
-    }
-  }
-  EXPECT_LT(settled_alt * 7, settled_plain) << settled_alt << " settled, against " << settled_plain;
+  // instead (router.cpp, end_times): here that settles 9.7 times fewer nodes than Dijkstra
+  // (8.7 before the router walked chains); joining at no zone end settled 5.5 times fewer.
+  const ZoneQueries work = expect_same_zone_to_zone(grid_with_free_connectors(), 20, 20, 5);
+  EXPECT_LT(work.settled_alt * 7, work.settled_plain)
+      << work.settled_alt << " settled, against " << work.settled_plain;
 }
 
 TEST(Router, AZeroTimeArcBackIntoTheSourceIsNoTie) {
