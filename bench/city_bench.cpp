@@ -1,7 +1,8 @@
 // City-scale figures for issue 14 (README.md "Benchmarks"), one line each, with the peak
 // resident set size after each step:
 //  - network load time: Berlin-Center (TNTP, ../shared/networks) and a generated
-//    320 x 320 grid (102,400 nodes) written to temporary JSON and GraphML files and read back;
+//    320 x 320 grid (102,400 nodes; the network `loopscope network generate --grid 320x320`
+//    writes) written to temporary JSON and GraphML files and read back;
 //  - network info time: strongly connected components and the west-east free-flow trips
 //    (sim/boundary_trips.h), as `network info` computes them, also on a 180 x 180 grid
 //    (32,400 nodes: issue 14's "30,000+ nodes in < 2 s");
@@ -41,6 +42,7 @@
 #include "sim/io/graphml.h"
 #include "sim/io/grid_generator.h"
 #include "sim/io/network_files.h"
+#include "sim/io/network_generator.h"
 #include "sim/io/network_json.h"
 #include "sim/landmarks.h"
 #include "sim/rng.h"
@@ -250,10 +252,13 @@ std::string temporary(const std::string& extension) {
       .string();
 }
 
+// Seeded as `loopscope network generate --grid WxH` seeds it by default, so that `run` on
+// that file repeats this program's runs.
 Network grid_network(int columns, int rows) {
   GridGeneratorOptions grid;
   grid.columns = columns;
   grid.rows = rows;
+  grid.seed = NetworkGeneratorOptions().seed;
   return generate_grid_network(grid);
 }
 

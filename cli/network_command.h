@@ -9,13 +9,15 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/network_load_flags.h"
+#include "sim/io/network_generator.h"
 
 namespace loopscope {
 
 struct NetworkCommandOptions {
-  uint64_t seed = 86161;  // the shipped network's seed
-  std::string output;     // generate, import: .graphml or .json
-  std::string input;      // info: empty means the shipped network; import: the file
+  // The shipped network's seed, for --grid too (bench/city_bench.cpp seeds its grid alike).
+  uint64_t seed = NetworkGeneratorOptions().seed;
+  std::string output;  // generate, import: .graphml or .json
+  std::string input;   // info: empty means the shipped network; import: the file
   bool json = false;
   std::string grid;  // generate: "WxH", a city-sized grid instead of the default network
   int threads = 2;   // info: searches in parallel
