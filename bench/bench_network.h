@@ -1,12 +1,13 @@
 #pragma once
 // The network every benchmark measures on: the shipped default (assets/networks), or the
-// generator's identical output if the asset cannot be read; and the trace the rendering
-// benchmarks draw.
+// generator's identical output if the asset cannot be read; the city-sized grids; and the
+// trace the rendering benchmarks draw.
 
 #include <string>
 
 #include "sim/config.h"
 #include "sim/engine.h"
+#include "sim/io/grid_generator.h"
 #include "sim/io/network_files.h"
 #include "sim/io/network_generator.h"
 #include "sim/io/trace_writer.h"
@@ -22,6 +23,17 @@ inline const Network& bench_default_network() {
     return g;
   }();
   return network;
+}
+
+// A generated columns x rows grid, seeded as `loopscope network generate --grid WxH` seeds it
+// by default, so that the command's file is this network and `run` on it repeats a
+// benchmark's runs.
+inline Network bench_grid_network(int columns, int rows) {
+  GridGeneratorOptions grid;
+  grid.columns = columns;
+  grid.rows = rows;
+  grid.seed = NetworkGeneratorOptions().seed;
+  return generate_grid_network(grid);
 }
 
 // `spec`'s draw on `network` (cell seed of master seed 1, trial 0) under Config `config_id`,

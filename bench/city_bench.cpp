@@ -35,14 +35,13 @@
 #include <utility>
 #include <vector>
 
+#include "bench/bench_network.h"
 #include "sim/boundary_trips.h"
 #include "sim/components.h"
 #include "sim/config.h"
 #include "sim/engine.h"
 #include "sim/io/graphml.h"
-#include "sim/io/grid_generator.h"
 #include "sim/io/network_files.h"
-#include "sim/io/network_generator.h"
 #include "sim/io/network_json.h"
 #include "sim/landmarks.h"
 #include "sim/rng.h"
@@ -252,16 +251,6 @@ std::string temporary(const std::string& extension) {
       .string();
 }
 
-// Seeded as `loopscope network generate --grid WxH` seeds it by default, so that `run` on
-// that file repeats this program's runs.
-Network grid_network(int columns, int rows) {
-  GridGeneratorOptions grid;
-  grid.columns = columns;
-  grid.rows = rows;
-  grid.seed = NetworkGeneratorOptions().seed;
-  return generate_grid_network(grid);
-}
-
 // Loading alone, from a file written for it (then removed).
 void load_step(const std::string& name, const Network& g, const std::string& path) {
   const Status saved = path.ends_with(".json") ? save_network_json(g, path) : save_graphml(g, path);
@@ -285,9 +274,9 @@ int main(int argc, char** argv) {
   using namespace loopscope;
   const Args args = parse(argc, argv);
   city("berlin-center", args.shared + "/tntp/berlin-center_net.tntp", args);
-  info_step("grid180x180", grid_network(180, 180), args.threads);
+  info_step("grid180x180", bench_grid_network(180, 180), args.threads);
   const std::string json = temporary(".json");
-  const Network grid = grid_network(320, 320);
+  const Network grid = bench_grid_network(320, 320);
   if (Status s = save_network_json(grid, json); !s.ok()) {
     std::printf("grid320x320: %s\n", s.message().c_str());
     return 1;

@@ -1,4 +1,5 @@
-// Frames at city scale (issue 14): a generated 174 x 174 grid (30,276 nodes, 60,204 roads)
+// Frames at city scale (issue 14): a generated 174 x 174 grid (30,276 nodes, 60,204 roads;
+// `loopscope network generate --grid 174x174`)
 // with 10,000 vehicles (random trips, 100 obstacles, Config 4, seed 1), drawn at 1920x1080
 // on the GL path as `render frames` draws them (trails of 10 s, HUD, 30 fps x 10), from
 // t = 20 s (every vehicle on the road). Reports frames a second for a frame ready as RGBA
@@ -36,7 +37,6 @@
 #include "render/scene/scene.h"
 #include "sim/config.h"
 #include "sim/engine.h"
-#include "sim/io/grid_generator.h"
 #include "sim/io/trace_writer.h"
 #include "sim/scenario.h"
 
@@ -60,13 +60,11 @@ constexpr int kVehicles = 10000;
 constexpr double kFromS = 20.0;
 
 Status write_city_trace(const std::string& path) {
-  GridGeneratorOptions grid;
-  grid.columns = grid.rows = kGridSide;
   ScenarioSpec spec;
   spec.vehicles = kVehicles;
   spec.obstacles = 100;
   spec.pattern = Pattern::kRandom;
-  return write_bench_trace(path, generate_grid_network(grid), spec, 4);
+  return write_bench_trace(path, bench_grid_network(kGridSide, kGridSide), spec, 4);
 }
 
 void row(const char* what, double wall_ms, double cpu, int n) {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/io/grid_generator.h"
+#include "bench/bench_network.h"
 #include "sim/io/network_files.h"
 #include "sim/landmarks.h"
 #include "sim/rng.h"
@@ -47,9 +47,7 @@ void draw_queries(City* c) {
 const City& grid() {
   static const City city = [] {
     City c;
-    GridGeneratorOptions options;
-    options.columns = options.rows = 320;
-    c.network = generate_grid_network(options);
+    c.network = bench_grid_network(320, 320);
     c.landmarks = Landmarks(c.network);
     draw_queries(&c);
     return c;
