@@ -22,8 +22,8 @@ function(loopscope_add_tests name dir)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main loopscope_options
                                         loopscope_test_paths)
   # Mesa's shader cache off: tests write nothing to ~/.cache, and no cache-writer thread is
-  # still running when a sanitizer build's leak check stops the process at exit (it crashed
-  # LeakSanitizer's tracer after a GL test had passed).
+  # still running when a sanitizer build's leak check stops the process at exit. (The
+  # tracer crash once blamed on that thread is the runtime's, tools/sanitizer_defaults.cpp.)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endfunction()
@@ -62,3 +62,13 @@ target_compile_definitions(cli_tests PRIVATE LOOPSCOPE_BIN="$<TARGET_FILE:loopsc
                                             LOOPSCOPE_TEST_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests loopscope)
+
+# The sanitizer build's own check: a program that leaks must be reported, with the default
+# options every executable of that build gets (tools/sanitizer_defaults.cpp).
+if(LOOPSCOPE_SANITIZE)
+  add_executable(leak_probe sanitize/leak_probe.cpp)
+  target_link_libraries(leak_probe PRIVATE loopscope_options)
+  add_test(NAME sanitize.LeakCheckReportsALeak COMMAND leak_probe)
+  set_tests_properties(sanitize.LeakCheckReportsALeak PROPERTIES
+    PASS_REGULAR_EXPRESSION "Direct leak of 4242 byte\\(s\\)[^\n]*\n[^\n]*malloc[^\n]*\n[^\n]*allocate_and_forget_probe_block")
+endif()
