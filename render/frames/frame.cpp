@@ -52,7 +52,7 @@ FrameBuilder::FrameBuilder(const Timeline& timeline, FontSet fonts)
 
 void FrameBuilder::build(double t, const FrameOptions& options, FrameLayers* out) {
   const double w = options.width, h = options.height;
-  style_ = scene_style_for_page(w, h);
+  page_style_ = scene_style_for_page(w, h);
   SceneOptions scene_options = options.scene;
   if (options.follow >= 0 && std::find(scene_options.focus.begin(), scene_options.focus.end(),
                                        options.follow) == scene_options.focus.end()) {
@@ -60,14 +60,16 @@ void FrameBuilder::build(double t, const FrameOptions& options, FrameLayers* out
   }
   if (options.story) apply_story_scene_options(*options.story, &scene_options);
   scenes_.build(t, scene_options, &scene_);
-  camera_ = frame_camera(scene_, scenes_.state(), options, style_);
+  camera_ = frame_camera(scene_, scenes_.state(), options, page_style_);
+  if (road_m_ < 0) road_m_ = median_road_length(scene_);  // the network never changes
+  style_ = style_for_road_length(page_style_, road_m_ * camera_.points_per_metre());
 
   for (DrawList* list : {&out->shapes, &out->text}) {
     list->width = w;
     list->height = h;
     list->commands.clear();
   }
-  out->shapes.background = style_.background;
+  out->shapes.background = page_style_.background;
   out->text.background = kNoColor;
   update_base(w, h);
   out->base = base_;
@@ -75,14 +77,15 @@ void FrameBuilder::build(double t, const FrameOptions& options, FrameLayers* out
   append_map_over_base(scene_, camera_, style_, &out->shapes);
   out->shapes.add(PopClip{});
   append_scene_labels(scene_, camera_, style_, &out->text);
-  const FrameLayout layout = frame_layout(w, h, style_, options.hud);
+  const FrameLayout layout = frame_layout(w, h, page_style_, options.hud);
   if (!options.story) {
-    append_hud(scene_, layout, style_, fonts_, &out->shapes, &out->text);
+    append_hud(scene_, layout, page_style_, fonts_, &out->shapes, &out->text);
     return;
   }
-  const StoryLayout story = story_layout(layout, style_);
-  append_hud(scene_, story.frame, style_, fonts_, &out->shapes, &out->text, /*legend=*/false);
-  append_story(*options.story, scene_, scenes_.state(), camera_, story, style_, fonts_,
+  const StoryLayout story = story_layout(layout, page_style_);
+  append_hud(scene_, story.frame, page_style_, fonts_, &out->shapes, &out->text,
+             /*legend=*/false);
+  append_story(*options.story, scene_, scenes_.state(), camera_, story, page_style_, fonts_,
                &out->shapes, &out->text);
 }
 

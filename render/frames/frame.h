@@ -72,7 +72,9 @@ class FrameBuilder {
   SceneBuilder scenes_;
   Scene scene_;
   Camera camera_;
-  SceneStyle style_;
+  SceneStyle page_style_;  // the HUD's and the story's
+  SceneStyle style_;       // the map's: page_style_ with marks sized to the roads
+  double road_m_ = -1.0;   // the network's median road length (metres); -1: not yet known
   // The base of the last frame and what it was made of (beside the network, which is the
   // timeline's): a new one when any of these differs.
   std::shared_ptr<const DrawList> base_;

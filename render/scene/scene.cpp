@@ -167,6 +167,25 @@ SceneBuilder::SceneBuilder(const Timeline& timeline) : timeline_(timeline) {
   }
 }
 
+double median_road_length(const Scene& scene) {
+  if (scene.roads.empty()) return 0.0;
+  std::vector<double> lengths;
+  lengths.reserve(scene.roads.size());
+  for (const SceneRoad& r : scene.roads) {
+    Point at = scene.nodes[static_cast<size_t>(r.a)];
+    double length = 0.0;
+    for (const Point& p : r.via) {
+      length += std::hypot(p.x - at.x, p.y - at.y);
+      at = p;
+    }
+    const Point& b = scene.nodes[static_cast<size_t>(r.b)];
+    lengths.push_back(length + std::hypot(b.x - at.x, b.y - at.y));
+  }
+  const auto middle = lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2);
+  std::nth_element(lengths.begin(), middle, lengths.end());
+  return *middle;
+}
+
 void SceneBuilder::build(double t, const SceneOptions& options, Scene* out) {
   const TraceHeader& h = timeline_.header();
   const Network& g = h.network;

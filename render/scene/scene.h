@@ -113,6 +113,10 @@ struct Scene {
   SceneHud hud;
 };
 
+// A typical road's length (the median, metres, along its shape); 0 without roads. How
+// dense the map is: frames size their marks by it (scene_style.h, style_for_road_length).
+double median_road_length(const Scene& scene);
+
 // Builds scenes of one trace. Keeps the network's part and its buffers between calls:
 // one builder per thread.
 class SceneBuilder {

@@ -12,6 +12,22 @@ SceneStyle scene_style_for_page(double width, double height) {
   return style;
 }
 
+SceneStyle style_for_road_length(const SceneStyle& style, double road_pt) {
+  constexpr double kArrowShareOfRoad = 0.5, kSmallest = 0.2;
+  const double arrow_pt = style.u(style.vehicle_length);
+  if (!(road_pt > 0.0) || arrow_pt <= kArrowShareOfRoad * road_pt) return style;
+  const double f = std::max(kSmallest, kArrowShareOfRoad * road_pt / arrow_pt);
+  SceneStyle s = style;
+  for (double* size :
+       {&s.road_width, &s.node_radius, &s.vehicle_length, &s.vehicle_width, &s.vehicle_edge_width,
+        &s.trail_width, &s.trajectory_width, &s.route_width}) {
+    *size *= f;
+  }
+  for (double& d : s.route_dash) d *= f;
+  if (f < 0.5) s.vehicle_edge = kNoColor;
+  return s;
+}
+
 Color vehicle_color(int vehicle) {
   static constexpr std::array<Color, 5> kHues = {okabe_ito::kOrange, okabe_ito::kSkyBlue,
                                                  okabe_ito::kBluishGreen, okabe_ito::kReddishPurple,

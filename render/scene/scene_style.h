@@ -68,6 +68,16 @@ struct SceneStyle {
 // 1 for a 540-point one, never below 0.5 (so tiny test frames keep visible strokes).
 SceneStyle scene_style_for_page(double width, double height);
 
+// The style of a dense map's marks (docs/rendering.md, "Dense maps"). On a city network a
+// road on the page can be shorter than a vehicle's arrow, and the marks at full size hide
+// the roads under a carpet of arrows. So roads, intersections, vehicles, trails,
+// trajectories and routes shrink with `road_pt`, a typical road's length on the page
+// (points), until an arrow is at most half of it, but never below a fifth of their size;
+// below half size an arrow has no edge (it would be more edge than arrow). Obstacles,
+// cleared obstacles, memories, false reports and text keep their size: they are the few
+// marks a reader looks for. A map whose roads are long enough keeps `style` as it is.
+SceneStyle style_for_road_length(const SceneStyle& style, double road_pt);
+
 // Vehicle i's colour: the palette's five hues that are neither vermillion nor too pale
 // (orange, sky blue, bluish green, reddish purple, blue), each in three shades: fifteen
 // colours, repeating from vehicle 15 on (vehicle labels tell those apart).

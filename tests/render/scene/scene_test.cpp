@@ -183,6 +183,22 @@ TEST(Scene, DecayingMemoryFadesAndFalseReportsAreDrawnApartFromObstacles) {
   }
 }
 
+TEST(Scene, MedianRoadLengthIsTheMiddleRoadMeasuredAlongItsShape) {
+  Scene scene;
+  EXPECT_EQ(median_road_length(scene), 0.0);  // no roads
+  scene.nodes = {{0, 0}, {3, 0}, {3, 4}, {0, 4}};
+  SceneRoad straight3{0, 1, true, {}};                   // 3 m
+  SceneRoad straight5{0, 2, true, {}};                   // 5 m, corner to corner
+  SceneRoad bent{1, 3, true, {{3, 0}, {3, 4}, {0, 4}}};  // 0 + 4 + 3 + 0 = 7 m along its shape
+  SceneRoad straight4{1, 2, true, {}};                   // 4 m
+  scene.roads = {bent};
+  EXPECT_DOUBLE_EQ(median_road_length(scene), 7.0);  // its shape, not the 5 m between its ends
+  scene.roads = {straight5, bent, straight3};
+  EXPECT_DOUBLE_EQ(median_road_length(scene), 5.0);
+  scene.roads = {straight5, bent, straight3, straight4};  // an even count: the upper middle
+  EXPECT_DOUBLE_EQ(median_road_length(scene), 5.0);
+}
+
 TEST(Scene, TheSameMomentGivesTheSameScene) {
   const Timeline timeline = load("render_grid");
   SceneBuilder a(timeline), b(timeline);
