@@ -168,6 +168,13 @@ Status stage_rows(const Timeline& timeline, const FontSet& fonts, const FrameSeq
           layers.base->commands.size(), layers.shapes.commands.size(), batch.vertices.size(),
           static_cast<double>(batch.vertices.size() * sizeof(GlVertex)) / 1e6, batch.ranges.size(),
           layers.text.commands.size());
+      // Which shapes the vertices draw (gl_batch.h's kinds).
+      size_t by_kind[5] = {0, 0, 0, 0, 0};
+      for (const GlVertex& v : batch.vertices) ++by_kind[static_cast<size_t>(v.kind) % 5];
+      std::printf(
+          "frame 0 vertices by kind: fills %zu, butt segments %zu, round segments %zu, "
+          "circles %zu, strips %zu\n",
+          by_kind[0], by_kind[1], by_kind[2], by_kind[3], by_kind[4]);
     }
   }
   const double n = plan.count;

@@ -24,7 +24,8 @@ class BatchBuilder {
   BatchBuilder(GlBatch* out, double scale) : out_(out), scale_(scale) {}
 
   void stroke_path(const PathShape& p);
-  void fill_convex(const std::vector<Point>& points, Color color, bool feather);
+  // feather: a one-pixel soft edge; one_triangle: for a triangle, as one kTriangle.
+  void fill_convex(const std::vector<Point>& points, Color color, bool feather, bool one_triangle);
   void rect(const RectShape& r);
   void circle(const CircleShape& c);
   // commands[first, last): a run of trail pieces (strip_run_end), as one strip.
@@ -38,6 +39,9 @@ class BatchBuilder {
     double x, y;
   };
   Px px(Point p) const { return {p.x * scale_, p.y * scale_}; }
+  // A feathered triangle (fill_convex's) as one kTriangle; false, drawing nothing, for a
+  // sliver whose corners would reach too far.
+  bool feathered_triangle(const Px p[3], double outward, Color color);
   void segment(Px a, Px b, double half_width, bool round, Color color, double dash_on,
                double dash_off, double dash_offset);
   void circle_quad(Px c, double radius, double ring_half_width, Color color);
@@ -156,7 +160,8 @@ void BatchBuilder::stroke_path(const PathShape& p) {
   }
 }
 
-void BatchBuilder::fill_convex(const std::vector<Point>& points, Color color, bool feather) {
+void BatchBuilder::fill_convex(const std::vector<Point>& points, Color color, bool feather,
+                               bool one_triangle) {
   const size_t n = points.size();
   if (n < 3 || !color.visible()) return;
   std::vector<Px> p(n);
@@ -169,6 +174,7 @@ void BatchBuilder::fill_convex(const std::vector<Point>& points, Color color, bo
   }
   if (area2 == 0.0) return;
   const double outward = area2 > 0 ? 1.0 : -1.0;
+  if (feather && one_triangle && n == 3 && feathered_triangle(p.data(), outward, color)) return;
   // Per vertex: the average of its two edges' outward normals, scaled so the rim is half a
   // pixel wide along both edges (as Dear ImGui feathers its fills).
   std::vector<Px> inner(n), outer(n);
@@ -207,6 +213,43 @@ void BatchBuilder::fill_convex(const std::vector<Point>& points, Color color, bo
     vertex(outer[j], v, 0.0f);
     vertex(outer[i], v, 0.0f);
   }
+}
+
+bool BatchBuilder::feathered_triangle(const Px p[3], double outward, Color color) {
+  // Edge i runs from p[i] to p[i + 1]; its outward normal, and the corners of the triangle
+  // whose edges lie kFringe further out: where the two offset edges at a corner meet.
+  Px normal[3];
+  for (int i = 0; i < 3; ++i) {
+    const Px& u = p[i];
+    const Px& w = p[(i + 1) % 3];
+    const double dx = w.x - u.x, dy = w.y - u.y;
+    const double len = std::hypot(dx, dy);
+    if (len <= 0) return false;
+    normal[i] = {outward * dy / len, -outward * dx / len};
+  }
+  Px corner[3];
+  for (int i = 0; i < 3; ++i) {
+    const Px& a = normal[(i + 2) % 3];  // the edge into corner i
+    const Px& b = normal[i];            // the edge out of it
+    const double d = 1.0 + a.x * b.x + a.y * b.y;
+    // A corner sharper than about 14 degrees would reach over 8 fringes out.
+    if (d < 1.0 / 32.0) return false;
+    corner[i] = {p[i].x + kFringe * (a.x + b.x) / d, p[i].y + kFringe * (a.y + b.y) / d};
+  }
+  GlVertex v = shape_vertex(GlShapeKind::kTriangle, color);
+  for (const Px& c : corner) {
+    float distance[3];
+    for (int k = 0; k < 3; ++k) {
+      distance[k] = static_cast<float>(normal[k].x * (c.x - p[k].x) + normal[k].y * (c.y - p[k].y));
+    }
+    v.x = static_cast<float>(c.x);
+    v.y = static_cast<float>(c.y);
+    v.u = distance[0];
+    v.v = distance[1];
+    v.dash_on = distance[2];
+    out_->vertices.push_back(v);
+  }
+  return true;
 }
 
 void BatchBuilder::rect(const RectShape& r) {
@@ -454,7 +497,11 @@ void build_gl_batch(const DrawList& list, double scale, GlBatch* out,
         // An opaque outline at least a pixel wide hides the fill's edge: no rim needed.
         const bool outlined =
             p->stroke.color.a == 255 && p->stroke.width * scale >= 1.0 && p->stroke.dash.empty();
-        b.fill_convex(p->points, p->fill, !outlined);
+        // A bare triangle (a vehicle's arrow at city zoom) feathers as one larger triangle;
+        // under a thinner outline the rim stays, so the frames drawn before it are the
+        // same bytes (the paper's side-by-side video has such arrows).
+        const bool bare = !p->stroke.color.visible() || p->stroke.width <= 0.0;
+        b.fill_convex(p->points, p->fill, !outlined, bare);
       }
       b.stroke_path(*p);
     } else if (const auto* r = std::get_if<RectShape>(&command)) {

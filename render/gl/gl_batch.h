@@ -13,7 +13,10 @@
 //  - A polyline is drawn segment by segment: round caps make round joins exactly, butt
 //    caps leave a notch on the outside of a corner (Cairo mitres it), and a translucent
 //    stroke is blended twice where segments meet.
-//  - Fills are triangle fans: convex polygons only. `snap` is ignored.
+//  - Fills are triangle fans: convex polygons only. `snap` is ignored. A fill without an
+//    outline to hide its edge is feathered: a one-pixel rim round the fan, or, for a
+//    triangle with no outline at all (a vehicle's arrow at city zoom), one larger triangle
+//    whose pixels measure their distance to its edges (3 vertices instead of 21).
 //  - Clip rectangles are rounded to whole pixels (a scissor).
 
 #include <cstddef>
@@ -36,6 +39,8 @@ enum class GlShapeKind : uint8_t {
                       // filled disc when b is 0
   kStrip = 4,         // v: across a trail's strip (gl_trail_strip.h) from its middle; half
                       // width `b`; the colour interpolated between the vertices
+  kTriangle = 5,      // a feathered triangle as one triangle reaching beyond it: (u, v,
+                      // dash_on) the signed distances outside its three edges
 };
 
 struct GlVertex {

@@ -92,6 +92,7 @@ flat out vec3 v_shape;
 flat out vec3 v_dash;
 flat out vec4 v_color;
 out vec4 v_smooth_color;  // a strip's, interpolated along it
+out float v_edge2;        // a feathered triangle's distance to its third edge
 void main() {
   gl_Position = vec4(2.0 * pos.x / viewport.x - 1.0, 2.0 * pos.y / viewport.y - 1.0, 0.0, 1.0);
   v_local = local;
@@ -99,6 +100,7 @@ void main() {
   v_dash = dash;
   v_color = vec4(color.rgb * color.a, color.a);  // premultiplied
   v_smooth_color = v_color;
+  v_edge2 = dash.x;
 }
 )";
 
@@ -114,6 +116,7 @@ flat in vec3 v_shape;
 flat in vec3 v_dash;
 flat in vec4 v_color;
 in vec4 v_smooth_color;
+in float v_edge2;
 out vec4 frag;
 float box(float lo, float hi, float c) {
   return clamp(min(hi, c + 0.5) - max(lo, c - 0.5), 0.0, 1.0);
@@ -140,6 +143,8 @@ void main() {
   float hi = ring ? a + b : (circle ? a : b);
   float factor = kind < 1.5 ? box(0.0, a, s) : 1.0;
   float coverage = kind < 0.5 ? v_local.x : factor * box(lo, hi, x);
+  // A feathered triangle: (s, p, v_edge2) are the pixel's distances outside its edges.
+  if (kind > 4.5) coverage = clamp(0.5 - max(max(s, p), v_edge2), 0.0, 1.0);
 #ifdef DASHES
   if (kind > 0.5 && kind < 2.5 && v_dash.x > 0.0) {
     // The dashes nearest s (the one it is in or follows, and the next) within [0, len].
@@ -158,7 +163,7 @@ void main() {
 #endif
   if (coverage <= 0.0) discard;
   // premultiplied, for ONE, ONE_MINUS_SRC_ALPHA
-  frag = (kind < 3.5 ? v_color : v_smooth_color) * coverage;
+  frag = (kind < 3.5 || kind > 4.5 ? v_color : v_smooth_color) * coverage;
 }
 )";
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 namespace loopscope {
@@ -89,24 +90,97 @@ TEST(GlBatch, DashesCarryTheLengthOfThePathBeforeEachSegment) {
 
 TEST(GlBatch, ConvexFillIsAFanWithAFeatheredRimAndTextIsLeftForCairo) {
   DrawList l = page(50, 50);
-  PathShape tri;
-  tri.points = {{10, 10}, {40, 10}, {25, 40}};
-  tri.closed = true;
-  tri.fill = Color::rgb(0x009E73);
-  l.add(tri);
+  PathShape quad;
+  quad.points = {{10, 10}, {40, 10}, {45, 30}, {20, 40}};
+  quad.closed = true;
+  quad.fill = Color::rgb(0x009E73);
+  l.add(quad);
   TextShape t;
   t.text = "hello";
   l.add(t);
   GlBatch b;
   build_gl_batch(l, 1.0, &b);
-  // One inner triangle and two rim triangles per edge.
-  ASSERT_EQ(b.vertices.size(), 3u + 3u * 6u);
+  // Two inner triangles and two rim triangles per edge.
+  ASSERT_EQ(b.vertices.size(), 2u * 3u + 4u * 6u);
   EXPECT_EQ(b.skipped_text, 1u);
-  for (size_t i = 0; i < 3; ++i) EXPECT_FLOAT_EQ(b.vertices[i].u, 1.0f);  // inside: covered
+  for (size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(b.vertices[i].kind, static_cast<float>(GlShapeKind::kFill));
+    EXPECT_FLOAT_EQ(b.vertices[i].u, 1.0f);  // inside: covered
+  }
   // The rim's outer vertices lie half a pixel outside the edge and are uncovered.
-  const GlVertex& outer = b.vertices[3 + 2];
+  const GlVertex& outer = b.vertices[6 + 2];
   EXPECT_FLOAT_EQ(outer.u, 0.0f);
   EXPECT_NEAR(outer.y, 9.5, 1e-5) << "the top edge y = 10 moved half a pixel outwards";
+}
+
+// The signed distance of (x, y) outside the edge from a to b of a triangle turning `turn`
+// (+1: clockwise on the page, as y grows downwards).
+double outside(Point a, Point b, double turn, double x, double y) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len = std::hypot(dx, dy);
+  return turn * (dy * (x - a.x) - dx * (y - a.y)) / len;
+}
+
+TEST(GlBatch, AFeatheredTriangleIsOneLargerTriangleWhosePixelsMeasureItsEdges) {
+  for (const bool clockwise : {true, false}) {
+    DrawList l = page(50, 50);
+    PathShape tri;
+    tri.points = {{10, 10}, {40, 10}, {25, 40}};
+    if (!clockwise) std::swap(tri.points[1], tri.points[2]);
+    tri.closed = true;
+    tri.fill = Color::rgb(0x009E73);
+    l.add(tri);
+    GlBatch b;
+    build_gl_batch(l, 1.0, &b);
+    ASSERT_EQ(b.vertices.size(), 3u) << "one triangle instead of a fan and a rim of 21 vertices";
+    const std::vector<Point>& p = tri.points;
+    const double turn = clockwise ? 1.0 : -1.0;
+    for (size_t i = 0; i < 3; ++i) {
+      const GlVertex& v = b.vertices[i];
+      EXPECT_EQ(v.kind, static_cast<float>(GlShapeKind::kTriangle));
+      EXPECT_EQ(v.r, 0x00);
+      EXPECT_EQ(v.g, 0x9E);
+      // Its distances outside the three edges, as the pixels there get them interpolated.
+      const float d[3] = {v.u, v.v, v.dash_on};
+      for (size_t k = 0; k < 3; ++k) {
+        EXPECT_NEAR(d[k], outside(p[k], p[(k + 1) % 3], turn, v.x, v.y), 1e-4)
+            << "corner " << i << ", edge " << k;
+      }
+      // Each corner lies 0.6 px (the fringe) outside the two edges that meet there, and
+      // inside the third.
+      EXPECT_NEAR(d[i], 0.6, 1e-5);
+      EXPECT_NEAR(d[(i + 2) % 3], 0.6, 1e-5);
+      EXPECT_LT(d[(i + 1) % 3], 0.0);
+    }
+  }
+}
+
+TEST(GlBatch, ATriangleUnderAnOutlineThinnerThanAPixelKeepsTheRim) {
+  DrawList l = page(50, 50);
+  PathShape tri;
+  tri.points = {{10, 10}, {40, 10}, {25, 40}};
+  tri.closed = true;
+  tri.fill = Color::rgb(0x009E73);
+  tri.stroke = solid_stroke(Color::rgb(0x1A1A1A), 0.8, true);
+  l.add(tri);
+  GlBatch b;
+  build_gl_batch(l, 1.0, &b);
+  // The fan and its rim, then the outline's three round segments.
+  ASSERT_EQ(b.vertices.size(), 3u + 3u * 6u + 3u * 6u);
+  EXPECT_EQ(b.vertices[0].kind, static_cast<float>(GlShapeKind::kFill));
+  EXPECT_EQ(b.vertices[21].kind, static_cast<float>(GlShapeKind::kRoundSegment));
+}
+
+TEST(GlBatch, ASliverTriangleKeepsTheFanAndRim) {
+  DrawList l = page(50, 50);
+  PathShape sliver;
+  sliver.points = {{10, 10}, {45, 11}, {10, 12}};  // 3 degrees at its tip
+  sliver.closed = true;
+  sliver.fill = Color::rgb(0x009E73);
+  l.add(sliver);
+  GlBatch b;
+  build_gl_batch(l, 1.0, &b);
+  ASSERT_EQ(b.vertices.size(), 3u + 3u * 6u) << "its tip would reach far beyond it";
+  EXPECT_EQ(b.vertices[0].kind, static_cast<float>(GlShapeKind::kFill));
 }
 
 TEST(GlBatch, ClipsBecomeScissoredRangesIntersectedWithTheEnclosingClip) {

@@ -12,6 +12,8 @@
 #include "render/cairo/cairo_canvas.h"
 #include "render/draw/font.h"
 #include "render/draw/palette.h"
+#include "render/scene/scene_draw_list.h"
+#include "render/scene/scene_style.h"
 #include "tests/render/golden_image.h"
 
 namespace loopscope {
@@ -29,12 +31,12 @@ class GlRasterizerTest : public ::testing::Test {
   std::unique_ptr<GlRasterizer> gl_;
 };
 
-// Lines of several widths and caps, a dashed polyline, discs, rings, a triangle and a
-// translucent rectangle: every shape kind the scenes use.
+// Lines of several widths and caps, a dashed polyline, discs, rings, an outlined triangle,
+// a translucent rectangle and, below them, feathered fills: every shape kind the scenes use.
 DrawList sampler() {
   DrawList l;
   l.width = 200;
-  l.height = 120;
+  l.height = 160;
   l.add(line_shape({10, 10}, {190, 30}, solid_stroke(Color::rgb(0x0072B2), 3)));
   l.add(line_shape({10, 40}, {190, 40}, solid_stroke(Color::rgb(0x222222), 0.5)));
   PathShape dashed;
@@ -54,6 +56,17 @@ DrawList sampler() {
   tri.fill = Color::rgb(0x009E73);
   tri.stroke = solid_stroke(Color::rgb(0x1A1A1A), 0.6, true);
   l.add(tri);
+  // Feathered fills (no outline): a triangle, arrows as small as at city zoom, a quadrangle.
+  PathShape bare = tri;
+  bare.stroke = Stroke();
+  bare.points = {{60, 118}, {110, 128}, {75, 155}};
+  l.add(bare);
+  for (int k = 0; k < 6; ++k) {
+    l.add(vehicle_arrow({117.0 + 6.0 * k, 136}, 0.7 * k, 2.5 + 0.5 * k, 1.8 + 0.36 * k,
+                        vehicle_color(k), Stroke()));
+  }
+  bare.points = {{160, 118}, {190, 125}, {185, 155}, {155, 148}};
+  l.add(bare);
   RectShape r;
   r.rect = {5, 80, 40, 30};
   r.fill = Color{255, 0, 0, 128};
@@ -67,13 +80,20 @@ TEST_F(GlRasterizerTest, DrawsShapesWhereTheyAreAndTheBackgroundElsewhere) {
   const Status s = gl_->rasterize(sampler(), 2.0, &image);
   ASSERT_TRUE(s.ok()) << s.message();
   ASSERT_EQ(image.width, 400);
-  ASSERT_EQ(image.height, 240);
+  ASSERT_EQ(image.height, 320);
   const uint8_t* disc = image.at(320, 160);  // the disc's centre, (160, 80) points
   EXPECT_EQ(disc[0], 0xD5);
   EXPECT_EQ(disc[1], 0x5E);
   EXPECT_EQ(disc[2], 0x00);
   const uint8_t* ring = image.at(320 + 30, 160);  // on its black stroke (radius 15 pt)
   EXPECT_LT(ring[0], 40);
+  // The feathered triangle (60,118)-(110,128)-(75,155): its colour inside, white outside.
+  const uint8_t* inside = image.at(2 * 80, 2 * 132);
+  EXPECT_EQ(inside[0], 0x00);
+  EXPECT_EQ(inside[1], 0x9E);
+  EXPECT_EQ(inside[2], 0x73);
+  const uint8_t* beside = image.at(2 * 100, 2 * 145);
+  EXPECT_EQ(beside[0], 255);
   const uint8_t* empty = image.at(200, 4);
   EXPECT_EQ(empty[0], 255);
   EXPECT_EQ(empty[1], 255);
