@@ -74,6 +74,7 @@ struct CairoCanvas::Impl {
   void draw(cairo_t* cr, const DrawList& list);
   void stroke_current(cairo_t* cr, const Stroke& s, double width_units);
   void draw_path(cairo_t* cr, const PathShape& p);
+  void draw_trail(cairo_t* cr, const TrailShape& t);
   void draw_rect(cairo_t* cr, const RectShape& r);
   void draw_circle(cairo_t* cr, const CircleShape& c);
   void draw_text(cairo_t* cr, const TextShape& t);
@@ -209,6 +210,19 @@ void CairoCanvas::Impl::draw_text(cairo_t* cr, const TextShape& t) {
   cairo_restore(cr);
 }
 
+void CairoCanvas::Impl::draw_trail(cairo_t* cr, const TrailShape& t) {
+  // Each piece exactly as the round-capped line it stands for.
+  PathShape piece;
+  piece.points.resize(2);
+  piece.stroke = solid_stroke(kNoColor, t.width, true);
+  for (size_t k = 0; k + 1 < t.points.size() && k < t.colors.size(); ++k) {
+    piece.points[0] = t.points[k];
+    piece.points[1] = t.points[k + 1];
+    piece.stroke.color = t.colors[k];
+    draw_path(cr, piece);
+  }
+}
+
 void CairoCanvas::Impl::draw(cairo_t* cr, const DrawList& list) {
   cairo_scale(cr, scale, scale);
   cairo_set_font_options(cr, font_options);
@@ -220,6 +234,8 @@ void CairoCanvas::Impl::draw(cairo_t* cr, const DrawList& list) {
   for (const DrawCommand& command : list.commands) {
     if (const auto* p = std::get_if<PathShape>(&command)) {
       draw_path(cr, *p);
+    } else if (const auto* trail = std::get_if<TrailShape>(&command)) {
+      draw_trail(cr, *trail);
     } else if (const auto* r = std::get_if<RectShape>(&command)) {
       draw_rect(cr, *r);
     } else if (const auto* c = std::get_if<CircleShape>(&command)) {

@@ -77,6 +77,16 @@ struct CircleShape {
   bool operator==(const CircleShape&) const = default;
 };
 
+// A fading trail: an open polyline whose pieces each have their own opaque colour, drawn
+// piece by piece, oldest first, each a round-capped line of `width`. The same as a
+// PathShape a piece, as one shape: a city frame has 170,000 pieces.
+struct TrailShape {
+  std::vector<Point> points;  // a piece from each point to the next
+  std::vector<Color> colors;  // a colour a piece: points.size() - 1 of them
+  double width = 1.0;         // points
+  bool operator==(const TrailShape&) const = default;
+};
+
 enum class FontWeight : uint8_t { kRegular, kBold };
 enum class HAlign : uint8_t { kLeft, kCenter, kRight };
 // kTop: the top of the capitals at `position`; kMiddle: the middle of the capitals;
@@ -121,7 +131,8 @@ struct PopClip {
   bool operator==(const PopClip&) const = default;
 };
 
-using DrawCommand = std::variant<PathShape, RectShape, CircleShape, TextShape, PushClip, PopClip>;
+using DrawCommand =
+    std::variant<PathShape, RectShape, CircleShape, TextShape, PushClip, PopClip, TrailShape>;
 
 struct DrawList {
   double width = 576.0;  // page size in points (8 x 5 inches by default)

@@ -30,6 +30,8 @@ class BatchBuilder {
   void circle(const CircleShape& c);
   // commands[first, last): a run of trail pieces (strip_run_end), as one strip.
   void trail_run(const std::vector<DrawCommand>& commands, size_t first, size_t last);
+  // A trail as one shape: its runs of short pieces as strips, the other pieces one by one.
+  void trail(const TrailShape& t);
   void push_clip(const Rect& rect);
   void pop_clip();
   void finish_range();
@@ -49,6 +51,8 @@ class BatchBuilder {
   void strip_quad(const StripPoint& a, Px a_offset, const StripPoint& b, Px b_offset,
                   double half_width);
   void strip_cap(const StripPoint& end, Px normal, Px outwards, double half_width);
+  // run_points_ (pixels) and run_colors_ (a colour a piece) as one strip.
+  void strip_of_run(double half_width);
   // Corners with their (u, v) in the shape's frame.
   void quad(const Px corners[4], const Px local[4], const GlVertex& shared);
   void vertex(Px at, const GlVertex& shared, float coverage);
@@ -396,10 +400,47 @@ void BatchBuilder::trail_run(const std::vector<DrawCommand>& commands, size_t fi
     run_colors_.push_back(piece.stroke.color);
   }
   const PathShape& head = std::get<PathShape>(commands[first]);
-  const double half_width = 0.5 * head.stroke.width * scale_;
+  strip_of_run(0.5 * head.stroke.width * scale_);
+}
+
+void BatchBuilder::strip_of_run(double half_width) {
   trail_strip_points(run_points_, run_colors_, half_width, &strip_);
   simplify_strip(strip_, kStripTolerancePx, kStripColourTolerance, &kept_);
   trail_strip(kept_, half_width);
+}
+
+void BatchBuilder::trail(const TrailShape& t) {
+  if (t.width <= 0.0 || t.points.size() < 2) return;
+  const size_t pieces = std::min(t.colors.size(), t.points.size() - 1);
+  const double half_width = 0.5 * t.width * scale_;
+  // As trail_piece and strip_run_end take a trail drawn as pieces: runs of two or more
+  // opaque pieces under kStripPieceMaxPx are strips, any other piece a round-capped line.
+  const auto short_piece = [&](size_t k) {
+    const double dx = (t.points[k + 1].x - t.points[k].x) * scale_;
+    const double dy = (t.points[k + 1].y - t.points[k].y) * scale_;
+    return t.colors[k].a == 255 && dx * dx + dy * dy < kStripPieceMaxPx * kStripPieceMaxPx;
+  };
+  size_t k = 0;
+  while (k < pieces) {
+    size_t end = k;
+    while (end < pieces && short_piece(end)) ++end;
+    if (end >= k + 2) {
+      run_points_.clear();
+      run_colors_.clear();
+      for (size_t i = k; i <= end; ++i) {
+        run_points_.push_back({t.points[i].x * scale_, t.points[i].y * scale_});
+      }
+      run_colors_.assign(t.colors.begin() + static_cast<std::ptrdiff_t>(k),
+                         t.colors.begin() + static_cast<std::ptrdiff_t>(end));
+      strip_of_run(half_width);
+      k = end;
+      continue;
+    }
+    if (t.colors[k].visible()) {
+      segment(px(t.points[k]), px(t.points[k + 1]), half_width, true, t.colors[k], 0, 0, 0);
+    }
+    ++k;
+  }
 }
 
 void BatchBuilder::finish_range() {
@@ -504,6 +545,8 @@ void build_gl_batch(const DrawList& list, double scale, GlBatch* out,
         b.fill_convex(p->points, p->fill, !outlined, bare);
       }
       b.stroke_path(*p);
+    } else if (const auto* trail = std::get_if<TrailShape>(&command)) {
+      b.trail(*trail);
     } else if (const auto* r = std::get_if<RectShape>(&command)) {
       b.rect(*r);
     } else if (const auto* c = std::get_if<CircleShape>(&command)) {

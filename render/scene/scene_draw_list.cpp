@@ -33,17 +33,23 @@ void append_trail(const Scene& scene, const SceneTrail& trail, const Camera& cam
     out->add(std::move(p));
     return;
   }
+  if (trail.points.size() < 2) return;
   // Piece by piece, oldest first, each mixed towards white by its age: opaque colours, so
   // overlapping round caps neither darken nor differ between Cairo and GL.
-  for (size_t k = 0; k + 1 < trail.points.size(); ++k) {
+  TrailShape shape;
+  shape.width = style.u(style.trail_width);
+  shape.points.reserve(trail.points.size());
+  shape.colors.reserve(trail.points.size() - 1);
+  for (size_t k = 0; k < trail.points.size(); ++k) {
     const PathPoint& a = trail.points[k];
+    shape.points.push_back(camera.to_page(a.x, a.y));
+    if (k + 1 == trail.points.size()) break;
     const PathPoint& b = trail.points[k + 1];
     const double age = scene.t_s - 0.5 * (a.t + b.t);
     const double fade = scene.trail_s > 0 ? std::clamp(age / scene.trail_s, 0.0, 1.0) : 0.0;
-    out->add(line_shape(camera.to_page(a.x, a.y), camera.to_page(b.x, b.y),
-                        solid_stroke(lighten(trail.color, fade * style.trail_oldest),
-                                     style.u(style.trail_width), true)));
+    shape.colors.push_back(lighten(trail.color, fade * style.trail_oldest));
   }
+  out->add(std::move(shape));
 }
 
 void append_route(const Scene& scene, const SceneRoute& route, const Camera& camera,

@@ -134,6 +134,28 @@ TEST(CairoCanvas, RotatedTextReadsUpwards) {
   EXPECT_NEAR(0.5 * (min_y + max_y), 100.0, 3.0);
 }
 
+TEST(CairoCanvas, ATrailShapeDrawsThePixelsOfItsPieces) {
+  DrawList shape = page(80, 40), pieces = page(80, 40);
+  TrailShape trail;
+  trail.width = 3.0;
+  trail.points = {{10, 30}};
+  for (int k = 0; k < 12; ++k) {  // a bend, fading piece by piece, over its own round caps
+    trail.points.push_back({trail.points.back().x + (k < 8 ? 6.0 : -1.0), 30.0 - 2.0 * k});
+    const Color c{static_cast<uint8_t>(200 - 15 * k), 80, static_cast<uint8_t>(15 * k), 255};
+    trail.colors.push_back(c);
+    pieces.add(line_shape(trail.points[static_cast<size_t>(k)],
+                          trail.points[static_cast<size_t>(k) + 1], solid_stroke(c, 3.0, true)));
+  }
+  shape.add(trail);
+  CairoCanvas a(test_fonts()), b(test_fonts());
+  a.rasterize(shape, 2.0);
+  b.rasterize(pieces, 2.0);
+  const RgbaImage drawn = a.rgba();
+  EXPECT_TRUE(drawn == b.rgba());
+  EXPECT_FALSE(is_white(drawn.at(20, 60)));  // on its first piece, (10, 30) pt
+  EXPECT_TRUE(is_white(drawn.at(150, 70)));
+}
+
 TEST(CairoCanvas, SameListSamePixels) {
   const DrawList list = build_boxplot(testing::synthetic_boxplot(), test_fonts());
   CairoCanvas a(test_fonts());

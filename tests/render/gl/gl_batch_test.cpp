@@ -183,6 +183,53 @@ TEST(GlBatch, ASliverTriangleKeepsTheFanAndRim) {
   EXPECT_EQ(b.vertices[0].kind, static_cast<float>(GlShapeKind::kFill));
 }
 
+// A trail as one TrailShape and as a PathShape a piece.
+struct TrailPair {
+  DrawList shape, pieces;
+};
+
+TrailPair trail_pair(const std::vector<Point>& points, double width, uint8_t alpha = 255) {
+  TrailPair t{page(100, 60), page(100, 60)};
+  TrailShape trail;
+  trail.points = points;
+  trail.width = width;
+  for (size_t k = 0; k + 1 < points.size(); ++k) {
+    const Color c{static_cast<uint8_t>(20 * k), 100, 50, alpha};
+    trail.colors.push_back(c);
+    t.pieces.add(line_shape(points[k], points[k + 1], solid_stroke(c, width, true)));
+  }
+  t.shape.add(trail);
+  return t;
+}
+
+TEST(GlBatch, ATrailShapeIsBatchedExactlyAsItsPiecesAre) {
+  // Pieces under a pixel (strips), over one (one by one), and mixed, turning corners.
+  std::vector<Point> fine{{10, 10}}, coarse{{10, 10}}, mixed{{10, 10}};
+  for (int k = 0; k < 30; ++k) fine.push_back({fine.back().x + 0.3, 10 + (k > 15 ? 0.2 * k : 0)});
+  for (int k = 0; k < 6; ++k) coarse.push_back({coarse.back().x + 7, 10 + 3.0 * (k % 2)});
+  for (int k = 0; k < 12; ++k) {
+    const double step = k % 5 == 4 ? 6.0 : 0.4;  // a long piece now and then splits the run
+    mixed.push_back({mixed.back().x + step, mixed.back().y + 0.1 * k});
+  }
+  for (const auto& points : {fine, coarse, mixed}) {
+    for (const uint8_t alpha : {uint8_t{255}, uint8_t{128}}) {  // translucent: never a strip
+      const TrailPair t = trail_pair(points, 2.5, alpha);
+      GlBatch a, b;
+      build_gl_batch(t.shape, 1.5, &a);
+      build_gl_batch(t.pieces, 1.5, &b);
+      EXPECT_GT(a.vertices.size(), 0u);
+      EXPECT_TRUE(same_vertices(a, b)) << points.size() << " points, alpha " << int{alpha} << ": "
+                                       << a.vertices.size() << " against " << b.vertices.size();
+    }
+  }
+  // A trail of one point, or of no width, draws nothing.
+  GlBatch none;
+  build_gl_batch(trail_pair({{5, 5}}, 2.0).shape, 1.0, &none);
+  EXPECT_TRUE(none.vertices.empty());
+  build_gl_batch(trail_pair(fine, 0.0).shape, 1.0, &none);
+  EXPECT_TRUE(none.vertices.empty());
+}
+
 TEST(GlBatch, ClipsBecomeScissoredRangesIntersectedWithTheEnclosingClip) {
   DrawList l = page(100, 100);
   const auto dot = [&](double x) {
