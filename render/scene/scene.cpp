@@ -79,15 +79,15 @@ SceneMemory make_memory(const TraceHeader& h, const VehicleState& v, int vehicle
 }
 
 // Vehicle i's trail over the last options.trail_s before t, if it has one of two points.
-void build_trail(const Timeline& timeline, int i, double t, const SceneOptions& options,
-                 Scene* out) {
-  SceneTrail trail;
-  trail.vehicle = i;
-  trail.color = color_of(options, i);
+// Vehicle i's trail into *trail (its buffer reused); false if it has under two points.
+bool build_trail(const Timeline& timeline, int i, double t, const SceneOptions& options,
+                 SceneTrail* trail) {
+  trail->vehicle = i;
+  trail->color = color_of(options, i);
   // Pieces of a sixteenth of the trail let its colour fade smoothly along one long arc.
   const double step = options.fade_trails ? options.trail_s / 16.0 : INFINITY;
-  vehicle_path(timeline, i, t - options.trail_s, t, step, &trail.points);
-  if (trail.points.size() >= 2) out->trails.push_back(std::move(trail));
+  vehicle_path(timeline, i, t - options.trail_s, t, step, &trail->points);
+  return trail->points.size() >= 2;
 }
 
 // Trails (of the vehicles options.trail_vehicles names, or all; never of muted ones) and
@@ -95,7 +95,8 @@ void build_trail(const Timeline& timeline, int i, double t, const SceneOptions& 
 void build_vehicles(const Timeline& timeline, const TraceState& state, double t,
                     const SceneOptions& options, Scene* out) {
   out->vehicles.clear();
-  out->trails.clear();
+  // out->trails[0, trails) are this scene's; the rest, last scene's, lend their buffers.
+  size_t trails = 0;
   const int n = static_cast<int>(state.vehicles.size());
   for (int i = 0; i < n; ++i) {
     const VehicleState& v = state.vehicles[static_cast<size_t>(i)];
@@ -103,7 +104,8 @@ void build_vehicles(const Timeline& timeline, const TraceState& state, double t,
     const bool muted = options.mute_unfocused && !focused;
     if (options.trail_s > 0 && !muted &&
         (options.trail_vehicles.empty() || contains(options.trail_vehicles, i))) {
-      build_trail(timeline, i, t, options, out);
+      if (trails == out->trails.size()) out->trails.emplace_back();
+      if (build_trail(timeline, i, t, options, &out->trails[trails])) ++trails;
     }
     if (!on_the_road(v.status)) continue;
     SceneVehicle sv;
@@ -117,6 +119,7 @@ void build_vehicles(const Timeline& timeline, const TraceState& state, double t,
     sv.muted = muted;
     out->vehicles.push_back(sv);
   }
+  out->trails.resize(trails);
 }
 
 // The focused vehicles' planned routes and memories, in focus order.

@@ -212,6 +212,13 @@ TEST(Scene, TheSameMomentGivesTheSameScene) {
   EXPECT_EQ(x.trails, y.trails);
   EXPECT_EQ(x.routes, y.routes);
   EXPECT_EQ(x.obstacles, y.obstacles);
+  // And back to a moment with fewer trails, in a scene that held more (its buffers reused).
+  Scene early;
+  a.build(3.0, options, &early);
+  b.build(3.0, options, &y);
+  ASSERT_LT(early.trails.size(), x.trails.size());
+  EXPECT_EQ(early.trails, y.trails);
+  EXPECT_EQ(early.vehicles, y.vehicles);
 }
 
 }  // namespace
