@@ -12,22 +12,13 @@
 #include <gtest/gtest.h>
 
 #include "render/charts/boxplot_chart.h"
-#include "render/draw/font.h"
 #include "render/charts/line_chart.h"
-#include "render/draw/palette.h"
 #include "render/charts/sweep_chart_data.h"
+#include "render/draw/font.h"
+#include "render/draw/palette.h"
+#include "tests/render/test_fonts.h"
 
 namespace loopscope::testing {
-
-inline const FontSet& test_fonts() {
-  static const FontSet fonts = [] {
-    FontSet f;
-    const Status s = load_font_set(std::string(LOOPSCOPE_ASSET_DIR) + "/fonts", &f);
-    EXPECT_TRUE(s.ok()) << s.message();
-    return f;
-  }();
-  return fonts;
-}
 
 // `n` values spread over [base, base + spread], right-skewed like travel times, plus the
 // given outliers. The k-th value is a fixed permutation of a squared ramp.

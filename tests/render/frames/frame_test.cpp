@@ -14,6 +14,7 @@
 
 #include "render/scene/scene_style.h"
 #include "tests/render/render_fixtures.h"
+#include "tests/render/test_fonts.h"
 
 namespace loopscope {
 namespace {
@@ -21,11 +22,10 @@ namespace {
 class FrameMarksTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(load_font_set(std::string(LOOPSCOPE_ASSET_DIR) + "/fonts", &fonts_).ok());
     const Status s = Timeline::load(testing::render_trace_path("render_grid"), &timeline_);
     ASSERT_TRUE(s.ok()) << s.message();
   }
-  FontSet fonts_;
+  const FontSet& fonts_ = testing::test_fonts();
   Timeline timeline_;
 };
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <utility>
+#include <variant>
 #include <vector>
 
 namespace loopscope {
@@ -154,22 +155,6 @@ TEST(GlBatch, AFeatheredTriangleIsOneLargerTriangleWhosePixelsMeasureItsEdges) {
   }
 }
 
-TEST(GlBatch, ATriangleUnderAnOutlineThinnerThanAPixelKeepsTheRim) {
-  DrawList l = page(50, 50);
-  PathShape tri;
-  tri.points = {{10, 10}, {40, 10}, {25, 40}};
-  tri.closed = true;
-  tri.fill = Color::rgb(0x009E73);
-  tri.stroke = solid_stroke(Color::rgb(0x1A1A1A), 0.8, true);
-  l.add(tri);
-  GlBatch b;
-  build_gl_batch(l, 1.0, &b);
-  // The fan and its rim, then the outline's three round segments.
-  ASSERT_EQ(b.vertices.size(), 3u + 3u * 6u + 3u * 6u);
-  EXPECT_EQ(b.vertices[0].kind, static_cast<float>(GlShapeKind::kFill));
-  EXPECT_EQ(b.vertices[21].kind, static_cast<float>(GlShapeKind::kRoundSegment));
-}
-
 TEST(GlBatch, ASliverTriangleKeepsTheFanAndRim) {
   DrawList l = page(50, 50);
   PathShape sliver;
@@ -276,6 +261,13 @@ TEST(GlBatch, AnOutlinedFillNeedsNoRim) {
   EXPECT_FLOAT_EQ(b.vertices[0].x, 10.0f);
   EXPECT_FLOAT_EQ(b.vertices[0].y, 10.0f);
   EXPECT_EQ(b.vertices[3].kind, static_cast<float>(GlShapeKind::kRoundSegment));
+  // Under an outline thinner than a pixel the fill keeps its rim (not one feathered
+  // triangle: frames drawn before it keep their bytes), then the outline.
+  std::get<PathShape>(l.commands[0]).stroke.width = 0.8;
+  build_gl_batch(l, 1.0, &b);
+  ASSERT_EQ(b.vertices.size(), 3u + 3u * 6u + 3u * 6u);
+  EXPECT_EQ(b.vertices[0].kind, static_cast<float>(GlShapeKind::kFill));
+  EXPECT_EQ(b.vertices[21].kind, static_cast<float>(GlShapeKind::kRoundSegment));
 }
 
 TEST(GlBatch, ATrailOfSubPixelPiecesIsOneStripWithAHalfDiscAtEachEnd) {

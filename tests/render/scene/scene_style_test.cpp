@@ -30,27 +30,25 @@ TEST(SceneStyle, ShorterRoadsShrinkTheMapsMarksUntilAnArrowIsHalfARoad) {
   const double f = 0.75;
   EXPECT_DOUBLE_EQ(s.u(s.vehicle_length), 0.5 * road);
   EXPECT_DOUBLE_EQ(s.unit, page.unit);
-  EXPECT_DOUBLE_EQ(s.vehicle_width, f * page.vehicle_width);
-  EXPECT_DOUBLE_EQ(s.vehicle_edge_width, f * page.vehicle_edge_width);
-  EXPECT_DOUBLE_EQ(s.road_width, f * page.road_width);
-  EXPECT_DOUBLE_EQ(s.node_radius, f * page.node_radius);
-  EXPECT_DOUBLE_EQ(s.trail_width, f * page.trail_width);
-  EXPECT_DOUBLE_EQ(s.trajectory_width, f * page.trajectory_width);
-  EXPECT_DOUBLE_EQ(s.route_width, f * page.route_width);
+  for (double SceneStyle::*size :
+       {&SceneStyle::vehicle_width, &SceneStyle::vehicle_edge_width, &SceneStyle::road_width,
+        &SceneStyle::node_radius, &SceneStyle::trail_width, &SceneStyle::trajectory_width,
+        &SceneStyle::route_width}) {
+    EXPECT_DOUBLE_EQ(s.*size, f * (page.*size));
+  }
   ASSERT_EQ(s.route_dash.size(), page.route_dash.size());
   for (size_t k = 0; k < s.route_dash.size(); ++k) {
     EXPECT_DOUBLE_EQ(s.route_dash[k], f * page.route_dash[k]);
   }
   EXPECT_EQ(s.vehicle_edge, page.vehicle_edge);  // above half size the arrow keeps its edge
   // The marks a reader looks for, and the text, keep their size.
-  EXPECT_EQ(s.obstacle_radius, page.obstacle_radius);
-  EXPECT_EQ(s.cleared_width, page.cleared_width);
-  EXPECT_EQ(s.memory_radius, page.memory_radius);
-  EXPECT_EQ(s.memory_width, page.memory_width);
-  EXPECT_EQ(s.false_obstacle_width, page.false_obstacle_width);
+  for (double SceneStyle::*size :
+       {&SceneStyle::obstacle_radius, &SceneStyle::cleared_width, &SceneStyle::memory_radius,
+        &SceneStyle::memory_width, &SceneStyle::false_obstacle_width, &SceneStyle::label_size,
+        &SceneStyle::hud_size, &SceneStyle::hud_small_size}) {
+    EXPECT_EQ(s.*size, page.*size);
+  }
   EXPECT_EQ(s.false_dash, page.false_dash);
-  EXPECT_EQ(s.label_size, page.label_size);
-  EXPECT_EQ(s.hud_size, page.hud_size);
 }
 
 TEST(SceneStyle, OnACityMapMarksStopAtAFifthAndArrowsLoseTheirEdge) {
