@@ -78,8 +78,8 @@ SceneMemory make_memory(const TraceHeader& h, const VehicleState& v, int vehicle
   return m;
 }
 
-// Vehicle i's trail over the last options.trail_s before t, if it has one of two points.
-// Vehicle i's trail into *trail (its buffer reused); false if it has under two points.
+// Vehicle i's trail over the last options.trail_s before t, into *trail (its buffer
+// reused); false if it has under two points.
 bool build_trail(const Timeline& timeline, int i, double t, const SceneOptions& options,
                  SceneTrail* trail) {
   trail->vehicle = i;
