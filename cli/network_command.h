@@ -14,7 +14,7 @@
 namespace loopscope {
 
 struct NetworkCommandOptions {
-  // The shipped network's seed, for --grid too (bench/city_bench.cpp seeds its grid alike).
+  // The shipped network's seed, for --grid too (bench/bench_network.h seeds its grids alike).
   uint64_t seed = NetworkGeneratorOptions().seed;
   std::string output;  // generate, import: .graphml or .json
   std::string input;   // info: empty means the shipped network; import: the file

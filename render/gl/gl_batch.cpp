@@ -19,6 +19,13 @@ constexpr double kFringe = 0.6;
 // by more at a round join: the strip ends there and a disc covers the corner.
 const double kCosMaxMitreTurn = std::cos(std::numbers::pi / 6.0);
 
+// A piece a strip may take: opaque (so overlapping pieces show only the newest) and under
+// kStripPieceMaxPx long at `scale`.
+bool strip_piece(Point a, Point b, Color color, double scale) {
+  const double dx = (b.x - a.x) * scale, dy = (b.y - a.y) * scale;
+  return color.a == 255 && dx * dx + dy * dy < kStripPieceMaxPx * kStripPieceMaxPx;
+}
+
 class BatchBuilder {
  public:
   BatchBuilder(GlBatch* out, double scale) : out_(out), scale_(scale) {}
@@ -30,8 +37,9 @@ class BatchBuilder {
   void circle(const CircleShape& c);
   // commands[first, last): a run of trail pieces (strip_run_end), as one strip.
   void trail_run(const std::vector<DrawCommand>& commands, size_t first, size_t last);
-  // A trail as one shape: its runs of short pieces as strips, the other pieces one by one.
-  void trail(const TrailShape& t);
+  // A trail as one shape: its runs of short pieces as strips (if `strips`), the other
+  // pieces one by one.
+  void trail(const TrailShape& t, bool strips);
   void push_clip(const Rect& rect);
   void pop_clip();
   void finish_range();
@@ -41,6 +49,13 @@ class BatchBuilder {
     double x, y;
   };
   Px px(Point p) const { return {p.x * scale_, p.y * scale_}; }
+  // The unit normal of the edge from u to w on the side `outward` (+1 or -1: which way the
+  // outline turns) names; none for an edge of no length.
+  static Px outward_normal(Px u, Px w, double outward) {
+    const double dx = w.x - u.x, dy = w.y - u.y;
+    const double len = std::hypot(dx, dy);
+    return len > 0 ? Px{outward * dy / len, -outward * dx / len} : Px{0, 0};
+  }
   // A feathered triangle (fill_convex's) as one kTriangle; false, drawing nothing, for a
   // sliver whose corners would reach too far.
   bool feathered_triangle(const Px p[3], double outward, Color color);
@@ -186,12 +201,7 @@ void BatchBuilder::fill_convex(const std::vector<Point>& points, Color color, bo
     const Px& prev = p[(i + n - 1) % n];
     const Px& cur = p[i];
     const Px& next = p[(i + 1) % n];
-    const auto normal = [&](Px u, Px w) {
-      const double dx = w.x - u.x, dy = w.y - u.y;
-      const double len = std::hypot(dx, dy);
-      return len > 0 ? Px{outward * dy / len, -outward * dx / len} : Px{0, 0};
-    };
-    const Px n0 = normal(prev, cur), n1 = normal(cur, next);
+    const Px n0 = outward_normal(prev, cur, outward), n1 = outward_normal(cur, next, outward);
     Px m{0.5 * (n0.x + n1.x), 0.5 * (n0.y + n1.y)};
     const double len2 = m.x * m.x + m.y * m.y;
     const double k = len2 > 1e-6 ? std::min(1.0 / len2, 16.0) : 0.0;
@@ -224,12 +234,8 @@ bool BatchBuilder::feathered_triangle(const Px p[3], double outward, Color color
   // whose edges lie kFringe further out: where the two offset edges at a corner meet.
   Px normal[3];
   for (int i = 0; i < 3; ++i) {
-    const Px& u = p[i];
-    const Px& w = p[(i + 1) % 3];
-    const double dx = w.x - u.x, dy = w.y - u.y;
-    const double len = std::hypot(dx, dy);
-    if (len <= 0) return false;
-    normal[i] = {outward * dy / len, -outward * dx / len};
+    normal[i] = outward_normal(p[i], p[(i + 1) % 3], outward);
+    if (normal[i].x == 0 && normal[i].y == 0) return false;
   }
   Px corner[3];
   for (int i = 0; i < 3; ++i) {
@@ -409,16 +415,14 @@ void BatchBuilder::strip_of_run(double half_width) {
   trail_strip(kept_, half_width);
 }
 
-void BatchBuilder::trail(const TrailShape& t) {
+void BatchBuilder::trail(const TrailShape& t, bool strips) {
   if (t.width <= 0.0 || t.points.size() < 2) return;
   const size_t pieces = std::min(t.colors.size(), t.points.size() - 1);
   const double half_width = 0.5 * t.width * scale_;
   // As trail_piece and strip_run_end take a trail drawn as pieces: runs of two or more
-  // opaque pieces under kStripPieceMaxPx are strips, any other piece a round-capped line.
+  // strip pieces are strips, any other piece a round-capped line.
   const auto short_piece = [&](size_t k) {
-    const double dx = (t.points[k + 1].x - t.points[k].x) * scale_;
-    const double dy = (t.points[k + 1].y - t.points[k].y) * scale_;
-    return t.colors[k].a == 255 && dx * dx + dy * dy < kStripPieceMaxPx * kStripPieceMaxPx;
+    return strips && strip_piece(t.points[k], t.points[k + 1], t.colors[k], scale_);
   };
   size_t k = 0;
   while (k < pieces) {
@@ -492,10 +496,8 @@ const PathShape* trail_piece(const DrawCommand& command, double scale) {
   const auto* p = std::get_if<PathShape>(&command);
   if (!p || p->points.size() != 2 || p->closed || p->fill.visible()) return nullptr;
   const Stroke& s = p->stroke;
-  if (!s.round_caps || !s.dash.empty() || s.color.a != 255 || s.width <= 0.0) return nullptr;
-  const double dx = (p->points[1].x - p->points[0].x) * scale;
-  const double dy = (p->points[1].y - p->points[0].y) * scale;
-  return dx * dx + dy * dy < kStripPieceMaxPx * kStripPieceMaxPx ? p : nullptr;
+  if (!s.round_caps || !s.dash.empty() || s.width <= 0.0) return nullptr;
+  return strip_piece(p->points[0], p->points[1], s.color, scale) ? p : nullptr;
 }
 
 // The end of the run of trail pieces from commands[first]: each starting where the one
@@ -546,7 +548,7 @@ void build_gl_batch(const DrawList& list, double scale, GlBatch* out,
       }
       b.stroke_path(*p);
     } else if (const auto* trail = std::get_if<TrailShape>(&command)) {
-      b.trail(*trail);
+      b.trail(*trail, options.trail_strips);
     } else if (const auto* r = std::get_if<RectShape>(&command)) {
       b.rect(*r);
     } else if (const auto* c = std::get_if<CircleShape>(&command)) {

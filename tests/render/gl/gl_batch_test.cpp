@@ -198,13 +198,18 @@ TEST(GlBatch, ATrailShapeIsBatchedExactlyAsItsPiecesAre) {
   }
   for (const auto& points : {fine, coarse, mixed}) {
     for (const uint8_t alpha : {uint8_t{255}, uint8_t{128}}) {  // translucent: never a strip
-      const TrailPair t = trail_pair(points, 2.5, alpha);
-      GlBatch a, b;
-      build_gl_batch(t.shape, 1.5, &a);
-      build_gl_batch(t.pieces, 1.5, &b);
-      EXPECT_GT(a.vertices.size(), 0u);
-      EXPECT_TRUE(same_vertices(a, b)) << points.size() << " points, alpha " << int{alpha} << ": "
-                                       << a.vertices.size() << " against " << b.vertices.size();
+      for (const bool strips : {true, false}) {                 // false: every piece on its own
+        GlBatchOptions options;
+        options.trail_strips = strips;
+        const TrailPair t = trail_pair(points, 2.5, alpha);
+        GlBatch a, b;
+        build_gl_batch(t.shape, 1.5, &a, options);
+        build_gl_batch(t.pieces, 1.5, &b, options);
+        EXPECT_GT(a.vertices.size(), 0u);
+        EXPECT_TRUE(same_vertices(a, b))
+            << points.size() << " points, alpha " << int{alpha} << ", strips " << strips << ": "
+            << a.vertices.size() << " against " << b.vertices.size();
+      }
     }
   }
   // A trail of one point, or of no width, draws nothing.
